@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.25)
+project(omniumi VERSION 0.1.0 LANGUAGES C CXX)
+
+# omniumi: a MuJoCo digital twin of the OmniUMI handheld multimodal interface.
+# Module layout and the MuJoCo-free rule for core/hal/sensors/control: see README.md.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+option(OMNIUMI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(OMNIUMI_BUILD_TESTS "Build the tests" ON)
+option(OMNIUMI_BUILD_BENCHMARKS "Build the Google Benchmarks" ON)
+
+if(OMNIUMI_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(cmake/OmniumiTargets.cmake)
+
+# Third-party libraries: all Debian 12 packages (scripts/install-deps). Included as SYSTEM so
+# that our -Werror applies to our code only.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(mujoco 2.2 REQUIRED)
+find_package(Threads REQUIRED)
+
+# urdfdom's config exports plain variables; wrap them in one imported target.
+add_library(omniumi_urdfdom INTERFACE)
+target_include_directories(omniumi_urdfdom SYSTEM INTERFACE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(omniumi_urdfdom INTERFACE ${urdfdom_LIBRARIES})
+
+add_subdirectory(src)
+
+if(OMNIUMI_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(OMNIUMI_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(benchmarks)
+endif()

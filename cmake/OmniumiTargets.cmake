@@ -1,0 +1,32 @@
+# Helpers shared by every omniumi target.
+#
+# omniumi_warnings(<target>): strict warnings as errors, on our own targets only (third-party
+# headers are included as SYSTEM so they do not trip them).
+function(omniumi_warnings target)
+  target_compile_options(${target} PRIVATE
+    -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Werror)
+endfunction()
+
+# omniumi_library(<name> SOURCES ... DEPS ...): one static library per module under src/<module>.
+function(omniumi_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(${name} STATIC ${ARG_SOURCES})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  omniumi_warnings(${name})
+endfunction()
+
+# omniumi_test(<name> SOURCES ... DEPS ... LABEL unit|integration): a GoogleTest executable whose
+# cases are registered with ctest one by one.
+function(omniumi_test name)
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gmock GTest::gtest_main)
+  omniumi_warnings(${name})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  gtest_discover_tests(${name}
+    PROPERTIES LABELS ${ARG_LABEL}
+               ENVIRONMENT "OMNIUMI_DATA_DIR=${PROJECT_SOURCE_DIR}"
+    DISCOVERY_TIMEOUT 60)
+endfunction()

@@ -1,0 +1,36 @@
+# One target per module. core/hal/sensors/control are the hardware-shared libraries: they must
+# never link or include MuJoCo or GL (tests/arch checks the built archives and link graph).
+omniumi_library(omniumi_core
+  SOURCES core/rotation.cc core/rng.cc core/status.cc
+  DEPS Eigen3::Eigen)
+
+omniumi_library(omniumi_hal
+  SOURCES hal/clock.cc
+  DEPS omniumi_core)
+
+omniumi_library(omniumi_sensors
+  SOURCES sensors/low_pass_filter.cc
+  DEPS omniumi_core)
+
+omniumi_library(omniumi_control
+  SOURCES control/robot_model.cc control/kinematics.cc control/joint_impedance.cc
+          control/gripper_position.cc
+  DEPS omniumi_core omniumi_hal Eigen3::Eigen
+  PRIVATE_DEPS omniumi_urdfdom)
+
+omniumi_library(omniumi_sim
+  SOURCES sim/mujoco_errors.cc sim/model.cc sim/loop.cc sim/mujoco_hal.cc sim/scene.cc
+          sim/scene_config.cc sim/twin.cc
+  DEPS omniumi_core omniumi_hal omniumi_sensors omniumi_control mujoco::mujoco
+  PRIVATE_DEPS yaml-cpp)
+target_compile_definitions(omniumi_sim PUBLIC OMNIUMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+omniumi_library(omniumi_app
+  SOURCES apps/cli.cc
+  DEPS omniumi_sim
+  PRIVATE_DEPS CLI11::CLI11 spdlog::spdlog)
+target_compile_definitions(omniumi_app PRIVATE OMNIUMI_VERSION="${PROJECT_VERSION}")
+
+add_executable(omniumi apps/main.cc)
+target_link_libraries(omniumi PRIVATE omniumi_app)
+omniumi_warnings(omniumi)

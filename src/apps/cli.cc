@@ -1,0 +1,203 @@
+#include "apps/cli.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <mujoco/mujoco.h>
+
+#include "core/status.h"
+#include "sim/mujoco_errors.h"
+#include "sim/scene.h"
+#include "sim/twin.h"
+
+namespace omniumi::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string VersionString() {
+  return std::string("omniumi ") + OMNIUMI_VERSION + " (MuJoCo " + mj_versionString() + ")";
+}
+
+// Writes a file through a temporary sibling renamed into place on Commit(), so that a failed run
+// leaves no partial output.
+class AtomicFile {
+ public:
+  explicit AtomicFile(const std::string& path) : path_(path) {
+    const fs::path parent = fs::absolute(fs::path(path)).parent_path();
+    std::error_code ec;
+    if (!fs::is_directory(parent, ec)) {
+      throw core::UserError("--log: directory " + parent.string() + " does not exist");
+    }
+    tmp_ = path + ".tmp." + std::to_string(::getpid());
+    out_.open(tmp_);
+    if (!out_) throw core::UserError("--log: cannot write " + path);
+  }
+  ~AtomicFile() {
+    if (!committed_) {
+      out_.close();
+      std::error_code ec;
+      fs::remove(tmp_, ec);
+    }
+  }
+  std::ofstream& stream() { return out_; }
+  void Commit() {
+    out_.close();
+    if (!out_) throw std::runtime_error("writing " + tmp_ + " failed");
+    fs::rename(tmp_, path_);
+    committed_ = true;
+  }
+
+ private:
+  std::string path_, tmp_;
+  std::ofstream out_;
+  bool committed_ = false;
+};
+
+struct RunArgs {
+  std::string scene;
+  double seconds = 0.0;
+  std::uint64_t seed = 0;
+  std::string log;
+};
+
+int CmdList() {
+  std::cout << "scenes (--scene NAME, from " << sim::DataDir() << "/scenes):\n";
+  for (const auto& s : sim::ListScenes()) {
+    std::printf("  %-16s %s\n", s.name.c_str(), s.description.c_str());
+  }
+  std::cout << "tasks: none yet\npolicies: none yet\n";
+  return 0;
+}
+
+int CmdRun(const RunArgs& a) {
+  const sim::SceneConfig cfg = sim::ResolveScene(a.scene);
+  std::unique_ptr<AtomicFile> log;
+  if (!a.log.empty()) log = std::make_unique<AtomicFile>(a.log);
+  sim::Twin twin(cfg, {a.seed});
+  const mjModel* m = twin.model();
+  mjData* d = twin.data();
+
+  if (log) {
+    auto& os = log->stream();
+    os << "time";
+    for (int i = 0; i < m->nq; ++i) os << ",qpos" << i;
+    if (twin.FlangePose()) os << ",flange_x,flange_y,flange_z";
+    os << "\n";
+    os.precision(9);
+  }
+  const auto write_row = [&] {
+    auto& os = log->stream();
+    os << d->time;
+    for (int i = 0; i < m->nq; ++i) os << ',' << d->qpos[i];
+    if (const auto f = twin.FlangePose()) {
+      os << ',' << f->translation().x() << ',' << f->translation().y() << ',' << f->translation().z();
+    }
+    os << '\n';
+  };
+  if (log) write_row();
+
+  const auto flange0 = twin.FlangePose();
+  double max_drift = 0.0;
+  const bool tty = ::isatty(STDERR_FILENO) != 0;
+  const long total = std::lround(a.seconds / m->opt.timestep);
+  long next_report = total / 10;
+  const auto wall0 = std::chrono::steady_clock::now();
+  twin.Run(a.seconds, [&] {
+    if (log) write_row();
+    if (flange0) {
+      max_drift = std::max(max_drift, (twin.FlangePose()->translation() - flange0->translation()).norm());
+    }
+    if (tty && twin.loop().ticks() >= next_report && total >= 10000) {
+      std::fprintf(stderr, "\r  %5.1f%% (%.2f s simulated)", 100.0 * static_cast<double>(twin.loop().ticks()) / static_cast<double>(total), d->time);
+      next_report += total / 10;
+    }
+  });
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  if (tty && total >= 10000) std::fprintf(stderr, "\r%40s\r", "");
+  if (log) log->Commit();
+
+  std::printf("scene %s: simulated %.3f s in %.3f s wall, real-time factor %.1fx (%ld steps of %g s)\n",
+              cfg.name.c_str(), d->time, wall, wall > 0 ? d->time / wall : 0.0,
+              twin.loop().ticks(), m->opt.timestep);
+  if (flange0) {
+    const double final_drift = (twin.FlangePose()->translation() - flange0->translation()).norm();
+    std::printf("flange drift from start pose: max %.3f mm, final %.3f mm\n", 1e3 * max_drift,
+                1e3 * final_drift);
+  }
+  std::printf("MuJoCo warnings: %d%s%s\n", twin.warning_count(),
+              twin.warning_count() ? " — " : "", twin.warning_summary().c_str());
+  if (twin.loop().faults() > 0) {
+    std::printf("controller faults: %ld (first: %s)\n", twin.loop().faults(),
+                twin.loop().first_fault().c_str());
+  }
+  if (log) std::printf("log: %s\n", a.log.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int RunCli(int argc, const char* const* argv) {
+  CLI::App app{"omniumi: a MuJoCo digital twin and benchmark suite of the OmniUMI handheld "
+               "multimodal interface",
+               "omniumi"};
+  app.set_version_flag("--version", VersionString());
+  app.require_subcommand(1);
+  app.footer("Run 'omniumi SUBCOMMAND --help' for the options of each subcommand.");
+
+  auto* list = app.add_subcommand("list", "List the scenes (and later tasks and policies)");
+
+  RunArgs ra;
+  auto* run = app.add_subcommand("run", "Run a scene headless and report real-time factor");
+  run->add_option("--scene", ra.scene, "Scene name (see 'omniumi list') or path to a .yaml/.xml")
+      ->required();
+  run->add_option("--seconds", ra.seconds, "Simulated duration in seconds (> 0)")
+      ->required()
+      ->check(CLI::PositiveNumber);
+  run->add_option("--seed", ra.seed, "Random seed (hand motion, later randomisation)")
+      ->default_val(0);
+  run->add_option("--log", ra.log, "Write a CSV of time, qpos (and flange position) per step");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::string msg = e.what();
+    for (char& c : msg) {
+      if (c == '\n') c = ' ';
+    }
+    std::fprintf(stderr, "omniumi: error: %s (see --help)\n", msg.c_str());
+    return 2;
+  }
+
+  try {
+    sim::InstallMujocoHandlers();
+    if (*list) return CmdList();
+    if (*run) return CmdRun(ra);
+  } catch (const core::UserError& e) {
+    std::fprintf(stderr, "omniumi: error: %s\n", e.what());
+    return 2;
+  } catch (const sim::MujocoError& e) {
+    std::fprintf(stderr, "omniumi: simulation failed: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "omniumi: internal error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace omniumi::app

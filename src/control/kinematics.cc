@@ -1,0 +1,135 @@
+#include "control/kinematics.h"
+
+namespace omniumi::control {
+namespace {
+
+Eigen::Isometry3d Motion(const ChainJoint& j, double x) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  if (j.type == JointType::kRevolute) {
+    T.linear() = Eigen::AngleAxisd(x, j.axis).toRotationMatrix();
+  } else {
+    T.translation() = x * j.axis;
+  }
+  return T;
+}
+
+}  // namespace
+
+KinematicsData::KinematicsData(const RobotModel& model) {
+  const auto n = static_cast<size_t>(model.njoints());
+  body_pose.assign(n, Eigen::Isometry3d::Identity());
+  joint_position.setZero(model.njoints());
+  joint_velocity.setZero(model.njoints());
+  joint_acceleration.setZero(model.njoints());
+  jacobian.setZero(6, model.nq());
+  tau.setZero(model.nq());
+  zeros.setZero(model.nq());
+  for (auto* v : {&axis_w, &origin_w, &com_w, &omega, &alpha, &acc_o, &force, &moment}) {
+    v->assign(n, Eigen::Vector3d::Zero());
+  }
+}
+
+void ForwardKinematics(const RobotModel& model, KinematicsData& data, const Eigen::VectorXd& q) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < model.njoints(); ++i) {
+    const ChainJoint& j = model.joint(i);
+    const double x = j.multiplier * q[j.q_index] + j.offset;
+    data.joint_position[i] = x;
+    T = T * j.origin * Motion(j, x);
+    data.body_pose[static_cast<size_t>(i)] = T;
+  }
+  data.tip_pose = T * model.tip_offset();
+}
+
+const Matrix6Xd& TipJacobian(const RobotModel& model, KinematicsData& data) {
+  data.jacobian.setZero();
+  const Eigen::Vector3d p_tip = data.tip_pose.translation();
+  for (int i = 0; i < model.njoints(); ++i) {
+    const ChainJoint& j = model.joint(i);
+    const Eigen::Isometry3d& T = data.body_pose[static_cast<size_t>(i)];
+    // The joint axis is fixed in the joint frame, which equals the child frame up to the motion
+    // about/along that same axis, so the body rotation maps it to the base frame.
+    const Eigen::Vector3d z = T.linear() * j.axis;
+    if (j.type == JointType::kRevolute) {
+      data.jacobian.col(j.q_index).head<3>() += j.multiplier * z.cross(p_tip - T.translation());
+      data.jacobian.col(j.q_index).tail<3>() += j.multiplier * z;
+    } else {
+      data.jacobian.col(j.q_index).head<3>() += j.multiplier * z;
+    }
+  }
+  return data.jacobian;
+}
+
+const Eigen::VectorXd& Rnea(const RobotModel& model, KinematicsData& data,
+                            const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                            const Eigen::VectorXd& qdd) {
+  ForwardKinematics(model, data, q);
+  const int n = model.njoints();
+  // Forward pass: velocities and accelerations in the base frame. Gravity enters as an upward
+  // acceleration of the base.
+  Eigen::Vector3d w_prev = Eigen::Vector3d::Zero();
+  Eigen::Vector3d a_prev = Eigen::Vector3d::Zero();
+  Eigen::Vector3d acc_prev = -model.gravity();
+  Eigen::Vector3d o_prev = Eigen::Vector3d::Zero();
+  for (int i = 0; i < n; ++i) {
+    const auto k = static_cast<size_t>(i);
+    const ChainJoint& j = model.joint(i);
+    const double v = j.multiplier * qd[j.q_index];
+    const double a = j.multiplier * qdd[j.q_index];
+    const Eigen::Isometry3d& T = data.body_pose[k];
+    const Eigen::Vector3d z = T.linear() * j.axis;
+    const Eigen::Vector3d o = T.translation();
+    const Eigen::Vector3d r = o - o_prev;
+    Eigen::Vector3d acc = acc_prev + a_prev.cross(r) + w_prev.cross(w_prev.cross(r));
+    Eigen::Vector3d w = w_prev;
+    Eigen::Vector3d al = a_prev;
+    if (j.type == JointType::kRevolute) {
+      w += z * v;
+      al += z * a + w_prev.cross(z * v);
+    } else {
+      acc += z * a + 2.0 * w_prev.cross(z * v);
+    }
+    data.axis_w[k] = z;
+    data.origin_w[k] = o;
+    data.omega[k] = w;
+    data.alpha[k] = al;
+    data.acc_o[k] = acc;
+    const Eigen::Vector3d c = T * j.body.com;
+    data.com_w[k] = c;
+    const Eigen::Vector3d rc = c - o;
+    const Eigen::Vector3d acc_c = acc + al.cross(rc) + w.cross(w.cross(rc));
+    const Eigen::Matrix3d I = T.linear() * j.body.inertia * T.linear().transpose();
+    data.force[k] = j.body.mass * acc_c;
+    data.moment[k] = I * al + w.cross(I * w);
+    w_prev = w;
+    a_prev = al;
+    acc_prev = acc;
+    o_prev = o;
+  }
+  // Backward pass: wrenches about each joint origin.
+  data.tau.setZero();
+  Eigen::Vector3d f_next = Eigen::Vector3d::Zero();
+  Eigen::Vector3d n_next = Eigen::Vector3d::Zero();
+  Eigen::Vector3d o_next = Eigen::Vector3d::Zero();
+  for (int i = n - 1; i >= 0; --i) {
+    const auto k = static_cast<size_t>(i);
+    const ChainJoint& j = model.joint(i);
+    const Eigen::Vector3d& o = data.origin_w[k];
+    const Eigen::Vector3d f = data.force[k] + f_next;
+    const Eigen::Vector3d nm = data.moment[k] + n_next + (data.com_w[k] - o).cross(data.force[k]) +
+                               (i == n - 1 ? Eigen::Vector3d::Zero() : Eigen::Vector3d((o_next - o).cross(f_next)));
+    const double t = j.type == JointType::kRevolute ? data.axis_w[k].dot(nm) : data.axis_w[k].dot(f);
+    data.tau[j.q_index] += j.multiplier * t;
+    f_next = f;
+    n_next = nm;
+    o_next = o;
+  }
+  return data.tau;
+}
+
+const Eigen::VectorXd& GravityTorques(const RobotModel& model, KinematicsData& data,
+                                      const Eigen::VectorXd& q) {
+  return Rnea(model, data, q, data.zeros, data.zeros);
+}
+
+}  // namespace omniumi::control

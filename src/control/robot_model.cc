@@ -1,0 +1,251 @@
+#include "control/robot_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include "core/status.h"
+
+namespace omniumi::control {
+namespace {
+
+using core::UserError;
+
+// urdfdom reports through console_bridge, which prints to stderr by default. Capture the first
+// error so that it becomes part of our one-line message instead.
+class CaptureHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty()) {
+      first_error = text;
+    }
+  }
+  std::string first_error;
+};
+
+std::mutex& ParseMutex() {
+  static std::mutex m;
+  return m;
+}
+
+Eigen::Isometry3d ToIsometry(const urdf::Pose& p) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  T.translation() << p.position.x, p.position.y, p.position.z;
+  return T;
+}
+
+SpatialInertia ToInertia(const urdf::Inertial& in) {
+  SpatialInertia local;
+  local.mass = in.mass;
+  local.inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  return local.Transformed(ToIsometry(in.origin));
+}
+
+// Transform of a joint's child frame relative to its joint frame at joint position `x`.
+Eigen::Isometry3d JointMotion(const urdf::Joint& j, double x) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  const Eigen::Vector3d axis(j.axis.x, j.axis.y, j.axis.z);
+  switch (j.type) {
+    case urdf::Joint::REVOLUTE:
+    case urdf::Joint::CONTINUOUS:
+      if (axis.norm() > 0) T.linear() = Eigen::AngleAxisd(x, axis.normalized()).toRotationMatrix();
+      break;
+    case urdf::Joint::PRISMATIC:
+      if (axis.norm() > 0) T.translation() = x * axis.normalized();
+      break;
+    default:
+      break;
+  }
+  return T;
+}
+
+bool IsMovable(const urdf::Joint& j) {
+  return j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS ||
+         j.type == urdf::Joint::PRISMATIC;
+}
+
+}  // namespace
+
+void SpatialInertia::Add(const SpatialInertia& other) {
+  const double m = mass + other.mass;
+  if (m <= 0.0) return;
+  const Eigen::Vector3d c = (mass * com + other.mass * other.com) / m;
+  auto shifted = [&](const SpatialInertia& s) {
+    const Eigen::Vector3d d = s.com - c;
+    return Eigen::Matrix3d(s.inertia +
+                           s.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
+  };
+  inertia = shifted(*this) + shifted(other);
+  mass = m;
+  com = c;
+}
+
+SpatialInertia SpatialInertia::Transformed(const Eigen::Isometry3d& T_parent_body) const {
+  SpatialInertia out;
+  out.mass = mass;
+  out.com = T_parent_body * com;
+  out.inertia = T_parent_body.linear() * inertia * T_parent_body.linear().transpose();
+  return out;
+}
+
+double RobotModel::moving_mass() const {
+  double m = 0.0;
+  for (const auto& j : joints_) m += j.body.mass;
+  return m;
+}
+
+RobotModel RobotModel::FromUrdfFile(const std::string& urdf_path, const std::string& base_link,
+                                    const std::string& tip_link) {
+  std::ifstream in(urdf_path);
+  if (!in) throw UserError(urdf_path + ": cannot open URDF file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return FromUrdfString(ss.str(), base_link, tip_link, urdf_path);
+}
+
+RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string& base_link,
+                                      const std::string& tip_link, const std::string& source) {
+  urdf::ModelInterfaceSharedPtr urdf;
+  {
+    std::lock_guard<std::mutex> lock(ParseMutex());
+    CaptureHandler handler;
+    console_bridge::useOutputHandler(&handler);
+    urdf = urdf::parseURDF(xml);
+    console_bridge::noOutputHandler();
+    if (!urdf) {
+      throw UserError(source + ": invalid URDF" +
+                      (handler.first_error.empty() ? std::string() : ": " + handler.first_error));
+    }
+  }
+  const auto base = urdf->getLink(base_link);
+  if (!base) throw UserError(source + ": no link named '" + base_link + "' (base link)");
+  const auto tip = urdf->getLink(tip_link);
+  if (!tip) throw UserError(source + ": no link named '" + tip_link + "' (tip link)");
+
+  // Path of joints from base down to tip.
+  std::vector<urdf::JointSharedPtr> path;
+  for (auto link = tip; link->name != base_link;) {
+    const auto pj = link->parent_joint;
+    if (!pj) {
+      throw UserError(source + ": link '" + tip_link + "' is not below link '" + base_link +
+                      "' in the kinematic tree");
+    }
+    path.push_back(pj);
+    link = urdf->getLink(pj->parent_link_name);
+  }
+  std::reverse(path.begin(), path.end());
+
+  RobotModel model;
+  model.base_link_ = base_link;
+  model.tip_link_ = tip_link;
+
+  std::map<std::string, int> chain_index;  // movable joint name -> index in joints_
+  Eigen::Isometry3d acc = Eigen::Isometry3d::Identity();
+  for (const auto& j : path) {
+    const Eigen::Isometry3d origin = ToIsometry(j->parent_to_joint_origin_transform);
+    if (!IsMovable(*j)) {
+      if (j->type != urdf::Joint::FIXED) {
+        throw UserError(source + ": joint '" + j->name +
+                        "' is floating or planar; only revolute, continuous, prismatic and fixed "
+                        "joints can be on a chain");
+      }
+      acc = acc * origin;
+      continue;
+    }
+    ChainJoint cj;
+    cj.name = j->name;
+    cj.child_link = j->child_link_name;
+    cj.type = j->type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
+    cj.origin = acc * origin;
+    Eigen::Vector3d axis(j->axis.x, j->axis.y, j->axis.z);
+    if (axis.norm() < 1e-12) throw UserError(source + ": joint '" + j->name + "' has a zero axis");
+    cj.axis = axis.normalized();
+    cj.lower = -std::numeric_limits<double>::infinity();
+    cj.upper = std::numeric_limits<double>::infinity();
+    if (j->limits && j->type != urdf::Joint::CONTINUOUS) {
+      cj.lower = j->limits->lower;
+      cj.upper = j->limits->upper;
+      cj.limited = cj.upper > cj.lower;
+      if (!cj.limited) {
+        cj.lower = -std::numeric_limits<double>::infinity();
+        cj.upper = std::numeric_limits<double>::infinity();
+      }
+    }
+    if (j->limits) {
+      cj.effort = j->limits->effort;
+      cj.velocity = j->limits->velocity;
+    }
+    chain_index[cj.name] = static_cast<int>(model.joints_.size());
+    model.joints_.push_back(cj);
+    acc = Eigen::Isometry3d::Identity();
+  }
+  model.tip_offset_ = acc;
+
+  // Independent joints get their own q entry; mimic joints whose master is on the chain follow it.
+  std::vector<int> mimic_of(model.joints_.size(), -1);
+  for (size_t i = 0; i < model.joints_.size(); ++i) {
+    const auto j = urdf->getJoint(model.joints_[i].name);
+    if (j->mimic) {
+      const auto it = chain_index.find(j->mimic->joint_name);
+      if (it != chain_index.end() && !urdf->getJoint(it->first)->mimic) {
+        mimic_of[i] = it->second;
+        model.joints_[i].multiplier = j->mimic->multiplier;
+        model.joints_[i].offset = j->mimic->offset;
+      }
+    }
+  }
+  std::vector<int> joint_to_q(model.joints_.size(), -1);
+  for (size_t i = 0; i < model.joints_.size(); ++i) {
+    if (mimic_of[i] >= 0) continue;
+    joint_to_q[i] = model.nq_++;
+    model.q_names_.push_back(model.joints_[i].name);
+  }
+  model.q_lower_.resize(model.nq_);
+  model.q_upper_.resize(model.nq_);
+  model.effort_.resize(model.nq_);
+  for (size_t i = 0; i < model.joints_.size(); ++i) {
+    auto& cj = model.joints_[i];
+    if (mimic_of[i] >= 0) {
+      cj.q_index = joint_to_q[static_cast<size_t>(mimic_of[i])];
+    } else {
+      cj.q_index = joint_to_q[i];
+      model.q_lower_[cj.q_index] = cj.lower;
+      model.q_upper_[cj.q_index] = cj.upper;
+      model.effort_[cj.q_index] = cj.effort;
+    }
+  }
+
+  // Lump every link that moves rigidly with each chain body. Off-chain joints are frozen at their
+  // zero position (mimic joints at their offset).
+  for (size_t i = 0; i < model.joints_.size(); ++i) {
+    const std::string next = i + 1 < model.joints_.size() ? model.joints_[i + 1].name : "";
+    SpatialInertia lump;
+    std::function<void(const urdf::LinkConstSharedPtr&, const Eigen::Isometry3d&)> visit =
+        [&](const urdf::LinkConstSharedPtr& link, const Eigen::Isometry3d& T) {
+          if (link->inertial) lump.Add(ToInertia(*link->inertial).Transformed(T));
+          for (const auto& cj : link->child_joints) {
+            if (cj->name == next) continue;
+            const double x = cj->mimic ? cj->mimic->offset : 0.0;
+            const Eigen::Isometry3d Tc =
+                T * ToIsometry(cj->parent_to_joint_origin_transform) * JointMotion(*cj, x);
+            visit(urdf->getLink(cj->child_link_name), Tc);
+          }
+        };
+    visit(urdf->getLink(model.joints_[i].child_link), Eigen::Isometry3d::Identity());
+    model.joints_[i].body = lump;
+  }
+  return model;
+}
+
+}  // namespace omniumi::control

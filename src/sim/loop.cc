@@ -1,0 +1,52 @@
+#include "sim/loop.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace omniumi::sim {
+
+Loop::Loop(const mjModel* m, mjData* d) : m_(m), d_(d), clock_(d), dt_(m->opt.timestep) {}
+
+void Loop::Add(const std::string& name, Stage stage, double rate_hz, TaskFn fn) {
+  const double physics_hz = 1.0 / dt_;
+  if (!(rate_hz > 0.0) || rate_hz > physics_hz * (1.0 + 1e-9)) {
+    throw core::UserError("loop task '" + name + "': rate " + std::to_string(rate_hz) +
+                          " Hz must be in (0, " + std::to_string(physics_hz) + "] Hz");
+  }
+  const double ratio = physics_hz / rate_hz;
+  const double rounded = std::round(ratio);
+  if (std::abs(ratio - rounded) > 1e-6 * ratio) {
+    throw core::UserError("loop task '" + name + "': rate " + std::to_string(rate_hz) +
+                          " Hz does not divide the physics rate " + std::to_string(physics_hz) +
+                          " Hz");
+  }
+  Task t{name, stage, static_cast<long>(rounded), rounded * dt_, std::move(fn)};
+  // Keep stage order stable: insert after the last task of the same or an earlier stage.
+  auto it = std::find_if(tasks_.begin(), tasks_.end(),
+                         [&](const Task& x) { return static_cast<int>(x.stage) > static_cast<int>(stage); });
+  tasks_.insert(it, std::move(t));
+}
+
+void Loop::Tick() {
+  const double t = d_->time;
+  for (auto& task : tasks_) {
+    if (ticks_ % task.period_ticks != 0) continue;
+    const core::Status s = task.fn(t, task.period_s);
+    if (!s.ok()) {
+      if (faults_++ == 0) first_fault_ = task.name + ": " + s.message();
+    }
+  }
+  mj_step(m_, d_);
+  ++ticks_;
+}
+
+void Loop::Run(double seconds, const std::function<void()>& after_tick) {
+  const auto n = static_cast<long>(std::llround(seconds / dt_));
+  for (long i = 0; i < n; ++i) {
+    Tick();
+    if (after_tick) after_tick();
+  }
+}
+
+}  // namespace omniumi::sim

@@ -1,0 +1,72 @@
+#pragma once
+// The one loop for both worlds, simulated side: every physics tick runs
+//   read (hardware -> state) -> update (sensors, controllers, at their own rates) -> write
+// and then mj_step. Tasks are due when the tick index is a multiple of their period (in physics
+// ticks), so a 30 Hz camera and a 1 kHz controller fire at exact, reproducible times. On
+// hardware the same read/update/write objects run against drivers and a real-time clock.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+#include "core/status.h"
+#include "hal/clock.h"
+
+namespace omniumi::sim {
+
+enum class Stage { kRead = 0, kUpdate = 1, kWrite = 2 };
+
+// Simulated time read from mjData.
+class SimClock final : public hal::Clock {
+ public:
+  explicit SimClock(const mjData* d) : d_(d) {}
+  [[nodiscard]] double Now() const override { return d_->time; }
+
+ private:
+  const mjData* d_;
+};
+
+class Loop {
+ public:
+  // fn(t, dt): t = simulated time of this tick, dt = the task's own period (s).
+  using TaskFn = std::function<core::Status(double t, double dt)>;
+
+  Loop(const mjModel* m, mjData* d);
+
+  // Adds a task running at rate_hz (<= physics rate, and physics rate / rate_hz must be an
+  // integer within 1e-6, else core::UserError naming the task and the rates).
+  void Add(const std::string& name, Stage stage, double rate_hz, TaskFn fn);
+
+  // One physics tick: due tasks in stage order (and insertion order within a stage), then mj_step.
+  void Tick();
+  // Ticks until `seconds` of simulated time have passed (rounded to whole ticks).
+  void Run(double seconds, const std::function<void()>& after_tick = {});
+
+  [[nodiscard]] long ticks() const { return ticks_; }
+  [[nodiscard]] double dt() const { return dt_; }
+  [[nodiscard]] const SimClock& clock() const { return clock_; }
+  // Non-OK statuses returned by tasks: count and the first one ("task: message").
+  [[nodiscard]] long faults() const { return faults_; }
+  [[nodiscard]] const std::string& first_fault() const { return first_fault_; }
+
+ private:
+  struct Task {
+    std::string name;
+    Stage stage;
+    long period_ticks;
+    double period_s;
+    TaskFn fn;
+  };
+  const mjModel* m_;
+  mjData* d_;
+  SimClock clock_;
+  double dt_;
+  std::vector<Task> tasks_;
+  long ticks_ = 0;
+  long faults_ = 0;
+  std::string first_fault_;
+};
+
+}  // namespace omniumi::sim

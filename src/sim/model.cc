@@ -1,0 +1,96 @@
+#include "sim/model.h"
+
+#include <array>
+#include <filesystem>
+#include <sstream>
+
+#include "core/status.h"
+#include "sim/mujoco_errors.h"
+
+namespace omniumi::sim {
+namespace {
+
+std::string OneLine(std::string s) {
+  for (char& c : s) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  std::string out;
+  for (char c : s) {
+    if (c == ' ' && !out.empty() && out.back() == ' ') continue;
+    out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
+ModelPtr LoadModel(const std::string& path) {
+  InstallMujocoHandlers();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw core::UserError(path + ": model file not found");
+  }
+  ScopedMujocoContext ctx(path);
+  std::array<char, 1024> err{};
+  mjModel* m = mj_loadXML(path.c_str(), nullptr, err.data(), static_cast<int>(err.size()));
+  if (!m) throw core::UserError(path + ": " + OneLine(err.data()));
+  return ModelPtr(m);
+}
+
+ModelPtr LoadModelFromString(const std::string& xml, const std::string& name) {
+  InstallMujocoHandlers();
+  ScopedMujocoContext ctx(name);
+  mjVFS vfs;
+  mj_defaultVFS(&vfs);
+  if (mj_makeEmptyFileVFS(&vfs, name.c_str(), static_cast<int>(xml.size())) != 0) {
+    mj_deleteVFS(&vfs);
+    throw core::UserError(name + ": cannot create a virtual file for the model");
+  }
+  const int i = mj_findFileVFS(&vfs, name.c_str());
+  std::copy(xml.begin(), xml.end(), static_cast<char*>(vfs.filedata[i]));
+  std::array<char, 1024> err{};
+  mjModel* m = mj_loadXML(name.c_str(), &vfs, err.data(), static_cast<int>(err.size()));
+  mj_deleteVFS(&vfs);
+  if (!m) throw core::UserError(name + ": " + OneLine(err.data()));
+  return ModelPtr(m);
+}
+
+DataPtr MakeData(const mjModel* m) {
+  mjData* d = mj_makeData(m);
+  if (!d) throw MujocoError("mj_makeData failed (out of memory?)");
+  return DataPtr(d);
+}
+
+int RequireId(const mjModel* m, mjtObj type, const std::string& name,
+              const std::string& model_name) {
+  const int id = mj_name2id(m, type, name.c_str());
+  if (id < 0) {
+    const char* kind = mju_type2Str(type);
+    throw core::UserError(model_name + ": no " + std::string(kind ? kind : "object") + " named '" +
+                          name + "'");
+  }
+  return id;
+}
+
+int DataWarningCount(const mjData* d) {
+  int n = 0;
+  for (const auto& w : d->warning) n += w.number;
+  return n;
+}
+
+std::string DataWarningSummary(const mjData* d) {
+  static constexpr std::array<const char*, mjNWARNING> kNames = {
+      "near-singular inertia", "contact buffer full", "constraint buffer full",
+      "visual geom buffer full", "bad qpos", "bad qvel", "bad qacc", "bad ctrl"};
+  std::ostringstream os;
+  for (int i = 0; i < mjNWARNING; ++i) {
+    if (d->warning[i].number > 0) {
+      if (os.tellp() > 0) os << ", ";
+      os << kNames[static_cast<size_t>(i)] << " x" << d->warning[i].number;
+    }
+  }
+  return os.str();
+}
+
+}  // namespace omniumi::sim

@@ -1,0 +1,40 @@
+#pragma once
+// MuJoCo error and warning handling. InstallMujocoHandlers() must run before any other MuJoCo
+// call (the default error handler waits for Enter on stdin): errors become MujocoError
+// exceptions carrying the model file name; warnings are counted per thread and reported by the
+// run that caused them.
+
+#include <stdexcept>
+#include <string>
+
+namespace omniumi::sim {
+
+class MujocoError : public std::runtime_error {
+ public:
+  explicit MujocoError(const std::string& what) : std::runtime_error(what) {}
+};
+
+// Idempotent and thread-safe.
+void InstallMujocoHandlers();
+
+// While alive, MuJoCo errors and warnings on this thread are attributed to `source` (a model
+// file name). Nests: the innermost context wins.
+class ScopedMujocoContext {
+ public:
+  explicit ScopedMujocoContext(std::string source);
+  ~ScopedMujocoContext();
+  ScopedMujocoContext(const ScopedMujocoContext&) = delete;
+  ScopedMujocoContext& operator=(const ScopedMujocoContext&) = delete;
+
+ private:
+  std::string previous_;
+};
+
+// MuJoCo warnings raised through mju_warning on this thread since the last call.
+struct WarningReport {
+  int count = 0;
+  std::string last;  // "source: message" of the last one
+};
+WarningReport TakeMujocoWarnings();
+
+}  // namespace omniumi::sim

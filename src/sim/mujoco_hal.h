@@ -1,0 +1,86 @@
+#pragma once
+// MuJoCo implementations of the hal device interfaces ("just another hardware plugin"). They read
+// the state MuJoCo holds after the last mj_step and write actuator controls for the next one.
+// Constructors resolve names (throwing core::UserError naming the missing one); Read/Write do not
+// allocate or throw.
+
+#include <string>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+#include "hal/devices.h"
+
+namespace omniumi::sim {
+
+class MujocoArm final : public hal::Arm {
+ public:
+  // joints/actuators: MJCF names, in the controller's q order (hinge or slide joints).
+  MujocoArm(const mjModel* m, mjData* d, const std::vector<std::string>& joints,
+            const std::vector<std::string>& actuators, const std::string& model_name);
+  [[nodiscard]] int dof() const override { return static_cast<int>(qpos_adr_.size()); }
+  hal::Status Read(double t, hal::ArmState* state) override;
+  hal::Status Write(double t, const hal::ArmCommand& command) override;
+
+ private:
+  const mjModel* m_;
+  mjData* d_;
+  std::vector<int> qpos_adr_, dof_adr_, actuator_;
+};
+
+// A current-controlled gripper motor whose transmission is a fixed tendon (the slave gripper:
+// tendon length = r_g * theta) or a joint (the master trigger: theta = joint angle).
+class MujocoGripper final : public hal::Gripper {
+ public:
+  struct Spec {
+    std::string transmission;        // tendon or joint name
+    bool is_tendon = true;
+    std::string actuator;            // motor actuator whose ctrl is the motor torque (N m)
+    double k_tau = 0.2;              // N m/A
+    double length_per_rad = 0.0125;  // transmission length per motor radian (r_g), 1 for a joint
+    double width_open = 0.0;         // m, finger opening at theta = 0 (0 for the master)
+    double width_per_rad = 0.0;      // m of width closed per motor radian
+  };
+  MujocoGripper(const mjModel* m, mjData* d, const Spec& spec, const std::string& model_name);
+  hal::Status Read(double t, hal::GripperState* state) override;
+  hal::Status Write(double t, const hal::GripperCommand& command) override;
+  [[nodiscard]] const Spec& spec() const { return spec_; }
+
+ private:
+  const mjModel* m_;
+  mjData* d_;
+  Spec spec_;
+  int id_ = -1, actuator_ = -1, qpos_adr_ = -1, dof_adr_ = -1;
+  double commanded_current_ = 0.0;
+};
+
+// Raw 6-axis wrench at an F/T site from MuJoCo force + torque sensors (site frame). This is the
+// ideal transducer output; bias, noise and drift are added by the sensor models.
+class MujocoForceTorque final : public hal::ForceTorqueSensor {
+ public:
+  MujocoForceTorque(const mjModel* m, const mjData* d, const std::string& force_sensor,
+                    const std::string& torque_sensor, const std::string& model_name);
+  hal::Status Read(double t, hal::WrenchSample* sample) override;
+
+ private:
+  const mjData* d_;
+  int force_adr_ = -1, torque_adr_ = -1;
+};
+
+// Pose of a site in the world frame (a tracker's report, ideal).
+class MujocoSiteTracker final : public hal::PoseTracker {
+ public:
+  MujocoSiteTracker(const mjModel* m, const mjData* d, const std::string& site,
+                    const std::string& model_name);
+  hal::Status Read(double t, hal::PoseSample* sample) override;
+
+ private:
+  const mjData* d_;
+  int site_ = -1;
+};
+
+// World pose of a site as an Eigen isometry.
+Eigen::Isometry3d SitePose(const mjData* d, int site);
+Eigen::Isometry3d BodyPose(const mjData* d, int body);
+
+}  // namespace omniumi::sim

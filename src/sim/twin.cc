@@ -1,0 +1,173 @@
+#include "sim/twin.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "core/rng.h"
+#include "core/rotation.h"
+#include "core/status.h"
+#include "sim/mujoco_errors.h"
+
+namespace omniumi::sim {
+
+using core::UserError;
+
+Twin::Twin(const SceneConfig& config, const Options& options) : config_(config) {
+  InstallMujocoHandlers();
+  model_ = LoadModel(config.mjcf_path);
+  data_ = MakeData(model_.get());
+  const std::string where = config.yaml_path.empty() ? config.mjcf_path : config.yaml_path;
+  ScopedMujocoContext ctx(config.mjcf_path);
+  if (!config.keyframe.empty()) {
+    const int key = mj_name2id(model_.get(), mjOBJ_KEY, config.keyframe.c_str());
+    if (key < 0) throw UserError(where + ": keyframe: no keyframe named '" + config.keyframe + "' in " + config.mjcf_path);
+    mj_resetDataKeyframe(model_.get(), data_.get(), key);
+  }
+  mj_forward(model_.get(), data_.get());
+  loop_ = std::make_unique<Loop>(model_.get(), data_.get());
+  if (config.arm) WireArm(*config.arm);
+  if (config.gripper) WireGripper(*config.gripper);
+  if (config.hand) WireHand(*config.hand, options.seed);
+  const WarningReport w = TakeMujocoWarnings();
+  handler_warnings_ += w.count;
+  if (!w.last.empty()) last_handler_warning_ = w.last;
+}
+
+void Twin::WireArm(const ArmConfig& arm) {
+  const std::string& where = config_.yaml_path;
+  robot_ = std::make_unique<control::RobotModel>(
+      control::RobotModel::FromUrdfFile(arm.urdf, arm.base_link, arm.tip_link));
+  if (static_cast<size_t>(robot_->nq()) != arm.joints.size()) {
+    throw UserError(where + ": arm.joints: lists " + std::to_string(arm.joints.size()) +
+                    " joints but the URDF chain " + arm.base_link + " -> " + arm.tip_link + " has " +
+                    std::to_string(robot_->nq()));
+  }
+  arm_ = std::make_unique<MujocoArm>(model_.get(), data_.get(), arm.joints, arm.actuators,
+                                     config_.mjcf_path);
+  control::JointImpedanceController::Spec spec;
+  spec.stiffness = Eigen::Map<const Eigen::VectorXd>(arm.stiffness.data(), robot_->nq());
+  spec.damping = Eigen::Map<const Eigen::VectorXd>(arm.damping.data(), robot_->nq());
+  spec.tau_rate_limit = arm.tau_rate_limit;
+  arm_ctrl_ = std::make_unique<control::JointImpedanceController>(*robot_, spec);
+  const Eigen::VectorXd home = Eigen::Map<const Eigen::VectorXd>(arm.home.data(), robot_->nq());
+  (void)arm_ctrl_->SetTarget(home, Eigen::VectorXd::Zero(robot_->nq()));
+  arm_state_.Resize(robot_->nq());
+  arm_cmd_.Resize(robot_->nq());
+  flange_site_ = RequireId(model_.get(), mjOBJ_SITE, arm.flange_site, config_.mjcf_path);
+
+  loop_->Add("arm.read", Stage::kRead, arm.rate_hz,
+             [this](double t, double) { return arm_->Read(t, &arm_state_); });
+  loop_->Add("arm.impedance", Stage::kUpdate, arm.rate_hz,
+             [this](double t, double) { return arm_ctrl_->Update(t, arm_state_, &arm_cmd_); });
+  loop_->Add("arm.write", Stage::kWrite, arm.rate_hz,
+             [this](double t, double) { return arm_->Write(t, arm_cmd_); });
+}
+
+void Twin::WireGripper(const GripperConfig& g) {
+  const mjModel* m = model_.get();
+  const int act = RequireId(m, mjOBJ_ACTUATOR, g.actuator, config_.mjcf_path);
+  const double gear = m->actuator_gear[6 * act];
+  if (std::abs(gear * g.params.r_g - 1.0) > 1e-6) {
+    throw UserError(g.params_file + ": r_g = " + std::to_string(g.params.r_g) +
+                    " m does not match the MJCF motor gear " + std::to_string(gear) +
+                    " (expected 1/r_g) in " + config_.mjcf_path);
+  }
+  MujocoGripper::Spec spec;
+  spec.transmission = g.tendon;
+  spec.is_tendon = true;
+  spec.actuator = g.actuator;
+  spec.k_tau = g.params.k_tau;
+  spec.length_per_rad = g.params.r_g;
+  spec.width_open = g.params.width_open;
+  spec.width_per_rad = g.params.r_g;
+  gripper_ = std::make_unique<MujocoGripper>(model_.get(), data_.get(), spec, config_.mjcf_path);
+  control::GripperPositionController::Spec cs;
+  cs.kp = g.kp;
+  cs.kd = g.kd;
+  cs.k_tau = g.params.k_tau;
+  cs.max_current = g.params.max_current;
+  gripper_ctrl_ = std::make_unique<control::GripperPositionController>(cs);
+
+  const std::vector<double> cycle = g.width_cycle_m;
+  const double period = g.cycle_period_s;
+  const GripperParams params = g.params;
+  loop_->Add("gripper.read", Stage::kRead, g.rate_hz,
+             [this](double t, double) { return gripper_->Read(t, &gripper_state_); });
+  loop_->Add("gripper.position", Stage::kUpdate, g.rate_hz,
+             [this, cycle, period, params](double t, double) {
+               const auto k = static_cast<size_t>(std::floor(t / period)) % cycle.size();
+               gripper_ctrl_->SetTarget((params.width_open - cycle[k]) / params.r_g);
+               return gripper_ctrl_->Update(t, gripper_state_, &gripper_cmd_);
+             });
+  loop_->Add("gripper.write", Stage::kWrite, g.rate_hz,
+             [this](double t, double) { return gripper_->Write(t, gripper_cmd_); });
+}
+
+void Twin::WireHand(const HandConfig& h, std::uint64_t seed) {
+  const mjModel* m = model_.get();
+  const int body = RequireId(m, mjOBJ_BODY, h.body, config_.mjcf_path);
+  const int mocap = m->body_mocapid[body];
+  if (mocap < 0) throw UserError(config_.yaml_path + ": hand.body: body '" + h.body + "' is not a mocap body");
+  const Eigen::Vector3d p0 = Eigen::Map<const Eigen::Vector3d>(data_->mocap_pos + 3 * mocap);
+  const double* q = data_->mocap_quat + 4 * mocap;
+  const Eigen::Quaterniond q0(q[0], q[1], q[2], q[3]);
+  // Random phases per axis and harmonic, seeded: the same seed gives the same path.
+  core::Rng rng(seed, 0, "hand_motion");
+  Eigen::Matrix<double, 6, 2> phase;
+  for (int i = 0; i < 6; ++i) {
+    for (int k = 0; k < 2; ++k) phase(i, k) = rng.Uniform(0.0, 2.0 * std::numbers::pi);
+  }
+  mjData* d = data_.get();
+  loop_->Add("hand.motion", Stage::kWrite, h.rate_hz, [=](double t, double) {
+    Eigen::Matrix<double, 6, 1> s;
+    const double w = 2.0 * std::numbers::pi * h.frequency_hz;
+    for (int i = 0; i < 6; ++i) {
+      // Starts at rest at the keyframe pose: (1 - cos) ramps from zero.
+      s[i] = 0.5 * (std::sin(w * t + phase(i, 0)) - std::sin(phase(i, 0))) +
+             0.5 * (std::sin(1.7 * w * t + phase(i, 1)) - std::sin(phase(i, 1)));
+    }
+    const Eigen::Vector3d p = p0 + h.amplitude_m * s.head<3>();
+    const Eigen::Quaterniond qt =
+        q0 * Eigen::Quaterniond(core::ExpSO3(h.rotation_amplitude_rad * s.tail<3>()));
+    for (int i = 0; i < 3; ++i) d->mocap_pos[3 * mocap + i] = p[i];
+    d->mocap_quat[4 * mocap + 0] = qt.w();
+    d->mocap_quat[4 * mocap + 1] = qt.x();
+    d->mocap_quat[4 * mocap + 2] = qt.y();
+    d->mocap_quat[4 * mocap + 3] = qt.z();
+    return core::Status::Ok();
+  });
+}
+
+void Twin::Run(double seconds, const std::function<void()>& after_tick) {
+  ScopedMujocoContext ctx(config_.mjcf_path);
+  loop_->Run(seconds, after_tick);
+  const WarningReport w = TakeMujocoWarnings();
+  handler_warnings_ += w.count;
+  if (!w.last.empty()) last_handler_warning_ = w.last;
+}
+
+std::optional<Eigen::Isometry3d> Twin::FlangePose() const {
+  if (flange_site_ < 0) return std::nullopt;
+  return SitePose(data_.get(), flange_site_);
+}
+
+std::uint64_t Twin::StateHash() const {
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  std::uint64_t h = core::Fnv1a(d->qpos, sizeof(mjtNum) * static_cast<size_t>(m->nq));
+  h = core::Fnv1a(d->qvel, sizeof(mjtNum) * static_cast<size_t>(m->nv), h);
+  return core::Fnv1a(&d->time, sizeof(d->time), h);
+}
+
+int Twin::warning_count() const { return handler_warnings_ + DataWarningCount(data_.get()); }
+
+std::string Twin::warning_summary() const {
+  std::string s = DataWarningSummary(data_.get());
+  if (!last_handler_warning_.empty()) {
+    s += (s.empty() ? "" : "; ") + std::to_string(handler_warnings_) + " reported, last: " +
+         last_handler_warning_;
+  }
+  return s;
+}
+
+}  // namespace omniumi::sim

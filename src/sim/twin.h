@@ -1,0 +1,77 @@
+#pragma once
+// The twin of one scene: the MuJoCo model and data, the hal devices over them, the controllers of
+// the scene config, all run through one Loop at their own rates.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "control/gripper_position.h"
+#include "control/joint_impedance.h"
+#include "control/robot_model.h"
+#include "hal/types.h"
+#include "sim/loop.h"
+#include "sim/model.h"
+#include "sim/mujoco_hal.h"
+#include "sim/scene_config.h"
+
+namespace omniumi::sim {
+
+class Twin {
+ public:
+  struct Options {
+    std::uint64_t seed = 0;
+  };
+
+  // Loads and wires the scene. Throws core::UserError for bad files or names.
+  Twin(const SceneConfig& config, const Options& options);
+
+  // Advances `seconds` of simulated time; after_tick runs after every physics step.
+  void Run(double seconds, const std::function<void()>& after_tick = {});
+
+  [[nodiscard]] const mjModel* model() const { return model_.get(); }
+  [[nodiscard]] mjData* data() const { return data_.get(); }
+  [[nodiscard]] const SceneConfig& config() const { return config_; }
+  [[nodiscard]] Loop& loop() { return *loop_; }
+
+  // Flange pose in the world (scenes with an arm).
+  [[nodiscard]] std::optional<Eigen::Isometry3d> FlangePose() const;
+  // FNV-1a hash of qpos, qvel and time, for determinism checks.
+  [[nodiscard]] std::uint64_t StateHash() const;
+
+  // MuJoCo warnings (handler calls + mjData counters) since construction.
+  [[nodiscard]] int warning_count() const;
+  [[nodiscard]] std::string warning_summary() const;
+
+ private:
+  void WireArm(const ArmConfig& arm);
+  void WireGripper(const GripperConfig& gripper);
+  void WireHand(const HandConfig& hand, std::uint64_t seed);
+
+  SceneConfig config_;
+  ModelPtr model_;
+  DataPtr data_;
+  std::unique_ptr<Loop> loop_;
+  int handler_warnings_ = 0;
+  std::string last_handler_warning_;
+
+  // Arm
+  std::unique_ptr<control::RobotModel> robot_;
+  std::unique_ptr<MujocoArm> arm_;
+  std::unique_ptr<control::JointImpedanceController> arm_ctrl_;
+  hal::ArmState arm_state_;
+  hal::ArmCommand arm_cmd_;
+  int flange_site_ = -1;
+
+  // Gripper
+  std::unique_ptr<MujocoGripper> gripper_;
+  std::unique_ptr<control::GripperPositionController> gripper_ctrl_;
+  hal::GripperState gripper_state_;
+  hal::GripperCommand gripper_cmd_;
+};
+
+}  // namespace omniumi::sim
