@@ -10,8 +10,8 @@
 #include <iostream>
 #include <string>
 
-#include <CLI/CLI.hpp>
 #include <mujoco/mujoco.h>
+#include <CLI/CLI.hpp>
 
 #include "core/status.h"
 #include "sim/mujoco_errors.h"
@@ -99,7 +99,8 @@ int CmdRun(const RunArgs& a) {
     os << d->time;
     for (int i = 0; i < m->nq; ++i) os << ',' << d->qpos[i];
     if (const auto f = twin.FlangePose()) {
-      os << ',' << f->translation().x() << ',' << f->translation().y() << ',' << f->translation().z();
+      os << ',' << f->translation().x() << ',' << f->translation().y() << ','
+         << f->translation().z();
     }
     os << '\n';
   };
@@ -114,27 +115,32 @@ int CmdRun(const RunArgs& a) {
   twin.Run(a.seconds, [&] {
     if (log) write_row();
     if (flange0) {
-      max_drift = std::max(max_drift, (twin.FlangePose()->translation() - flange0->translation()).norm());
+      max_drift =
+          std::max(max_drift, (twin.FlangePose()->translation() - flange0->translation()).norm());
     }
     if (tty && twin.loop().ticks() >= next_report && total >= 10000) {
-      std::fprintf(stderr, "\r  %5.1f%% (%.2f s simulated)", 100.0 * static_cast<double>(twin.loop().ticks()) / static_cast<double>(total), d->time);
+      std::fprintf(stderr, "\r  %5.1f%% (%.2f s simulated)",
+                   100.0 * static_cast<double>(twin.loop().ticks()) / static_cast<double>(total),
+                   d->time);
       next_report += total / 10;
     }
   });
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (tty && total >= 10000) std::fprintf(stderr, "\r%40s\r", "");
   if (log) log->Commit();
 
-  std::printf("scene %s: simulated %.3f s in %.3f s wall, real-time factor %.1fx (%ld steps of %g s)\n",
-              cfg.name.c_str(), d->time, wall, wall > 0 ? d->time / wall : 0.0,
-              twin.loop().ticks(), m->opt.timestep);
+  std::printf(
+      "scene %s: simulated %.3f s in %.3f s wall, real-time factor %.1fx (%ld steps of %g s)\n",
+      cfg.name.c_str(), d->time, wall, wall > 0 ? d->time / wall : 0.0, twin.loop().ticks(),
+      m->opt.timestep);
   if (flange0) {
     const double final_drift = (twin.FlangePose()->translation() - flange0->translation()).norm();
     std::printf("flange drift from start pose: max %.3f mm, final %.3f mm\n", 1e3 * max_drift,
                 1e3 * final_drift);
   }
-  std::printf("MuJoCo warnings: %d%s%s\n", twin.warning_count(),
-              twin.warning_count() ? " — " : "", twin.warning_summary().c_str());
+  std::printf("MuJoCo warnings: %d%s%s\n", twin.warning_count(), twin.warning_count() ? " — " : "",
+              twin.warning_summary().c_str());
   if (twin.loop().faults() > 0) {
     std::printf("controller faults: %ld (first: %s)\n", twin.loop().faults(),
                 twin.loop().first_fault().c_str());
@@ -146,9 +152,10 @@ int CmdRun(const RunArgs& a) {
 }  // namespace
 
 int RunCli(int argc, const char* const* argv) {
-  CLI::App app{"omniumi: a MuJoCo digital twin and benchmark suite of the OmniUMI handheld "
-               "multimodal interface",
-               "omniumi"};
+  CLI::App app{
+      "omniumi: a MuJoCo digital twin and benchmark suite of the OmniUMI handheld "
+      "multimodal interface",
+      "omniumi"};
   app.set_version_flag("--version", VersionString());
   app.require_subcommand(1);
   app.footer("Run 'omniumi SUBCOMMAND --help' for the options of each subcommand.");
@@ -176,6 +183,9 @@ int RunCli(int argc, const char* const* argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::string msg = e.what();
+    if (argc > 1 && argv[1][0] != '-' && app.get_subcommands().empty()) {
+      msg = std::string("unknown subcommand '") + argv[1] + "' (expected: list, run)";
+    }
     for (char& c : msg) {
       if (c == '\n') c = ' ';
     }

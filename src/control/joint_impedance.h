@@ -16,9 +16,9 @@ namespace omniumi::control {
 class JointImpedanceController {
  public:
   struct Spec {
-    Eigen::VectorXd stiffness;   // N m/rad, dim nq
-    Eigen::VectorXd damping;     // N m s/rad, dim nq
-    Eigen::VectorXd tau_limit;   // N m, dim nq (empty: the URDF effort limits)
+    Eigen::VectorXd stiffness;       // N m/rad, dim nq
+    Eigen::VectorXd damping;         // N m s/rad, dim nq
+    Eigen::VectorXd tau_limit;       // N m, dim nq (empty: the URDF effort limits)
     double tau_rate_limit = 1000.0;  // N m/s per joint; <= 0 disables
     bool gravity_compensation = true;
     bool coriolis_compensation = false;

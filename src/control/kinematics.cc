@@ -60,9 +60,8 @@ const Matrix6Xd& TipJacobian(const RobotModel& model, KinematicsData& data) {
   return data.jacobian;
 }
 
-const Eigen::VectorXd& Rnea(const RobotModel& model, KinematicsData& data,
-                            const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                            const Eigen::VectorXd& qdd) {
+const Eigen::VectorXd& Rnea(const RobotModel& model, KinematicsData& data, const Eigen::VectorXd& q,
+                            const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
   ForwardKinematics(model, data, q);
   const int n = model.njoints();
   // Forward pass: velocities and accelerations in the base frame. Gravity enters as an upward
@@ -116,9 +115,11 @@ const Eigen::VectorXd& Rnea(const RobotModel& model, KinematicsData& data,
     const ChainJoint& j = model.joint(i);
     const Eigen::Vector3d& o = data.origin_w[k];
     const Eigen::Vector3d f = data.force[k] + f_next;
-    const Eigen::Vector3d nm = data.moment[k] + n_next + (data.com_w[k] - o).cross(data.force[k]) +
-                               (i == n - 1 ? Eigen::Vector3d::Zero() : Eigen::Vector3d((o_next - o).cross(f_next)));
-    const double t = j.type == JointType::kRevolute ? data.axis_w[k].dot(nm) : data.axis_w[k].dot(f);
+    const Eigen::Vector3d nm =
+        data.moment[k] + n_next + (data.com_w[k] - o).cross(data.force[k]) +
+        (i == n - 1 ? Eigen::Vector3d::Zero() : Eigen::Vector3d((o_next - o).cross(f_next)));
+    const double t =
+        j.type == JointType::kRevolute ? data.axis_w[k].dot(nm) : data.axis_w[k].dot(f);
     data.tau[j.q_index] += j.multiplier * t;
     f_next = f;
     n_next = nm;

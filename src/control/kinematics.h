@@ -22,9 +22,9 @@ struct KinematicsData {
   Eigen::Isometry3d tip_pose = Eigen::Isometry3d::Identity();
   Eigen::VectorXd joint_position;  // dim njoints
   // Buffers for Jacobian and RNEA.
-  Matrix6Xd jacobian;              // 6 x nq, linear rows first, base frame
-  Eigen::VectorXd tau;             // dim nq
-  Eigen::VectorXd zeros;           // dim nq, always zero
+  Matrix6Xd jacobian;     // 6 x nq, linear rows first, base frame
+  Eigen::VectorXd tau;    // dim nq
+  Eigen::VectorXd zeros;  // dim nq, always zero
   std::vector<Eigen::Vector3d> axis_w, origin_w, com_w, omega, alpha, acc_o, force, moment;
   Eigen::VectorXd joint_velocity, joint_acceleration;  // dim njoints
 };
@@ -38,9 +38,8 @@ const Matrix6Xd& TipJacobian(const RobotModel& model, KinematicsData& data);
 
 // Recursive Newton-Euler inverse dynamics: tau = M(q) qdd + C(q, qd) qd + g(q), all dim nq,
 // gravity from model.gravity(). Runs its own forward kinematics.
-const Eigen::VectorXd& Rnea(const RobotModel& model, KinematicsData& data,
-                            const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                            const Eigen::VectorXd& qdd);
+const Eigen::VectorXd& Rnea(const RobotModel& model, KinematicsData& data, const Eigen::VectorXd& q,
+                            const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd);
 
 // g(q): RNEA with zero velocity and acceleration.
 const Eigen::VectorXd& GravityTorques(const RobotModel& model, KinematicsData& data,

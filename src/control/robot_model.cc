@@ -83,8 +83,8 @@ void SpatialInertia::Add(const SpatialInertia& other) {
   const Eigen::Vector3d c = (mass * com + other.mass * other.com) / m;
   auto shifted = [&](const SpatialInertia& s) {
     const Eigen::Vector3d d = s.com - c;
-    return Eigen::Matrix3d(s.inertia +
-                           s.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
+    return Eigen::Matrix3d(
+        s.inertia + s.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
   };
   inertia = shifted(*this) + shifted(other);
   mass = m;
@@ -150,7 +150,6 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
   model.base_link_ = base_link;
   model.tip_link_ = tip_link;
 
-  std::map<std::string, int> chain_index;  // movable joint name -> index in joints_
   Eigen::Isometry3d acc = Eigen::Isometry3d::Identity();
   for (const auto& j : path) {
     const Eigen::Isometry3d origin = ToIsometry(j->parent_to_joint_origin_transform);
@@ -186,44 +185,55 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
       cj.effort = j->limits->effort;
       cj.velocity = j->limits->velocity;
     }
-    chain_index[cj.name] = static_cast<int>(model.joints_.size());
     model.joints_.push_back(cj);
     acc = Eigen::Isometry3d::Identity();
   }
   model.tip_offset_ = acc;
 
-  // Independent joints get their own q entry; mimic joints whose master is on the chain follow it.
-  std::vector<int> mimic_of(model.joints_.size(), -1);
-  for (size_t i = 0; i < model.joints_.size(); ++i) {
-    const auto j = urdf->getJoint(model.joints_[i].name);
-    if (j->mimic) {
-      const auto it = chain_index.find(j->mimic->joint_name);
-      if (it != chain_index.end() && !urdf->getJoint(it->first)->mimic) {
-        mimic_of[i] = it->second;
-        model.joints_[i].multiplier = j->mimic->multiplier;
-        model.joints_[i].offset = j->mimic->offset;
-      }
+  // Independent joints get their own q entry. A mimic joint follows its master: the master's
+  // entry if the master is on the chain, else an entry named after the (off-chain) master with
+  // the master's limits, so q always holds the URDF's actuated joint values.
+  std::map<std::string, int> q_of_name;
+  auto add_q = [&](const std::string& name, double lo, double hi, double effort) {
+    const auto it = q_of_name.find(name);
+    if (it != q_of_name.end()) return it->second;
+    q_of_name[name] = model.nq_;
+    model.q_names_.push_back(name);
+    model.q_lower_.conservativeResize(model.nq_ + 1);
+    model.q_upper_.conservativeResize(model.nq_ + 1);
+    model.effort_.conservativeResize(model.nq_ + 1);
+    model.q_lower_[model.nq_] = lo;
+    model.q_upper_[model.nq_] = hi;
+    model.effort_[model.nq_] = effort;
+    return model.nq_++;
+  };
+  auto master_of = [&](const ChainJoint& cj) -> urdf::JointConstSharedPtr {
+    const auto j = urdf->getJoint(cj.name);
+    if (!j->mimic) return nullptr;
+    const auto master = urdf->getJoint(j->mimic->joint_name);
+    if (!master || !IsMovable(*master) || master->mimic) {
+      throw UserError(source + ": joint '" + cj.name + "' mimics '" + j->mimic->joint_name +
+                      "', which is not a movable, non-mimic joint");
     }
+    return master;
+  };
+  for (auto& cj : model.joints_) {  // on-chain masters first keep base-to-tip order
+    if (!master_of(cj)) cj.q_index = add_q(cj.name, cj.lower, cj.upper, cj.effort);
   }
-  std::vector<int> joint_to_q(model.joints_.size(), -1);
-  for (size_t i = 0; i < model.joints_.size(); ++i) {
-    if (mimic_of[i] >= 0) continue;
-    joint_to_q[i] = model.nq_++;
-    model.q_names_.push_back(model.joints_[i].name);
-  }
-  model.q_lower_.resize(model.nq_);
-  model.q_upper_.resize(model.nq_);
-  model.effort_.resize(model.nq_);
-  for (size_t i = 0; i < model.joints_.size(); ++i) {
-    auto& cj = model.joints_[i];
-    if (mimic_of[i] >= 0) {
-      cj.q_index = joint_to_q[static_cast<size_t>(mimic_of[i])];
-    } else {
-      cj.q_index = joint_to_q[i];
-      model.q_lower_[cj.q_index] = cj.lower;
-      model.q_upper_[cj.q_index] = cj.upper;
-      model.effort_[cj.q_index] = cj.effort;
+  for (auto& cj : model.joints_) {
+    const auto master = master_of(cj);
+    if (!master) continue;
+    const auto j = urdf->getJoint(cj.name);
+    cj.multiplier = j->mimic->multiplier;
+    cj.offset = j->mimic->offset;
+    double lo = -std::numeric_limits<double>::infinity(), hi = -lo, effort = 0.0;
+    if (master->limits && master->type != urdf::Joint::CONTINUOUS &&
+        master->limits->upper > master->limits->lower) {
+      lo = master->limits->lower;
+      hi = master->limits->upper;
     }
+    if (master->limits) effort = master->limits->effort;
+    cj.q_index = add_q(master->name, lo, hi, effort);
   }
 
   // Lump every link that moves rigidly with each chain body. Off-chain joints are frozen at their

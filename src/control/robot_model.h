@@ -22,9 +22,9 @@
 namespace omniumi::control {
 
 struct SpatialInertia {
-  double mass = 0.0;                                     // kg
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();         // m, in the body frame
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();     // kg m^2 about the com, body axes
+  double mass = 0.0;                                  // kg
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      // m, in the body frame
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // kg m^2 about the com, body axes
 
   // Adds another inertia given in this body's frame (parallel-axis theorem).
   void Add(const SpatialInertia& other);
@@ -40,13 +40,13 @@ struct ChainJoint {
   JointType type = JointType::kRevolute;
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // previous body -> joint, at q=0
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           // unit, in the joint frame
-  int q_index = 0;           // entry of q that drives this joint
-  double multiplier = 1.0;   // joint position = multiplier * q[q_index] + offset
+  int q_index = 0;                                           // entry of q that drives this joint
+  double multiplier = 1.0;  // joint position = multiplier * q[q_index] + offset
   double offset = 0.0;
-  double lower = 0.0, upper = 0.0;   // rad or m (master joint's limits for mimic joints)
+  double lower = 0.0, upper = 0.0;  // rad or m (master joint's limits for mimic joints)
   double effort = 0.0, velocity = 0.0;
   bool limited = false;
-  SpatialInertia body;       // everything rigidly attached to child_link, in its frame
+  SpatialInertia body;  // everything rigidly attached to child_link, in its frame
 };
 
 class RobotModel {

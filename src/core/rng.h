@@ -25,7 +25,7 @@ class Rng {
   Rng(std::uint64_t seed, std::uint64_t episode, std::string_view stream)
       : engine_(DeriveSeed(seed, episode, stream)) {}
 
-  double Uniform();                    // [0, 1)
+  double Uniform();                      // [0, 1)
   double Uniform(double lo, double hi);  // [lo, hi)
   double Normal(double mean = 0.0, double stddev = 1.0);
 

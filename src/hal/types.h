@@ -9,10 +9,10 @@ namespace omniumi::hal {
 
 // Joint-space state of an arm; dims n = Arm::dof().
 struct ArmState {
-  double stamp = 0.0;           // s, time the sample was taken
-  Eigen::VectorXd q;            // rad, dim n
-  Eigen::VectorXd qd;           // rad/s, dim n
-  Eigen::VectorXd tau_measured; // N m, joint torque sensors (commanded torque where none), dim n
+  double stamp = 0.0;            // s, time the sample was taken
+  Eigen::VectorXd q;             // rad, dim n
+  Eigen::VectorXd qd;            // rad/s, dim n
+  Eigen::VectorXd tau_measured;  // N m, joint torque sensors (commanded torque where none), dim n
   void Resize(Eigen::Index n) {
     q.setZero(n);
     qd.setZero(n);
@@ -29,11 +29,11 @@ struct ArmCommand {
 // A motorised gripper (or the master trigger of the bilateral pair) seen from its motor:
 // theta is the motor angle after the gearbox, positive closing; width is the finger opening.
 struct GripperState {
-  double stamp = 0.0;          // s
-  double motor_angle = 0.0;    // rad, 0 = fully open
-  double motor_velocity = 0.0; // rad/s
-  double motor_current = 0.0;  // A, as the current sensor reports it
-  double width = 0.0;          // m, distance between the finger pads (master: 0)
+  double stamp = 0.0;           // s
+  double motor_angle = 0.0;     // rad, 0 = fully open
+  double motor_velocity = 0.0;  // rad/s
+  double motor_current = 0.0;   // A, as the current sensor reports it
+  double width = 0.0;           // m, distance between the finger pads (master: 0)
 };
 
 // Current command to the motor driver (current-controlled motor: torque = k_tau * current).
@@ -58,7 +58,7 @@ struct PoseSample {
 struct ImageView {
   int width = 0;
   int height = 0;
-  int channels = 0;       // 3 for RGB, 1 for depth
+  int channels = 0;              // 3 for RGB, 1 for depth
   unsigned char* rgb = nullptr;  // width*height*channels bytes, or null
   float* depth = nullptr;        // metres, width*height, or null
 };

@@ -14,24 +14,24 @@ void Loop::Add(const std::string& name, Stage stage, double rate_hz, TaskFn fn) 
     throw core::UserError("loop task '" + name + "': rate " + std::to_string(rate_hz) +
                           " Hz must be in (0, " + std::to_string(physics_hz) + "] Hz");
   }
-  const double ratio = physics_hz / rate_hz;
-  const double rounded = std::round(ratio);
-  if (std::abs(ratio - rounded) > 1e-6 * ratio) {
-    throw core::UserError("loop task '" + name + "': rate " + std::to_string(rate_hz) +
-                          " Hz does not divide the physics rate " + std::to_string(physics_hz) +
-                          " Hz");
-  }
-  Task t{name, stage, static_cast<long>(rounded), rounded * dt_, std::move(fn)};
+  Task t{name, stage, rate_hz * dt_, 1.0 / rate_hz, std::move(fn)};
   // Keep stage order stable: insert after the last task of the same or an earlier stage.
-  auto it = std::find_if(tasks_.begin(), tasks_.end(),
-                         [&](const Task& x) { return static_cast<int>(x.stage) > static_cast<int>(stage); });
+  auto it = std::find_if(tasks_.begin(), tasks_.end(), [&](const Task& x) {
+    return static_cast<int>(x.stage) > static_cast<int>(stage);
+  });
   tasks_.insert(it, std::move(t));
 }
 
 void Loop::Tick() {
   const double t = d_->time;
   for (auto& task : tasks_) {
-    if (ticks_ % task.period_ticks != 0) continue;
+    // Due on the first tick at or after each multiple of the task period: tick k fires when
+    // floor(k * rate * dt) advances. Exact for divisors of the physics rate (every n-th tick),
+    // and for other rates (30 Hz at 1 kHz) the long-run rate is exact with <= 1 tick of jitter.
+    const auto k = static_cast<double>(ticks_);
+    const bool due = ticks_ == 0 || std::floor(k * task.ticks_per_tick + 1e-9) !=
+                                        std::floor((k - 1.0) * task.ticks_per_tick + 1e-9);
+    if (!due) continue;
     const core::Status s = task.fn(t, task.period_s);
     if (!s.ok()) {
       if (faults_++ == 0) first_fault_ = task.name + ": " + s.message();

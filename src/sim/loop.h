@@ -1,8 +1,8 @@
 #pragma once
 // The one loop for both worlds, simulated side: every physics tick runs
 //   read (hardware -> state) -> update (sensors, controllers, at their own rates) -> write
-// and then mj_step. Tasks are due when the tick index is a multiple of their period (in physics
-// ticks), so a 30 Hz camera and a 1 kHz controller fire at exact, reproducible times. On
+// and then mj_step. A task fires on the first physics tick at or after each multiple of its
+// period, so a 30 Hz camera and a 1 kHz controller fire at exact, reproducible ticks. On
 // hardware the same read/update/write objects run against drivers and a real-time clock.
 
 #include <functional>
@@ -35,8 +35,7 @@ class Loop {
 
   Loop(const mjModel* m, mjData* d);
 
-  // Adds a task running at rate_hz (<= physics rate, and physics rate / rate_hz must be an
-  // integer within 1e-6, else core::UserError naming the task and the rates).
+  // Adds a task running at rate_hz, in (0, physics rate] (else core::UserError naming the task).
   void Add(const std::string& name, Stage stage, double rate_hz, TaskFn fn);
 
   // One physics tick: due tasks in stage order (and insertion order within a stage), then mj_step.
@@ -55,7 +54,7 @@ class Loop {
   struct Task {
     std::string name;
     Stage stage;
-    long period_ticks;
+    double ticks_per_tick;  // task periods per physics tick (rate * dt), <= 1
     double period_s;
     TaskFn fn;
   };

@@ -80,9 +80,14 @@ int DataWarningCount(const mjData* d) {
 }
 
 std::string DataWarningSummary(const mjData* d) {
-  static constexpr std::array<const char*, mjNWARNING> kNames = {
-      "near-singular inertia", "contact buffer full", "constraint buffer full",
-      "visual geom buffer full", "bad qpos", "bad qvel", "bad qacc", "bad ctrl"};
+  static constexpr std::array<const char*, mjNWARNING> kNames = {"near-singular inertia",
+                                                                 "contact buffer full",
+                                                                 "constraint buffer full",
+                                                                 "visual geom buffer full",
+                                                                 "bad qpos",
+                                                                 "bad qvel",
+                                                                 "bad qacc",
+                                                                 "bad ctrl"};
   std::ostringstream os;
   for (int i = 0; i < mjNWARNING; ++i) {
     if (d->warning[i].number > 0) {

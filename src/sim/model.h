@@ -28,7 +28,8 @@ ModelPtr LoadModelFromString(const std::string& xml, const std::string& name = "
 DataPtr MakeData(const mjModel* m);
 
 // Id of a named object or a core::UserError naming the model, the kind and the name.
-int RequireId(const mjModel* m, mjtObj type, const std::string& name, const std::string& model_name);
+int RequireId(const mjModel* m, mjtObj type, const std::string& name,
+              const std::string& model_name);
 
 // Sum of mjData's warning counters (instability, contact buffer full, bad qacc, ...).
 int DataWarningCount(const mjData* d);

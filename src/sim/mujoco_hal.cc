@@ -131,7 +131,8 @@ Status MujocoSiteTracker::Read(double t, hal::PoseSample* sample) {
 Eigen::Isometry3d SitePose(const mjData* d, int site) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation() = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * site);
-  T.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * site);
+  T.linear() =
+      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * site);
   return T;
 }
 

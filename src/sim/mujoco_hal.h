@@ -33,7 +33,7 @@ class MujocoArm final : public hal::Arm {
 class MujocoGripper final : public hal::Gripper {
  public:
   struct Spec {
-    std::string transmission;        // tendon or joint name
+    std::string transmission;  // tendon or joint name
     bool is_tendon = true;
     std::string actuator;            // motor actuator whose ctrl is the motor torque (N m)
     double k_tau = 0.2;              // N m/A

@@ -59,7 +59,8 @@ class Node {
     return v.as<std::string>();
   }
 
-  std::vector<double> Numbers(const std::string& key, std::optional<size_t> size, double lo = -INFINITY) {
+  std::vector<double> Numbers(const std::string& key, std::optional<size_t> size,
+                              double lo = -INFINITY) {
     YAML::Node v = Get(key, true);
     if (!v.IsSequence()) Fail(key, "expected a list of numbers");
     if (size && v.size() != *size) {
@@ -112,8 +113,8 @@ YAML::Node ParseFile(const std::string& path) {
   try {
     return YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {
-    throw UserError(path + ": invalid YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) +
-                    ")");
+    throw UserError(path + ": invalid YAML: " + e.msg + " (line " +
+                    std::to_string(e.mark.line + 1) + ")");
   }
 }
 
@@ -180,7 +181,8 @@ SceneConfig LoadSceneConfig(const std::string& yaml_path) {
     gc.width_cycle_m = g.Numbers("width_cycle_m", std::nullopt, 0.0);
     if (gc.width_cycle_m.empty()) g.Fail("width_cycle_m", "expected at least one width");
     for (double w : gc.width_cycle_m) {
-      if (w > gc.params.width_open) g.Fail("width_cycle_m", "width above width_open of the gripper");
+      if (w > gc.params.width_open)
+        g.Fail("width_cycle_m", "width above width_open of the gripper");
     }
     gc.cycle_period_s = g.Number("cycle_period_s", gc.cycle_period_s, 1e-3);
     gc.rate_hz = g.Number("rate_hz", gc.rate_hz, 1e-3);

@@ -34,9 +34,9 @@ struct GripperConfig {
   GripperParams params;
   std::string tendon = "gripper_travel";
   std::string actuator = "gripper_motor";
-  double kp = 0.5, kd = 0.02;          // position loop on the motor angle
-  std::vector<double> width_cycle_m;   // widths visited in turn (one entry: hold)
-  double cycle_period_s = 1.0;         // time at each width of the cycle
+  double kp = 0.5, kd = 0.02;         // position loop on the motor angle
+  std::vector<double> width_cycle_m;  // widths visited in turn (one entry: hold)
+  double cycle_period_s = 1.0;        // time at each width of the cycle
   double rate_hz = 1000.0;
 };
 

@@ -20,7 +20,9 @@ Twin::Twin(const SceneConfig& config, const Options& options) : config_(config) 
   ScopedMujocoContext ctx(config.mjcf_path);
   if (!config.keyframe.empty()) {
     const int key = mj_name2id(model_.get(), mjOBJ_KEY, config.keyframe.c_str());
-    if (key < 0) throw UserError(where + ": keyframe: no keyframe named '" + config.keyframe + "' in " + config.mjcf_path);
+    if (key < 0)
+      throw UserError(where + ": keyframe: no keyframe named '" + config.keyframe + "' in " +
+                      config.mjcf_path);
     mj_resetDataKeyframe(model_.get(), data_.get(), key);
   }
   mj_forward(model_.get(), data_.get());
@@ -39,8 +41,8 @@ void Twin::WireArm(const ArmConfig& arm) {
       control::RobotModel::FromUrdfFile(arm.urdf, arm.base_link, arm.tip_link));
   if (static_cast<size_t>(robot_->nq()) != arm.joints.size()) {
     throw UserError(where + ": arm.joints: lists " + std::to_string(arm.joints.size()) +
-                    " joints but the URDF chain " + arm.base_link + " -> " + arm.tip_link + " has " +
-                    std::to_string(robot_->nq()));
+                    " joints but the URDF chain " + arm.base_link + " -> " + arm.tip_link +
+                    " has " + std::to_string(robot_->nq()));
   }
   arm_ = std::make_unique<MujocoArm>(model_.get(), data_.get(), arm.joints, arm.actuators,
                                      config_.mjcf_path);
@@ -107,7 +109,8 @@ void Twin::WireHand(const HandConfig& h, std::uint64_t seed) {
   const mjModel* m = model_.get();
   const int body = RequireId(m, mjOBJ_BODY, h.body, config_.mjcf_path);
   const int mocap = m->body_mocapid[body];
-  if (mocap < 0) throw UserError(config_.yaml_path + ": hand.body: body '" + h.body + "' is not a mocap body");
+  if (mocap < 0)
+    throw UserError(config_.yaml_path + ": hand.body: body '" + h.body + "' is not a mocap body");
   const Eigen::Vector3d p0 = Eigen::Map<const Eigen::Vector3d>(data_->mocap_pos + 3 * mocap);
   const double* q = data_->mocap_quat + 4 * mocap;
   const Eigen::Quaterniond q0(q[0], q[1], q[2], q[3]);
@@ -164,8 +167,8 @@ int Twin::warning_count() const { return handler_warnings_ + DataWarningCount(da
 std::string Twin::warning_summary() const {
   std::string s = DataWarningSummary(data_.get());
   if (!last_handler_warning_.empty()) {
-    s += (s.empty() ? "" : "; ") + std::to_string(handler_warnings_) + " reported, last: " +
-         last_handler_warning_;
+    s += (s.empty() ? "" : "; ") + std::to_string(handler_warnings_) +
+         " reported, last: " + last_handler_warning_;
   }
   return s;
 }

@@ -1,0 +1,55 @@
+# Tests mirror src/: tests/<module>/<name>_test.cc. Labels: "unit" (no MuJoCo, fast) and
+# "integration" (MuJoCo scenes, the CLI, the built archives).
+# Third-party URDFs (unmodified copies of ../shared/fixtures, licences in SOURCES.md) so that a
+# clone is self-contained.
+set(OMNIUMI_FIXTURES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
+
+omniumi_test(core_test SOURCES core/rotation_test.cc core/rng_test.cc core/status_test.cc
+             DEPS omniumi_core LABEL unit)
+omniumi_test(sensors_test SOURCES sensors/low_pass_filter_test.cc DEPS omniumi_sensors LABEL unit)
+omniumi_test(control_test
+             SOURCES control/robot_model_test.cc control/kinematics_test.cc
+                     control/joint_impedance_test.cc control/gripper_position_test.cc
+             DEPS omniumi_control omniumi_urdfdom LABEL unit)
+target_include_directories(control_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(control_test PRIVATE
+  OMNIUMI_FIXTURES_DIR="${OMNIUMI_FIXTURES_DIR}" OMNIUMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+omniumi_test(hal_test SOURCES hal/clock_test.cc DEPS omniumi_hal LABEL unit)
+omniumi_test(sim_test
+             SOURCES sim/mujoco_errors_test.cc sim/model_test.cc sim/loop_test.cc
+                     sim/arm_model_test.cc sim/twin_test.cc sim/scene_config_test.cc
+             DEPS omniumi_sim omniumi_urdfdom LABEL integration)
+target_compile_definitions(sim_test PRIVATE OMNIUMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+omniumi_test(cli_test SOURCES apps/cli_test.cc DEPS omniumi_app LABEL integration)
+target_compile_definitions(cli_test PRIVATE OMNIUMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The hardware-shared libraries must not use MuJoCo or GL: no such undefined symbols in the
+# archives, no such headers in the compilers' dependency files, no such link dependencies.
+set(nm_tool ${CMAKE_NM})
+foreach(mod core hal sensors control)
+  add_test(NAME arch.mujoco_free.${mod}
+    COMMAND ${CMAKE_COMMAND} -DNM=${nm_tool} -DLIB=$<TARGET_FILE:omniumi_${mod}>
+            -DOBJDIR=${PROJECT_BINARY_DIR}/src/CMakeFiles/omniumi_${mod}.dir
+            "-DLINKS=$<TARGET_PROPERTY:omniumi_${mod},LINK_LIBRARIES>"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/arch/check_mujoco_free.cmake)
+  set_tests_properties(arch.mujoco_free.${mod} PROPERTIES LABELS integration)
+endforeach()
+# Positive control: the same check must reject omniumi_sim, or it could never fail.
+add_test(NAME arch.mujoco_free.detects_sim
+  COMMAND ${CMAKE_COMMAND} -DNM=${nm_tool} -DLIB=$<TARGET_FILE:omniumi_sim>
+          -DOBJDIR=${PROJECT_BINARY_DIR}/src/CMakeFiles/omniumi_sim.dir
+          "-DLINKS=$<TARGET_PROPERTY:omniumi_sim,LINK_LIBRARIES>"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/arch/check_mujoco_free.cmake)
+set_tests_properties(arch.mujoco_free.detects_sim PROPERTIES LABELS integration WILL_FAIL TRUE)
+
+# The CLI binary itself: help, version, and exit code 2 on a bad flag.
+add_test(NAME cli.binary.version COMMAND omniumi --version)
+set_tests_properties(cli.binary.version PROPERTIES LABELS integration
+  PASS_REGULAR_EXPRESSION "omniumi [0-9.]+ \\(MuJoCo 2\\.2\\.")
+add_test(NAME cli.binary.bad_flag_exit_2 COMMAND ${CMAKE_COMMAND}
+  -DBIN=$<TARGET_FILE:omniumi> -P ${CMAKE_CURRENT_SOURCE_DIR}/apps/expect_exit_2.cmake)
+set_tests_properties(cli.binary.bad_flag_exit_2 PROPERTIES LABELS integration)
+add_test(NAME cli.binary.arm_home_5s COMMAND omniumi run --scene arm_home --seconds 5)
+set_tests_properties(cli.binary.arm_home_5s PROPERTIES LABELS integration
+  ENVIRONMENT "OMNIUMI_DATA_DIR=${PROJECT_SOURCE_DIR}"
+  PASS_REGULAR_EXPRESSION "real-time factor [0-9.]+x.*MuJoCo warnings: 0")

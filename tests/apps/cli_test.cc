@@ -1,0 +1,186 @@
+// The CLI's contract with users: every bad input gives one line naming the file or flag and the
+// problem, exit code 2, no crash and no partial output file.
+#include "apps/cli.h"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace omniumi::app {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kRoot = OMNIUMI_SOURCE_DIR;
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+Result RunCliCaptured(std::vector<std::string> args) {
+  args.insert(args.begin(), "omniumi");
+  std::vector<const char*> argv;
+  for (const auto& a : args) argv.push_back(a.c_str());
+  ::testing::internal::CaptureStdout();
+  ::testing::internal::CaptureStderr();
+  const int code = RunCli(static_cast<int>(argv.size()), argv.data());
+  Result r{code, ::testing::internal::GetCapturedStdout(),
+           ::testing::internal::GetCapturedStderr()};
+  return r;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(::testing::TempDir()) / ("cli_" + std::to_string(::getpid()));
+    fs::create_directories(dir_ / "scenes");
+    fs::copy(kRoot + "/models", dir_ / "models", fs::copy_options::recursive);
+    fs::copy(kRoot + "/scenes", dir_ / "scenes", fs::copy_options::recursive);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string File(const std::string& rel, const std::string& text) {
+    const auto p = dir_ / rel;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  // One line on stderr, exit code 2, mentioning `needle`, and nothing written to log.csv.
+  void ExpectUserError(const Result& r, const std::string& needle) {
+    EXPECT_EQ(r.code, 2) << r.err;
+    ASSERT_FALSE(r.err.empty());
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not one line: " << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+    for (const auto& e : fs::directory_iterator(dir_)) {
+      EXPECT_EQ(e.path().filename().string().rfind("log.csv", 0), std::string::npos)
+          << "left " << e.path();
+    }
+  }
+  std::string Log() const { return (dir_ / "log.csv").string(); }
+  fs::path dir_;
+};
+
+TEST_F(Cli, HelpOnEverySubcommand) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"--help"}, {"run", "--help"}, {"list", "--help"}}) {
+    const Result r = RunCliCaptured(args);
+    EXPECT_EQ(r.code, 0);
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
+  }
+}
+
+TEST_F(Cli, VersionIncludesMujoco) {
+  const Result r = RunCliCaptured({"--version"});
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find("MuJoCo 2.2"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, ListShowsScenes) {
+  const Result r = RunCliCaptured({"list"});
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find("arm_home"), std::string::npos);
+  EXPECT_NE(r.out.find("handheld_free"), std::string::npos);
+}
+
+TEST_F(Cli, RunWritesTheLogAtomicallyAndReportsRealTimeFactor) {
+  const Result r =
+      RunCliCaptured({"run", "--scene", "handheld_free", "--seconds", "0.2", "--log", Log()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("real-time factor"), std::string::npos);
+  std::ifstream in(Log());
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("time,qpos0", 0), 0u);
+  int rows = 0;
+  for (std::string line; std::getline(in, line);) ++rows;
+  EXPECT_EQ(rows, 201);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator{}),
+            3);  // log + models + scenes
+}
+
+TEST_F(Cli, UnknownSceneName) {
+  ExpectUserError(RunCliCaptured({"run", "--scene", "nope", "--seconds", "1", "--log", Log()}),
+                  "unknown scene 'nope'");
+}
+
+TEST_F(Cli, MissingMjcfFile) {
+  ExpectUserError(RunCliCaptured({"run", "--scene", (dir_ / "missing.xml").string(), "--seconds",
+                                  "1", "--log", Log()}),
+                  "missing.xml: model file not found");
+}
+
+TEST_F(Cli, MalformedMjcf) {
+  const auto p = File("scenes/broken.xml", "<mujoco><worldbody><body></worldbody>");
+  ExpectUserError(RunCliCaptured({"run", "--scene", p, "--seconds", "1", "--log", Log()}),
+                  "broken.xml: ");
+}
+
+TEST_F(Cli, MjcfThatDoesNotCompile) {
+  const auto p = File("scenes/bad.xml",
+                      "<mujoco><worldbody><geom type='sphere' size='-1'/></worldbody></mujoco>");
+  ExpectUserError(RunCliCaptured({"run", "--scene", p, "--seconds", "1", "--log", Log()}),
+                  "bad.xml: ");
+}
+
+TEST_F(Cli, MissingUrdf) {
+  std::ifstream in(dir_ / "scenes/arm_home.yaml");
+  std::string y((std::istreambuf_iterator<char>(in)), {});
+  y.replace(y.find("fr3.urdf"), 8, "gone.urdf");
+  ExpectUserError(RunCliCaptured({"run", "--scene", File("scenes/v.yaml", y), "--seconds", "1",
+                                  "--log", Log()}),
+                  "arm.urdf: file not found");
+}
+
+TEST_F(Cli, MalformedUrdf) {
+  File("models/arm/fr3.urdf", "<robot name='x'><link name='fr3_link0'></robot>");
+  ExpectUserError(RunCliCaptured({"run", "--scene", (dir_ / "scenes/arm_home.yaml").string(),
+                                  "--seconds", "1", "--log", Log()}),
+                  "fr3.urdf: invalid URDF");
+}
+
+TEST_F(Cli, MissingYaml) {
+  ExpectUserError(RunCliCaptured({"run", "--scene", (dir_ / "scenes/none.yaml").string(),
+                                  "--seconds", "1", "--log", Log()}),
+                  "none.yaml: file not found");
+}
+
+TEST_F(Cli, MalformedYaml) {
+  const auto p = File("scenes/m.yaml", "mjcf: arm_home.xml\narm: {urdf: [\n");
+  ExpectUserError(RunCliCaptured({"run", "--scene", p, "--seconds", "1", "--log", Log()}),
+                  "m.yaml: invalid YAML");
+}
+
+TEST_F(Cli, YamlWithUnknownKey) {
+  const auto p = File("scenes/k.yaml", "mjcf: arm_home.xml\nkeyframe: home\nspeed: 3\n");
+  ExpectUserError(RunCliCaptured({"run", "--scene", p, "--seconds", "1", "--log", Log()}),
+                  "k.yaml: speed: unknown key");
+}
+
+TEST_F(Cli, NegativeDuration) {
+  ExpectUserError(RunCliCaptured({"run", "--scene", "arm_home", "--seconds", "-1", "--log", Log()}),
+                  "--seconds");
+}
+
+TEST_F(Cli, NonNumericDuration) {
+  ExpectUserError(
+      RunCliCaptured({"run", "--scene", "arm_home", "--seconds", "five", "--log", Log()}),
+      "--seconds");
+}
+
+TEST_F(Cli, MissingRequiredFlag) {
+  ExpectUserError(RunCliCaptured({"run", "--scene", "arm_home"}), "--seconds");
+}
+
+TEST_F(Cli, UnknownSubcommand) { ExpectUserError(RunCliCaptured({"fly"}), "fly"); }
+
+TEST_F(Cli, LogInMissingDirectory) {
+  ExpectUserError(RunCliCaptured({"run", "--scene", "arm_home", "--seconds", "1", "--log",
+                                  (dir_ / "no/dir/log.csv").string()}),
+                  "--log: directory");
+}
+
+}  // namespace
+}  // namespace omniumi::app

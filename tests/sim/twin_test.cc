@@ -1,0 +1,93 @@
+#include "sim/twin.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "sim/scene.h"
+
+namespace omniumi::sim {
+namespace {
+
+TEST(Twin, ArmHomeHoldsTheFlangeWithin2mmFor5s) {
+  Twin twin(ResolveScene("arm_home"), {0});
+  const Eigen::Vector3d p0 = twin.FlangePose()->translation();
+  double worst = 0.0;
+  twin.Run(5.0, [&] { worst = std::max(worst, (twin.FlangePose()->translation() - p0).norm()); });
+  EXPECT_LT(worst, 2e-3);
+  EXPECT_EQ(twin.warning_count(), 0) << twin.warning_summary();
+  EXPECT_EQ(twin.loop().faults(), 0) << twin.loop().first_fault();
+}
+
+TEST(Twin, SoftGainsStillHoldBecauseGravityComesFromTheUrdfModel) {
+  // With 10x softer gains an uncompensated 1 kg-class error would sag by centimetres: the hold
+  // comes from the URDF gravity model (arm + lumped tool payload), not from stiff gains.
+  SceneConfig cfg = ResolveScene("arm_home");
+  cfg.arm->stiffness.assign(7, 60.0);
+  cfg.arm->damping.assign(7, 10.0);
+  Twin twin(cfg, {0});
+  const Eigen::Vector3d p0 = twin.FlangePose()->translation();
+  twin.Run(2.0);
+  EXPECT_LT((twin.FlangePose()->translation() - p0).norm(), 2e-3);
+}
+
+TEST(Twin, HandheldFreeMovesWithoutWarningsAndCyclesTheGripper) {
+  Twin twin(ResolveScene("handheld_free"), {3});
+  const int handle = RequireId(twin.model(), mjOBJ_BODY, "handle", "test");
+  const int tendon = RequireId(twin.model(), mjOBJ_TENDON, "gripper_travel", "test");
+  const Eigen::Vector3d p0 = BodyPose(twin.data(), handle).translation();
+  double moved = 0.0, min_travel = 1.0, max_travel = 0.0;
+  twin.Run(5.0, [&] {
+    moved = std::max(moved, (BodyPose(twin.data(), handle).translation() - p0).norm());
+    if (twin.data()->time > 0.5) {
+      min_travel = std::min(min_travel, twin.data()->ten_length[tendon]);
+      max_travel = std::max(max_travel, twin.data()->ten_length[tendon]);
+    }
+  });
+  EXPECT_EQ(twin.warning_count(), 0) << twin.warning_summary();
+  EXPECT_GT(moved, 0.005);
+  EXPECT_LT(moved, 0.2);
+  // width cycles 0.07 <-> 0.03 m: travel (0.076 - width) reaches ~0.006 and ~0.046.
+  EXPECT_LT(min_travel, 0.010);
+  EXPECT_GT(max_travel, 0.040);
+}
+
+std::vector<std::uint64_t> Trajectory(const std::string& scene, std::uint64_t seed) {
+  Twin twin(ResolveScene(scene), {seed});
+  std::vector<std::uint64_t> hashes;
+  twin.Run(2.0, [&] { hashes.push_back(twin.StateHash()); });
+  return hashes;
+}
+
+TEST(Twin, SameSceneAndSeedGiveBitwiseIdenticalTrajectories) {
+  for (const std::string scene : {"handheld_free", "arm_home"}) {
+    const auto a = Trajectory(scene, 17);
+    const auto b = Trajectory(scene, 17);
+    ASSERT_EQ(a.size(), 2000u);
+    EXPECT_EQ(a, b) << scene;
+  }
+}
+
+TEST(Twin, TheSeedMatters) {
+  EXPECT_NE(Trajectory("handheld_free", 17).back(), Trajectory("handheld_free", 18).back());
+}
+
+class EveryScene : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryScene, LoadsAndStaysStableFor10sWithoutWarnings) {
+  Twin twin(ResolveScene(GetParam()), {1});
+  twin.Run(10.0);
+  EXPECT_EQ(twin.warning_count(), 0) << twin.warning_summary();
+  for (int i = 0; i < twin.model()->nq; ++i) ASSERT_TRUE(std::isfinite(twin.data()->qpos[i]));
+}
+
+std::vector<std::string> SceneNames() {
+  std::vector<std::string> names;
+  for (const auto& s : ListScenes()) names.push_back(s.name);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, EveryScene, ::testing::ValuesIn(SceneNames()));
+
+}  // namespace
+}  // namespace omniumi::sim
