@@ -1,5 +1,6 @@
 // Cost of one physics tick of each scene: raw mj_step of the bare model vs the twin (hal reads,
-// controllers, writes, then mj_step), measured in the same run. Also one 1 kHz arm control tick
+// controllers, writes, then mj_step), measured in the same run. The twin's overhead is
+// TwinStep / RawStep of the same scene. Also one 1 kHz arm control tick
 // (FK + Jacobian + RNEA + impedance law) on its own.
 #include <benchmark/benchmark.h>
 

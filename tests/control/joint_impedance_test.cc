@@ -2,22 +2,10 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
 #include <limits>
-#include <new>
 
+#include "common/alloc_counter.h"
 #include "control/kinematics.h"
-
-// Counting global allocator: the real-time update must not allocate.
-static std::atomic<long> g_allocations{0};
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace omniumi::control {
 namespace {
@@ -103,9 +91,9 @@ TEST_F(JointImpedance, UpdateDoesNotAllocate) {
   ASSERT_TRUE(c.SetTarget(q_home_, Eigen::VectorXd::Zero(7)).ok());
   state_.q = q_home_;
   state_.qd.setConstant(0.1);
-  const long before = g_allocations.load();
+  const long before = omniumi::testing::AllocationCount();
   for (int i = 0; i < 100; ++i) (void)c.Update(0.001 * i, state_, &cmd_);
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(omniumi::testing::AllocationCount() - before, 0);
 }
 
 }  // namespace
