@@ -91,3 +91,23 @@ INSTANTIATE_TEST_SUITE_P(Scenes, EveryScene, ::testing::ValuesIn(SceneNames()));
 
 }  // namespace
 }  // namespace omniumi::sim
+
+namespace omniumi::sim {
+namespace {
+
+TEST(Twin, ForceTorqueSensorCarriesTheGripperWeightInBothScenes) {
+  for (const std::string scene : {"arm_home", "handheld_free"}) {
+    SceneConfig cfg = ResolveScene(scene);
+    cfg.hand.reset();  // hold still
+    Twin twin(cfg, {0});
+    twin.Run(1.0);
+    MujocoForceTorque ft(twin.model(), twin.data(), "ft_force", "ft_torque", scene);
+    hal::WrenchSample w;
+    ASSERT_TRUE(ft.Read(twin.data()->time, &w).ok());
+    // Tool side of the sensor: F/T tool half (0.046 kg) + gripper (0.60 kg).
+    EXPECT_NEAR(w.w.head<3>().norm(), 0.646 * 9.81, 0.02 * 0.646 * 9.81) << scene;
+  }
+}
+
+}  // namespace
+}  // namespace omniumi::sim
