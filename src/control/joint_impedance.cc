@@ -1,40 +1,20 @@
 #include "control/joint_impedance.h"
 
+#include "control/gain_checks.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
 
 namespace omniumi::control {
-namespace {
-
-void CheckVector(const Eigen::VectorXd& v, int n, const char* field, bool allow_empty) {
-  if (allow_empty && v.size() == 0) return;
-  if (v.size() != n) {
-    throw core::UserError(std::string("joint impedance: '") + field + "' has " +
-                          std::to_string(v.size()) + " entries, the arm has " + std::to_string(n) +
-                          " joints");
-  }
-  for (Eigen::Index i = 0; i < v.size(); ++i) {
-    if (!std::isfinite(v[i]) || v[i] < 0.0) {
-      throw core::UserError(std::string("joint impedance: '") + field + "[" + std::to_string(i) +
-                            "]' must be finite and >= 0, got " + std::to_string(v[i]));
-    }
-  }
-}
-
-}  // namespace
 
 JointImpedanceController::JointImpedanceController(const RobotModel& model, Spec spec)
     : model_(model), spec_(std::move(spec)), data_(model) {
   const int n = model.nq();
-  CheckVector(spec_.stiffness, n, "stiffness", false);
-  CheckVector(spec_.damping, n, "damping", false);
-  CheckVector(spec_.tau_limit, n, "tau_limit", true);
-  if (spec_.tau_limit.size() == 0) spec_.tau_limit = model.effort_limit();
-  for (int i = 0; i < n; ++i) {
-    if (!(spec_.tau_limit[i] > 0.0)) spec_.tau_limit[i] = std::numeric_limits<double>::infinity();
-  }
+  CheckGains("joint impedance", "stiffness", spec_.stiffness, n);
+  CheckGains("joint impedance", "damping", spec_.damping, n);
+  spec_.tau_limit = ResolveTorqueLimits("joint impedance", spec_.tau_limit, model);
   q_des_.setZero(n);
   qd_des_.setZero(n);
   tau_.setZero(n);
@@ -73,11 +53,8 @@ core::Status JointImpedanceController::Update(double t, const hal::ArmState& sta
   } else if (spec_.gravity_compensation) {
     tau_ += GravityTorques(model_, data_, state.q);
   }
-  tau_ = tau_.cwiseMax(-spec_.tau_limit).cwiseMin(spec_.tau_limit);
-  if (spec_.tau_rate_limit > 0.0 && has_prev_) {
-    const double step = spec_.tau_rate_limit * std::max(t - t_prev_, 0.0);
-    tau_ = tau_.array().max(tau_prev_.array() - step).min(tau_prev_.array() + step).matrix();
-  }
+  ClampTorques(spec_.tau_limit, spec_.tau_rate_limit, has_prev_ ? std::max(t - t_prev_, 0.0) : -1.0,
+               tau_prev_, &tau_);
   command->tau = tau_;
   tau_prev_ = tau_;
   t_prev_ = t;

@@ -66,7 +66,12 @@ class RobotModel {
   [[nodiscard]] const std::vector<std::string>& q_names() const { return q_names_; }
   [[nodiscard]] const std::string& base_link() const { return base_link_; }
   [[nodiscard]] const std::string& tip_link() const { return tip_link_; }
-  // Last body frame -> tip link frame (fixed).
+  // Appends a fixed tool frame after the tip link (e.g. the TCP of a gripper on the flange):
+  // FK and Jacobians then refer to tip_link * T_tip_tool. Payload inertia is unaffected.
+  void AppendToolFrame(const Eigen::Isometry3d& T_tip_tool) {
+    tip_offset_ = tip_offset_ * T_tip_tool;
+  }
+  // Last body frame -> tip frame (fixed; includes an appended tool frame).
   [[nodiscard]] const Eigen::Isometry3d& tip_offset() const { return tip_offset_; }
   // Lower/upper limits per q entry (-inf/inf where unlimited).
   [[nodiscard]] const Eigen::VectorXd& q_lower() const { return q_lower_; }
