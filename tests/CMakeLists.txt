@@ -10,7 +10,7 @@ omniumi_test(sensors_test SOURCES sensors/low_pass_filter_test.cc DEPS omniumi_s
 omniumi_test(control_test
              SOURCES control/robot_model_test.cc control/kinematics_test.cc
                      control/joint_impedance_test.cc control/gripper_position_test.cc
-                     common/alloc_counter.cc
+                     control/control_laws_test.cc common/alloc_counter.cc
              DEPS omniumi_control omniumi_urdfdom LABEL unit)
 target_include_directories(control_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(control_test PRIVATE

@@ -8,9 +8,10 @@
 
 namespace omniumi::control {
 
-DlsIk::DlsIk(const RobotModel& model, const Spec& spec) : model_(model), spec_(spec), data_(model) {
+DlsIk::DlsIk(const RobotModel& model, const Spec& spec)
+    : model_(model), spec_(spec), data_(model), rng_(spec.seed) {
   if (!(spec.damping > 0) || !(spec.max_step_pos > 0) || !(spec.max_step_rot > 0) ||
-      spec.max_iterations < 1 || !(spec.tol_pos > 0) || !(spec.tol_rot > 0) ||
+      spec.max_iterations < 1 || spec.restarts < 0 || !(spec.tol_pos > 0) || !(spec.tol_rot > 0) ||
       !(spec.limit_margin >= 0)) {
     throw core::UserError(
         "IK: damping, max_step_pos, max_step_rot, tol_pos, tol_rot must be > 0, "
@@ -51,11 +52,11 @@ const core::Vector6d& DlsIk::Step(const Eigen::VectorXd& q, const Eigen::Isometr
   return xi_;
 }
 
-bool DlsIk::Solve(const Eigen::VectorXd& q0, const Eigen::Isometry3d& target, Eigen::VectorXd* q) {
-  q_iter_ = q0;
-  for (iterations_ = 0; iterations_ < spec_.max_iterations; ++iterations_) {
+bool DlsIk::Descend(const Eigen::Isometry3d& target, Eigen::VectorXd* q, double* cost) {
+  for (int it = 0; it < spec_.max_iterations; ++it, ++iterations_) {
     const core::Vector6d& e = Step(q_iter_, target, q);
     if (!e.allFinite()) return false;
+    *cost = e.head<3>().norm() / spec_.tol_pos + e.tail<3>().norm() / spec_.tol_rot;
     if (e.head<3>().norm() < spec_.tol_pos && e.tail<3>().norm() < spec_.tol_rot) {
       *q = q_iter_;
       return true;
@@ -65,7 +66,33 @@ bool DlsIk::Solve(const Eigen::VectorXd& q0, const Eigen::Isometry3d& target, Ei
   ForwardKinematics(model_, data_, q_iter_);
   const core::Vector6d e = core::PoseError(target, data_.tip_pose);
   *q = q_iter_;
+  *cost = e.head<3>().norm() / spec_.tol_pos + e.tail<3>().norm() / spec_.tol_rot;
   return e.head<3>().norm() < spec_.tol_pos && e.tail<3>().norm() < spec_.tol_rot;
+}
+
+bool DlsIk::Solve(const Eigen::VectorXd& q0, const Eigen::Isometry3d& target, Eigen::VectorXd* q) {
+  iterations_ = 0;
+  restarts_used_ = 0;
+  q_iter_ = q0;
+  double cost = 0.0, best_cost = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd best = q0;
+  for (int attempt = 0; attempt <= spec_.restarts; ++attempt) {
+    if (attempt > 0) {
+      restarts_used_ = attempt;
+      for (int i = 0; i < model_.nq(); ++i) {
+        const double lo = std::isfinite(model_.q_lower()[i]) ? model_.q_lower()[i] : -3.14159;
+        const double hi = std::isfinite(model_.q_upper()[i]) ? model_.q_upper()[i] : 3.14159;
+        q_iter_[i] = rng_.Uniform(lo, hi);
+      }
+    }
+    if (Descend(target, q, &cost)) return true;
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = *q;
+    }
+  }
+  *q = best;
+  return false;
 }
 
 }  // namespace omniumi::control

@@ -6,11 +6,14 @@
 // hybrid impedance controller runs every tick; Solve() iterates it for a full IK solution.
 // Allocation-free after construction.
 
+#include <cstdint>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
 #include "control/kinematics.h"
 #include "control/robot_model.h"
+#include "core/rng.h"
 #include "core/rotation.h"
 
 namespace omniumi::control {
@@ -25,6 +28,8 @@ class DlsIk {
     double tol_pos = 1e-5;       // m
     double tol_rot = 1e-4;       // rad
     double limit_margin = 1e-3;  // rad or m kept inside the joint limits
+    int restarts = 20;           // Solve(): restarts from random configurations if stuck
+    std::uint64_t seed = 1;      // of the restart configurations (deterministic)
   };
   // Throws core::UserError for non-positive damping, steps, tolerances or iterations.
   DlsIk(const RobotModel& model, const Spec& spec);
@@ -33,8 +38,12 @@ class DlsIk {
   // step. Non-finite inputs leave q_d = q and return a non-finite error.
   const core::Vector6d& Step(const Eigen::VectorXd& q, const Eigen::Isometry3d& target,
                              Eigen::VectorXd* q_d);
-  // Iterates Step from q0; true when within tolerance. q (dim nq) holds the last iterate.
+  // Iterates Step from q0; if that does not converge (local minimum, joint limits), restarts from
+  // up to spec.restarts random configurations within the limits. True when within tolerance;
+  // q (dim nq) holds the best iterate. Not a real-time call.
   bool Solve(const Eigen::VectorXd& q0, const Eigen::Isometry3d& target, Eigen::VectorXd* q);
+  // Restarts used by the last Solve().
+  [[nodiscard]] int restarts_used() const { return restarts_used_; }
 
   [[nodiscard]] const Spec& spec() const { return spec_; }
   [[nodiscard]] int iterations() const { return iterations_; }
@@ -48,6 +57,10 @@ class DlsIk {
   core::Vector6d xi_, step_;
   Eigen::VectorXd dq_, q_iter_;
   int iterations_ = 0;
+  int restarts_used_ = 0;
+  core::Rng rng_;
+
+  bool Descend(const Eigen::Isometry3d& target, Eigen::VectorXd* q, double* cost);
 };
 
 }  // namespace omniumi::control
