@@ -30,7 +30,7 @@ target_compile_definitions(omniumi_sim PUBLIC OMNIUMI_SOURCE_DIR="${PROJECT_SOUR
 omniumi_library(omniumi_app
   SOURCES apps/cli.cc
   DEPS omniumi_sim
-  PRIVATE_DEPS CLI11::CLI11)
+  PRIVATE_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(omniumi_app PRIVATE OMNIUMI_VERSION="${PROJECT_VERSION}")
 
 add_executable(omniumi apps/main.cc)

@@ -22,7 +22,9 @@ omniumi_test(sim_test
                      sim/control_sim_test.cc
              DEPS omniumi_sim omniumi_urdfdom LABEL integration)
 target_compile_definitions(sim_test PRIVATE OMNIUMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-omniumi_test(cli_test SOURCES apps/cli_test.cc DEPS omniumi_app LABEL integration)
+omniumi_test(cli_test SOURCES apps/cli_test.cc apps/kinematics_cli_test.cc
+             DEPS omniumi_app omniumi_urdfdom nlohmann_json::nlohmann_json LABEL integration)
+target_include_directories(cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(cli_test PRIVATE OMNIUMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The hardware-shared libraries must not use MuJoCo or GL: no such undefined symbols in the

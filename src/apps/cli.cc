@@ -12,6 +12,10 @@
 
 #include <mujoco/mujoco.h>
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "control/kinematics.h"
+#include "control/robot_model.h"
 
 #include "core/status.h"
 #include "sim/mujoco_errors.h"
@@ -75,6 +79,69 @@ int CmdList() {
     std::printf("  %-16s %s\n", s.name.c_str(), s.description.c_str());
   }
   std::cout << "tasks: none yet\npolicies: none yet\n";
+  return 0;
+}
+
+struct KinematicsArgs {
+  std::string urdf, base, tip;
+  std::vector<double> q;
+  bool json = false;
+};
+
+int CmdKinematics(const KinematicsArgs& a) {
+  const auto model = control::RobotModel::FromUrdfFile(a.urdf, a.base, a.tip);
+  if (static_cast<int>(a.q.size()) != model.nq()) {
+    std::string names;
+    for (const auto& n : model.q_names()) names += (names.empty() ? "" : ", ") + n;
+    throw core::UserError("--q: expected " + std::to_string(model.nq()) + " values for the chain " +
+                          a.base + " -> " + a.tip + " (" + names + "), got " +
+                          std::to_string(a.q.size()));
+  }
+  for (double v : a.q) {
+    if (!std::isfinite(v)) throw core::UserError("--q: values must be finite");
+  }
+  control::KinematicsData data(model);
+  const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(a.q.data(), model.nq());
+  control::ForwardKinematics(model, data, q);
+  const Eigen::Matrix4d T = data.tip_pose.matrix();
+  const control::Matrix6Xd J = control::TipJacobian(model, data);
+  const Eigen::VectorXd g = control::GravityTorques(model, data, q);
+  if (a.json) {
+    nlohmann::json j;
+    j["urdf"] = a.urdf;
+    j["base"] = a.base;
+    j["tip"] = a.tip;
+    j["joints"] = model.q_names();
+    j["q"] = a.q;
+    j["pose"] = nlohmann::json::array();
+    for (int r = 0; r < 4; ++r) j["pose"].push_back({T(r, 0), T(r, 1), T(r, 2), T(r, 3)});
+    j["jacobian"] = nlohmann::json::array();
+    for (int r = 0; r < 6; ++r) {
+      std::vector<double> row(static_cast<size_t>(J.cols()));
+      for (Eigen::Index c = 0; c < J.cols(); ++c) row[static_cast<size_t>(c)] = J(r, c);
+      j["jacobian"].push_back(row);
+    }
+    j["gravity_torques"] = std::vector<double>(g.data(), g.data() + g.size());
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::printf("chain %s -> %s: %d joints (", a.base.c_str(), a.tip.c_str(), model.nq());
+  for (size_t i = 0; i < model.q_names().size(); ++i) {
+    std::printf("%s%s", i ? ", " : "", model.q_names()[i].c_str());
+  }
+  std::printf(")\ntip pose in the base frame (4x4, m):\n");
+  for (int r = 0; r < 4; ++r) {
+    std::printf("  % .9f % .9f % .9f % .9f\n", T(r, 0), T(r, 1), T(r, 2), T(r, 3));
+  }
+  std::printf("geometric Jacobian (6x%d; rows vx vy vz wx wy wz, base frame):\n", model.nq());
+  for (int r = 0; r < 6; ++r) {
+    std::printf(" ");
+    for (Eigen::Index c = 0; c < J.cols(); ++c) std::printf(" % .6f", J(r, c));
+    std::printf("\n");
+  }
+  std::printf("gravity torques g(q) (N m or N; gravity -9.81 m/s^2 along base z):\n ");
+  for (Eigen::Index i = 0; i < g.size(); ++i) std::printf(" % .6f", g[i]);
+  std::printf("\n");
   return 0;
 }
 
@@ -173,6 +240,17 @@ int RunCli(int argc, const char* const* argv) {
       ->default_val(0);
   run->add_option("--log", ra.log, "Write a CSV of time, qpos (and flange position) per step");
 
+  KinematicsArgs ka;
+  auto* kin = app.add_subcommand(
+      "kinematics", "Tip pose, geometric Jacobian and gravity torques of a URDF chain");
+  kin->add_option("--urdf", ka.urdf, "URDF file (meshes are not needed)")->required();
+  kin->add_option("--base", ka.base, "Base link of the chain")->required();
+  kin->add_option("--tip", ka.tip, "Tip link of the chain (must be below the base)")->required();
+  kin->add_option("--q", ka.q, "Joint values q1,q2,... (rad or m), in chain order")
+      ->required()
+      ->delimiter(',');
+  kin->add_flag("--json", ka.json, "Print JSON instead of text");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -184,7 +262,7 @@ int RunCli(int argc, const char* const* argv) {
   } catch (const CLI::ParseError& e) {
     std::string msg = e.what();
     if (argc > 1 && argv[1][0] != '-' && app.get_subcommands().empty()) {
-      msg = std::string("unknown subcommand '") + argv[1] + "' (expected: list, run)";
+      msg = std::string("unknown subcommand '") + argv[1] + "' (expected: list, run, kinematics)";
     }
     for (char& c : msg) {
       if (c == '\n') c = ' ';
@@ -197,6 +275,7 @@ int RunCli(int argc, const char* const* argv) {
     sim::InstallMujocoHandlers();
     if (*list) return CmdList();
     if (*run) return CmdRun(ra);
+    if (*kin) return CmdKinematics(ka);
   } catch (const core::UserError& e) {
     std::fprintf(stderr, "omniumi: error: %s\n", e.what());
     return 2;

@@ -7,7 +7,7 @@
 #include <map>
 
 #include "control/kinematics.h"
-#include "control/test_util.h"
+#include "common/urdf_fk.h"
 #include "core/rng.h"
 #include "core/status.h"
 

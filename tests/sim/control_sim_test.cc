@@ -31,7 +31,8 @@ class ArmRig {
       : cfg_(ResolveScene("arm_home")),
         m_(LoadModel(cfg_.mjcf_path)),
         d_(MakeData(m_.get())),
-        robot_(control::RobotModel::FromUrdfFile(cfg_.arm->urdf, cfg_.arm->base_link, cfg_.arm->tip_link)),
+        robot_(control::RobotModel::FromUrdfFile(cfg_.arm->urdf, cfg_.arm->base_link,
+                                                 cfg_.arm->tip_link)),
         arm_(m_.get(), d_.get(), cfg_.arm->joints, cfg_.arm->actuators, cfg_.mjcf_path),
         loop_(m_.get(), d_.get()) {
     robot_.AppendToolFrame(FlangeToTcp());
@@ -70,7 +71,8 @@ class ArmRig {
 TEST(ControlSim, UrdfTcpMatchesTheMjcfTcpSite) {
   ArmRig rig;
   control::KinematicsData kin(rig.robot_);
-  control::ForwardKinematics(rig.robot_, kin, Eigen::Map<const Eigen::VectorXd>(rig.cfg_.arm->home.data(), 7));
+  control::ForwardKinematics(rig.robot_, kin,
+                             Eigen::Map<const Eigen::VectorXd>(rig.cfg_.arm->home.data(), 7));
   EXPECT_LT((kin.tip_pose.translation() - rig.Tcp()).norm(), 1e-9);
 }
 
@@ -85,7 +87,8 @@ TEST(ControlSim, HybridImpedanceTracksAFigureEightAt0p1MetresPerSecond) {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   {
     control::KinematicsData kin(rig.robot_);
-    control::ForwardKinematics(rig.robot_, kin, Eigen::Map<const Eigen::VectorXd>(rig.cfg_.arm->home.data(), 7));
+    control::ForwardKinematics(rig.robot_, kin,
+                               Eigen::Map<const Eigen::VectorXd>(rig.cfg_.arm->home.data(), 7));
     pose = kin.tip_pose;
   }
   // Figure eight in the y-z plane: y = A sin(wt), z = A/2 sin(2wt); peak speed A w sqrt(2).
@@ -94,7 +97,8 @@ TEST(ControlSim, HybridImpedanceTracksAFigureEightAt0p1MetresPerSecond) {
   double sq = 0.0, peak_speed = 0.0;
   long n = 0;
   Eigen::Vector3d desired = c;
-  rig.loop_.Add("read", Stage::kRead, 1000, [&](double t, double) { return rig.arm_.Read(t, &rig.state_); });
+  rig.loop_.Add("read", Stage::kRead, 1000,
+                [&](double t, double) { return rig.arm_.Read(t, &rig.state_); });
   rig.loop_.Add("hybrid", Stage::kUpdate, 1000, [&](double t, double) {
     desired = c + Eigen::Vector3d(0, A * std::sin(w * t), 0.5 * A * std::sin(2 * w * t));
     core::Vector6d twist = core::Vector6d::Zero();
@@ -105,7 +109,8 @@ TEST(ControlSim, HybridImpedanceTracksAFigureEightAt0p1MetresPerSecond) {
     (void)ctrl.SetTarget(target, stiffness, twist);
     return ctrl.Update(t, rig.state_, &rig.cmd_);
   });
-  rig.loop_.Add("write", Stage::kWrite, 1000, [&](double t, double) { return rig.arm_.Write(t, rig.cmd_); });
+  rig.loop_.Add("write", Stage::kWrite, 1000,
+                [&](double t, double) { return rig.arm_.Write(t, rig.cmd_); });
   const double period = 2 * std::numbers::pi / w;
   rig.loop_.Run(period + 1.0, [&] {
     if (rig.d_->time < 1.0) return;
@@ -113,8 +118,8 @@ TEST(ControlSim, HybridImpedanceTracksAFigureEightAt0p1MetresPerSecond) {
     ++n;
   });
   const double rms = std::sqrt(sq / static_cast<double>(n));
-  std::printf("figure eight: peak speed %.3f m/s, RMS tracking error %.2f mm over %.1f s\n", peak_speed,
-              1e3 * rms, period);
+  std::printf("figure eight: peak speed %.3f m/s, RMS tracking error %.2f mm over %.1f s\n",
+              peak_speed, 1e3 * rms, period);
   EXPECT_NEAR(peak_speed, 0.1, 1e-3);
   EXPECT_LT(rms, 5e-3);
   EXPECT_EQ(rig.loop_.faults(), 0);
@@ -127,14 +132,17 @@ TEST(ControlSim, VirtualTargetPushOf8NewtonsGives8NewtonsOnTheTable) {
   spec.rot_stiffness = Eigen::Vector3d::Constant(150.0);
   spec.joint_damping = Eigen::VectorXd::Constant(7, 2.0);
   control::HybridImpedanceController ctrl(rig.robot_, spec);
-  control::StiffnessSchedule schedule({2000.0, 300.0, 10.0, control::StiffnessSchedule::Shape::kExponential});
+  control::StiffnessSchedule schedule(
+      {2000.0, 300.0, 10.0, control::StiffnessSchedule::Shape::kExponential});
   control::KinematicsData kin(rig.robot_);
-  control::ForwardKinematics(rig.robot_, kin, Eigen::Map<const Eigen::VectorXd>(rig.cfg_.arm->home.data(), 7));
+  control::ForwardKinematics(rig.robot_, kin,
+                             Eigen::Map<const Eigen::VectorXd>(rig.cfg_.arm->home.data(), 7));
   const Eigen::Isometry3d start = kin.tip_pose;
   // The fingertips reach 47 mm beyond the TCP: the reference is the TCP on the surface.
   const double z_touch = 0.047;
   const Eigen::Vector3d f_contact(0, 0, 8.0);  // table pushes up with 8 N
-  rig.loop_.Add("read", Stage::kRead, 1000, [&](double t, double) { return rig.arm_.Read(t, &rig.state_); });
+  rig.loop_.Add("read", Stage::kRead, 1000,
+                [&](double t, double) { return rig.arm_.Read(t, &rig.state_); });
   rig.loop_.Add("vt", Stage::kUpdate, 1000, [&](double t, double) {
     Eigen::Isometry3d ref = start;
     const double s = std::min(t / 3.0, 1.0);  // descend over 3 s, then press
@@ -143,7 +151,8 @@ TEST(ControlSim, VirtualTargetPushOf8NewtonsGives8NewtonsOnTheTable) {
     (void)ctrl.SetTarget(control::ComputeVirtualTarget(schedule, ref, f));
     return ctrl.Update(t, rig.state_, &rig.cmd_);
   });
-  rig.loop_.Add("write", Stage::kWrite, 1000, [&](double t, double) { return rig.arm_.Write(t, rig.cmd_); });
+  rig.loop_.Add("write", Stage::kWrite, 1000,
+                [&](double t, double) { return rig.arm_.Write(t, rig.cmd_); });
   double sum = 0.0, lo = 1e9, hi = -1e9;
   long n = 0;
   rig.loop_.Run(6.0, [&] {
@@ -155,8 +164,10 @@ TEST(ControlSim, VirtualTargetPushOf8NewtonsGives8NewtonsOnTheTable) {
     ++n;
   });
   const double mean = sum / static_cast<double>(n);
-  std::printf("virtual-target push: commanded 8 N, steady table force %.2f N (min %.2f, max %.2f), k_z %.0f N/m\n",
-              mean, lo, hi, schedule.Stiffness(8.0));
+  std::printf(
+      "virtual-target push: commanded 8 N, steady table force %.2f N (min %.2f, max %.2f), k_z "
+      "%.0f N/m\n",
+      mean, lo, hi, schedule.Stiffness(8.0));
   EXPECT_NEAR(mean, 8.0, 1.0);
   EXPECT_GT(lo, 7.0);
   EXPECT_LT(hi, 9.0);
@@ -166,10 +177,17 @@ TEST(ControlSim, VirtualTargetPushOf8NewtonsGives8NewtonsOnTheTable) {
 class BilateralRig {
  public:
   explicit BilateralRig(const std::string& scene)
-      : cfg_(ResolveScene(scene)), m_(LoadModel(cfg_.mjcf_path)), d_(MakeData(m_.get())),
-        params_(LoadGripperParams(std::string(OMNIUMI_SOURCE_DIR) + "/models/gripper/gripper.yaml")),
-        slave_(m_.get(), d_.get(), {"gripper_travel", true, "gripper_motor", params_.k_tau, params_.r_g, params_.width_open, params_.r_g}, scene),
-        master_(m_.get(), d_.get(), {"master_trigger", false, "master_motor", 0.05, 1.0, 0.0, 0.0}, scene),
+      : cfg_(ResolveScene(scene)),
+        m_(LoadModel(cfg_.mjcf_path)),
+        d_(MakeData(m_.get())),
+        params_(
+            LoadGripperParams(std::string(OMNIUMI_SOURCE_DIR) + "/models/gripper/gripper.yaml")),
+        slave_(m_.get(), d_.get(),
+               {"gripper_travel", true, "gripper_motor", params_.k_tau, params_.r_g,
+                params_.width_open, params_.r_g},
+               scene),
+        master_(m_.get(), d_.get(), {"master_trigger", false, "master_motor", 0.05, 1.0, 0.0, 0.0},
+                scene),
         loop_(m_.get(), d_.get()),
         op_(RequireId(m_.get(), mjOBJ_ACTUATOR, "operator_finger", scene)) {
     mj_resetDataKeyframe(m_.get(), d_.get(), mj_name2id(m_.get(), mjOBJ_KEY, "start"));
@@ -182,7 +200,8 @@ class BilateralRig {
       (void)master_.Read(t, &ms_);
       return slave_.Read(t, &ss_);
     });
-    loop_.Add("bilateral", Stage::kUpdate, 1000, [&](double t, double) { return bg.Update(t, ms_, ss_, &mc_, &sc_); });
+    loop_.Add("bilateral", Stage::kUpdate, 1000,
+              [&](double t, double) { return bg.Update(t, ms_, ss_, &mc_, &sc_); });
     loop_.Add("write", Stage::kWrite, 1000, [&, theta_h](double t, double) {
       d_->ctrl[op_] = 0.5 * (theta_h(t) - ms_.motor_angle) - 0.01 * ms_.motor_velocity;
       (void)master_.Write(t, mc_);
@@ -219,7 +238,8 @@ TEST(ControlSim, BilateralSlaveTracksTheMasterWithin1mmInFreeMotion) {
   double worst = 0.0;
   rig.loop_.Run(8.0, [&] {
     if (rig.d_->time < 1.0) return;
-    const double target_width = rig.params_.width_open - rig.params_.r_g * 10.0 * rig.ms_.motor_angle;
+    const double target_width =
+        rig.params_.width_open - rig.params_.r_g * 10.0 * rig.ms_.motor_angle;
     worst = std::max(worst, std::abs(rig.ss_.width - target_width));
   });
   std::printf("bilateral free motion: worst slave width error %.3f mm\n", 1e3 * worst);
@@ -237,16 +257,18 @@ TEST(ControlSim, BilateralMasterRendersOneOverATimesTheSlaveTorqueOnARigidGrasp)
   long n = 0;
   rig.loop_.Run(7.0, [&] {
     if (rig.d_->time < 6.0) return;
-    rendered += rig.d_->actuator_force[master_act];     // N m on the trigger
-    slave += rig.d_->ctrl[slave_act];                  // N m of the slave motor
+    rendered += rig.d_->actuator_force[master_act];  // N m on the trigger
+    slave += rig.d_->ctrl[slave_act];                // N m of the slave motor
     ++n;
   });
   rendered /= static_cast<double>(n);
   slave /= static_cast<double>(n);
-  std::printf("bilateral rigid grasp: slave %.4f N m, master renders %.4f N m, ratio %.3f (1/a = 0.2); width %.1f mm\n",
-              slave, rendered, -rendered / slave, 1e3 * rig.ss_.width);
-  EXPECT_GT(slave, 0.05);                       // really squeezing the block
-  EXPECT_LT(rig.ss_.width, 0.0405);             // fingers on the 40 mm block
+  std::printf(
+      "bilateral rigid grasp: slave %.4f N m, master renders %.4f N m, ratio %.3f (1/a = 0.2); "
+      "width %.1f mm\n",
+      slave, rendered, -rendered / slave, 1e3 * rig.ss_.width);
+  EXPECT_GT(slave, 0.05);            // really squeezing the block
+  EXPECT_LT(rig.ss_.width, 0.0405);  // fingers on the 40 mm block
   EXPECT_NEAR(-rendered, slave / 5.0, 0.05 * slave / 5.0);
   EXPECT_EQ(DataWarningCount(rig.d_.get()), 0);
 }
