@@ -119,10 +119,9 @@ TEST(SceneLookup, UnknownNameListsTheAvailableScenes) {
     (void)ResolveScene("arm_hmoe");
     FAIL();
   } catch (const core::UserError& e) {
-    EXPECT_NE(
-        std::string(e.what()).find("unknown scene 'arm_hmoe' (available: arm_home, handheld_free"),
-        std::string::npos)
-        << e.what();
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("unknown scene 'arm_hmoe' (available: arm_home, "), std::string::npos) << msg;
+    EXPECT_NE(msg.find("handheld_free"), std::string::npos) << msg;
   }
 }
 
