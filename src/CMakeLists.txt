@@ -16,7 +16,7 @@ omniumi_library(omniumi_control
   SOURCES control/robot_model.cc control/kinematics.cc control/joint_impedance.cc
           control/gripper_position.cc control/gain_checks.cc control/ik.cc
           control/virtual_target.cc control/hybrid_impedance.cc control/cartesian_impedance.cc
-          control/admittance.cc control/bilateral_gripper.cc
+          control/admittance.cc control/bilateral_gripper.cc control/execution.cc
   DEPS omniumi_core omniumi_hal omniumi_sensors Eigen3::Eigen
   PRIVATE_DEPS omniumi_urdfdom)
 

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "control/bilateral_gripper.h"
+
 namespace omniumi::sim {
 
 // Parameters of the physical gripper shared with the hardware driver
@@ -62,5 +64,9 @@ struct SceneConfig {
 
 SceneConfig LoadSceneConfig(const std::string& yaml_path);
 GripperParams LoadGripperParams(const std::string& yaml_path);
+
+// Parameters of the bilateral master-slave gripper (models/gripper/bilateral.yaml); every field
+// of control::BilateralGripper::Spec, all required.
+control::BilateralGripper::Spec LoadBilateralSpec(const std::string& yaml_path);
 
 }  // namespace omniumi::sim

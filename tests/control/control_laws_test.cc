@@ -9,6 +9,7 @@
 #include "control/admittance.h"
 #include "control/bilateral_gripper.h"
 #include "control/cartesian_impedance.h"
+#include "control/gripper_position.h"
 #include "control/hybrid_impedance.h"
 #include "control/ik.h"
 #include "control/kinematics.h"
@@ -262,6 +263,21 @@ TEST_F(Laws, ArmControllersAreAllocationFreeAndHoldOnNaN) {
     EXPECT_EQ(s.code(), core::StatusCode::kFault) << which;
     EXPECT_EQ(out.tau, last) << which;
   }
+}
+
+TEST(GripperLaws, BilateralAndPositionUpdatesDoNotAllocate) {
+  BilateralGripper bg({});
+  GripperPositionController pos({});
+  hal::GripperState m, s;
+  hal::GripperCommand mc, sc;
+  (void)bg.Update(0, m, s, &mc, &sc);
+  const long before = omniumi::testing::AllocationCount();
+  for (int i = 1; i < 1000; ++i) {
+    m.motor_angle = 0.001 * i;
+    (void)bg.Update(0.001 * i, m, s, &mc, &sc);
+    (void)pos.Update(0.001 * i, s, &sc);
+  }
+  EXPECT_EQ(omniumi::testing::AllocationCount() - before, 0);
 }
 
 TEST_F(Laws, ControllersClampToTorqueLimits) {

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <map>
 
-#include "control/kinematics.h"
 #include "common/urdf_fk.h"
+#include "control/kinematics.h"
 #include "core/rng.h"
 #include "core/status.h"
 

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "control/bilateral_gripper.h"
+#include "control/execution.h"
 #include "control/hybrid_impedance.h"
 #include "control/kinematics.h"
 #include "control/virtual_target.h"
@@ -174,6 +175,79 @@ TEST(ControlSim, VirtualTargetPushOf8NewtonsGives8NewtonsOnTheTable) {
   EXPECT_EQ(DataWarningCount(rig.d_.get()), 0);
 }
 
+// The same 8 N virtual-target push through each execution path: the admittance path uses the
+// F/T wrench (tared before contact, rotated to the base frame) as f_ext.
+class ExecutionPaths : public ::testing::TestWithParam<control::ExecutionPath> {};
+
+TEST_P(ExecutionPaths, VirtualTargetPushThroughEachPath) {
+  ArmRig rig;
+  control::ExecutionSpecs specs;
+  specs.hybrid.rot_stiffness = Eigen::Vector3d::Constant(150.0);
+  specs.hybrid.joint_damping = Eigen::VectorXd::Constant(7, 2.0);
+  specs.cartesian.rot_stiffness = Eigen::Vector3d::Constant(150.0);
+  specs.cartesian.filter_alpha = 0.01;
+  auto exec = control::MakeExecution(GetParam(), rig.robot_, specs);
+  control::StiffnessSchedule schedule(
+      {2000.0, 300.0, 10.0, control::StiffnessSchedule::Shape::kExponential});
+  control::KinematicsData kin(rig.robot_);
+  control::ForwardKinematics(rig.robot_, kin,
+                             Eigen::Map<const Eigen::VectorXd>(rig.cfg_.arm->home.data(), 7));
+  const Eigen::Isometry3d start = kin.tip_pose;
+  MujocoForceTorque ft(rig.m_.get(), rig.d_.get(), "ft_force", "ft_torque", "arm_home");
+  const int ft_site = RequireId(rig.m_.get(), mjOBJ_SITE, "ft_site", "arm_home");
+  hal::WrenchSample w;
+  Eigen::Vector3d tare = Eigen::Vector3d::Zero(), f_ext = Eigen::Vector3d::Zero();
+  rig.loop_.Add("read", Stage::kRead, 1000, [&](double t, double) {
+    (void)ft.Read(t, &w);
+    // MuJoCo's force sensor gives the force the tool exerts on the sensor, in the site frame:
+    // the external force on the tool is the change of its negative, in the base frame.
+    const Eigen::Vector3d f_world = -(SitePose(rig.d_.get(), ft_site).linear() * w.w.head<3>());
+    if (t < 2.5) tare = f_world;
+    f_ext = f_world - tare;
+    return rig.arm_.Read(t, &rig.state_);
+  });
+  rig.loop_.Add("exec", Stage::kUpdate, 1000, [&](double t, double) {
+    Eigen::Isometry3d ref = start;
+    const double s = std::min(t / 3.0, 1.0);
+    ref.translation().z() = start.translation().z() + s * (0.047 - start.translation().z());
+    const Eigen::Vector3d f = t < 3.0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(0, 0, 8.0);
+    const auto vt = control::ComputeVirtualTarget(schedule, ref, f);
+    (void)exec->SetTarget(vt.pose, vt.stiffness);
+    return exec->Update(t, rig.state_, f_ext, &rig.cmd_);
+  });
+  rig.loop_.Add("write", Stage::kWrite, 1000,
+                [&](double t, double) { return rig.arm_.Write(t, rig.cmd_); });
+  double sum = 0.0, ft_sum = 0.0;
+  long n = 0;
+  rig.loop_.Run(7.0, [&] {
+    if (rig.d_->time < 6.0) return;
+    sum += rig.TableNormalForce();
+    ft_sum += f_ext.z();
+    ++n;
+  });
+  const double mean = sum / static_cast<double>(n);
+  std::printf("%s path: commanded 8 N, table force %.2f N, F/T f_ext z %.2f N\n",
+              control::ExecutionPathName(GetParam()), mean, ft_sum / static_cast<double>(n));
+  EXPECT_FALSE(exec->faulted());
+  EXPECT_EQ(DataWarningCount(rig.d_.get()), 0);
+  // The F/T reading (tared) agrees with the contact force whatever the path.
+  EXPECT_NEAR(ft_sum / static_cast<double>(n), mean, 0.3);
+  EXPECT_NEAR(mean, 8.0, 1.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Paths, ExecutionPaths,
+                         ::testing::Values(control::ExecutionPath::kHybrid,
+                                           control::ExecutionPath::kCartesian,
+                                           control::ExecutionPath::kAdmittance),
+                         [](const auto& p) {
+                           return std::string(control::ExecutionPathName(p.param));
+                         });
+
+TEST(ExecutionPathNames, ParseAndReject) {
+  EXPECT_EQ(control::ParseExecutionPath("admittance"), control::ExecutionPath::kAdmittance);
+  EXPECT_THROW(control::ParseExecutionPath("force"), core::UserError);
+}
+
 class BilateralRig {
  public:
   explicit BilateralRig(const std::string& scene)
@@ -220,15 +294,7 @@ class BilateralRig {
 };
 
 control::BilateralGripper::Spec BilateralSpec() {
-  control::BilateralGripper::Spec s;
-  s.kp = 0.5;
-  s.kd = 0.01;
-  s.b = 10.0;
-  s.a = 5.0;
-  s.b_l = 0.001;  // below the trigger's own damping (0.002 N m s/rad)
-  s.k_tau_slave = 0.2;
-  s.k_tau_master = 0.05;
-  return s;
+  return LoadBilateralSpec(std::string(OMNIUMI_SOURCE_DIR) + "/models/gripper/bilateral.yaml");
 }
 
 TEST(ControlSim, BilateralSlaveTracksTheMasterWithin1mmInFreeMotion) {

@@ -120,9 +120,35 @@ TEST(SceneLookup, UnknownNameListsTheAvailableScenes) {
     FAIL();
   } catch (const core::UserError& e) {
     const std::string msg = e.what();
-    EXPECT_NE(msg.find("unknown scene 'arm_hmoe' (available: arm_home, "), std::string::npos) << msg;
+    EXPECT_NE(msg.find("unknown scene 'arm_hmoe' (available: arm_home, "), std::string::npos)
+        << msg;
     EXPECT_NE(msg.find("handheld_free"), std::string::npos) << msg;
   }
+}
+
+}  // namespace
+}  // namespace omniumi::sim
+
+namespace omniumi::sim {
+namespace {
+
+TEST(BilateralConfig, LoadsTheShippedFileAndRejectsTypos) {
+  const std::string path = std::string(OMNIUMI_SOURCE_DIR) + "/models/gripper/bilateral.yaml";
+  const auto spec = LoadBilateralSpec(path);
+  EXPECT_DOUBLE_EQ(spec.a, 5.0);
+  EXPECT_DOUBLE_EQ(spec.b, 10.0);
+  const std::string bad = ::testing::TempDir() + "/bilateral_bad.yaml";
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  std::ofstream(bad) << text << "kpp: 3\n";
+  try {
+    (void)LoadBilateralSpec(bad);
+    FAIL();
+  } catch (const core::UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("kpp: unknown key"), std::string::npos) << e.what();
+  }
+  std::ofstream(bad) << "kp: 0.5\n";
+  EXPECT_THROW((void)LoadBilateralSpec(bad), core::UserError);  // missing fields
 }
 
 }  // namespace

@@ -1,0 +1,124 @@
+#pragma once
+// A validating view of a YAML mapping: every accessor names the file and the key path in its
+// error ("scenes/x.yaml: arm.stiffness: expected 7 numbers, got 6"), and Finish() rejects
+// unknown keys (usually typos). Used by every configuration loader.
+
+#include <cmath>
+#include <filesystem>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/status.h"
+
+namespace omniumi::sim {
+
+// A YAML mapping with the file and key path for messages; records which keys were used so that
+// unknown keys are reported.
+class YamlNode {
+ public:
+  YamlNode(YAML::Node node, std::string file, std::string path)
+      : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {
+    if (!node_.IsMap()) Fail("", "expected a mapping of keys to values");
+  }
+
+  [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
+    const std::string field = path_.empty() ? key : (key.empty() ? path_ : path_ + "." + key);
+    throw core::UserError(file_ + ": " + (field.empty() ? "" : field + ": ") + what);
+  }
+
+  bool Has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+
+  YAML::Node Get(const std::string& key, bool required) {
+    used_.insert(key);
+    YAML::Node v = node_[key];
+    if (!v && required) Fail(key, "missing required field");
+    return v;
+  }
+
+  double Number(const std::string& key, std::optional<double> fallback, double lo = -INFINITY,
+                double hi = INFINITY) {
+    YAML::Node v = Get(key, !fallback.has_value());
+    if (!v) return *fallback;
+    double x = 0.0;
+    if (!v.IsScalar() || !YAML::convert<double>::decode(v, x) || !std::isfinite(x)) {
+      Fail(key, "expected a finite number");
+    }
+    if (x < lo || x > hi) {
+      Fail(key, "value " + std::to_string(x) + " is outside [" + std::to_string(lo) + ", " +
+                    std::to_string(hi) + "]");
+    }
+    return x;
+  }
+
+  std::string String(const std::string& key, std::optional<std::string> fallback) {
+    YAML::Node v = Get(key, !fallback.has_value());
+    if (!v) return *fallback;
+    if (!v.IsScalar()) Fail(key, "expected a string");
+    return v.as<std::string>();
+  }
+
+  std::vector<double> Numbers(const std::string& key, std::optional<size_t> size,
+                              double lo = -INFINITY) {
+    YAML::Node v = Get(key, true);
+    if (!v.IsSequence()) Fail(key, "expected a list of numbers");
+    if (size && v.size() != *size) {
+      Fail(key, "expected " + std::to_string(*size) + " numbers, got " + std::to_string(v.size()));
+    }
+    std::vector<double> out;
+    for (size_t i = 0; i < v.size(); ++i) {
+      double x = 0.0;
+      if (!v[i].IsScalar() || !YAML::convert<double>::decode(v[i], x) || !std::isfinite(x)) {
+        Fail(key, "entry " + std::to_string(i) + " is not a finite number");
+      }
+      if (x < lo) Fail(key, "entry " + std::to_string(i) + " must be >= " + std::to_string(lo));
+      out.push_back(x);
+    }
+    return out;
+  }
+
+  std::vector<std::string> Strings(const std::string& key) {
+    YAML::Node v = Get(key, true);
+    if (!v.IsSequence() || v.size() == 0) Fail(key, "expected a non-empty list of names");
+    std::vector<std::string> out;
+    for (size_t i = 0; i < v.size(); ++i) {
+      if (!v[i].IsScalar()) Fail(key, "entry " + std::to_string(i) + " is not a name");
+      out.push_back(v[i].as<std::string>());
+    }
+    return out;
+  }
+
+  YamlNode Child(const std::string& key) {
+    return YamlNode(Get(key, true), file_, path_.empty() ? key : path_ + "." + key);
+  }
+
+  // Call after reading every field: unknown keys are errors (they are usually typos).
+  void Finish() const {
+    for (const auto& kv : node_) {
+      const auto key = kv.first.as<std::string>();
+      if (!used_.count(key)) Fail(key, "unknown key");
+    }
+  }
+
+ private:
+  YAML::Node node_;
+  std::string file_, path_;
+  std::set<std::string> used_;
+};
+
+// Parses a YAML file; missing file or syntax error -> core::UserError with the line.
+inline YAML::Node ParseYamlFile(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw core::UserError(path + ": file not found");
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw core::UserError(path + ": invalid YAML: " + e.msg + " (line " +
+                          std::to_string(e.mark.line + 1) + ")");
+  }
+}
+
+}  // namespace omniumi::sim
