@@ -22,7 +22,7 @@ void BM_RawStep(benchmark::State& state, const char* scene) {
 }
 
 void BM_TwinStep(benchmark::State& state, const char* scene) {
-  sim::Twin twin(sim::ResolveScene(scene), {1});
+  sim::Twin twin(sim::ResolveScene(scene), sim::Twin::Options::WithSeed(1));
   for (auto _ : state) twin.loop().Tick();
   state.SetItemsProcessed(state.iterations());
 }

@@ -71,6 +71,7 @@ struct RunArgs {
   double seconds = 0.0;
   std::uint64_t seed = 0;
   std::string log;
+  std::string controller;
 };
 
 int CmdList() {
@@ -149,7 +150,10 @@ int CmdRun(const RunArgs& a) {
   const sim::SceneConfig cfg = sim::ResolveScene(a.scene);
   std::unique_ptr<AtomicFile> log;
   if (!a.log.empty()) log = std::make_unique<AtomicFile>(a.log);
-  sim::Twin twin(cfg, {a.seed});
+  if (!a.controller.empty() && !cfg.arm) {
+    throw core::UserError("--controller: scene '" + cfg.name + "' has no arm");
+  }
+  sim::Twin twin(cfg, {a.seed, a.controller});
   const mjModel* m = twin.model();
   mjData* d = twin.data();
 
@@ -197,6 +201,10 @@ int CmdRun(const RunArgs& a) {
   if (tty && total >= 10000) std::fprintf(stderr, "\r%40s\r", "");
   if (log) log->Commit();
 
+  if (cfg.arm) {
+    std::printf("arm controller: %s\n",
+                (a.controller.empty() ? cfg.arm->controller : a.controller).c_str());
+  }
   std::printf(
       "scene %s: simulated %.3f s in %.3f s wall, real-time factor %.1fx (%ld steps of %g s)\n",
       cfg.name.c_str(), d->time, wall, wall > 0 ? d->time / wall : 0.0, twin.loop().ticks(),
@@ -239,6 +247,10 @@ int RunCli(int argc, const char* const* argv) {
   run->add_option("--seed", ra.seed, "Random seed (hand motion, later randomisation)")
       ->default_val(0);
   run->add_option("--log", ra.log, "Write a CSV of time, qpos (and flange position) per step");
+  run->add_option("--controller", ra.controller,
+                  "Arm execution path: joint (joint impedance), hybrid (the paper's virtual-target "
+                  "law), cartesian (franka-style), admittance; default: the scene's")
+      ->check(CLI::IsMember({"joint", "hybrid", "cartesian", "admittance"}));
 
   KinematicsArgs ka;
   auto* kin = app.add_subcommand(

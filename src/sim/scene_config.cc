@@ -83,6 +83,12 @@ SceneConfig LoadSceneConfig(const std::string& yaml_path) {
     arm.tau_rate_limit = a.Number("tau_rate_limit", 1000.0, 0.0);
     arm.rate_hz = a.Number("rate_hz", 1000.0, 1e-3);
     arm.flange_site = a.String("flange_site", std::string("flange"));
+    arm.controller = a.String("controller", arm.controller);
+    if (a.Has("tool_offset")) arm.tool_offset = a.Numbers("tool_offset", 3);
+    if (a.Has("cartesian_stiffness"))
+      arm.cartesian_stiffness = a.Numbers("cartesian_stiffness", 3, 0.0);
+    if (a.Has("rotational_stiffness"))
+      arm.rotational_stiffness = a.Numbers("rotational_stiffness", 3, 0.0);
     a.Finish();
     c.arm = arm;
   }

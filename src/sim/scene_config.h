@@ -29,6 +29,12 @@ struct ArmConfig {
   double tau_rate_limit = 1000.0;  // N m/s
   double rate_hz = 1000.0;
   std::string flange_site = "flange";
+  // Execution path: "joint" (joint impedance to `home`), or a Cartesian path holding the TCP
+  // pose at `home` ("hybrid", "cartesian", "admittance"; see control/execution.h).
+  std::string controller = "joint";
+  std::vector<double> tool_offset{0.0, 0.0, 0.1207};  // m, flange -> TCP (F/T 15.7 + 105 mm)
+  std::vector<double> cartesian_stiffness{2000.0, 2000.0, 2000.0};  // N/m
+  std::vector<double> rotational_stiffness{150.0, 150.0, 150.0};    // N m/rad
 };
 
 struct GripperConfig {

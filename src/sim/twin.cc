@@ -27,7 +27,8 @@ Twin::Twin(const SceneConfig& config, const Options& options) : config_(config) 
   }
   mj_forward(model_.get(), data_.get());
   loop_ = std::make_unique<Loop>(model_.get(), data_.get());
-  if (config.arm) WireArm(*config.arm);
+  if (config.arm)
+    WireArm(*config.arm, options.controller.empty() ? config.arm->controller : options.controller);
   if (config.gripper) WireGripper(*config.gripper);
   if (config.hand) WireHand(*config.hand, options.seed);
   const WarningReport w = TakeMujocoWarnings();
@@ -35,7 +36,7 @@ Twin::Twin(const SceneConfig& config, const Options& options) : config_(config) 
   if (!w.last.empty()) last_handler_warning_ = w.last;
 }
 
-void Twin::WireArm(const ArmConfig& arm) {
+void Twin::WireArm(const ArmConfig& arm, const std::string& controller) {
   const std::string& where = config_.yaml_path;
   robot_ = std::make_unique<control::RobotModel>(
       control::RobotModel::FromUrdfFile(arm.urdf, arm.base_link, arm.tip_link));
@@ -46,21 +47,60 @@ void Twin::WireArm(const ArmConfig& arm) {
   }
   arm_ = std::make_unique<MujocoArm>(model_.get(), data_.get(), arm.joints, arm.actuators,
                                      config_.mjcf_path);
-  control::JointImpedanceController::Spec spec;
-  spec.stiffness = Eigen::Map<const Eigen::VectorXd>(arm.stiffness.data(), robot_->nq());
-  spec.damping = Eigen::Map<const Eigen::VectorXd>(arm.damping.data(), robot_->nq());
-  spec.tau_rate_limit = arm.tau_rate_limit;
-  arm_ctrl_ = std::make_unique<control::JointImpedanceController>(*robot_, spec);
-  const Eigen::VectorXd home = Eigen::Map<const Eigen::VectorXd>(arm.home.data(), robot_->nq());
-  (void)arm_ctrl_->SetTarget(home, Eigen::VectorXd::Zero(robot_->nq()));
   arm_state_.Resize(robot_->nq());
   arm_cmd_.Resize(robot_->nq());
   flange_site_ = RequireId(model_.get(), mjOBJ_SITE, arm.flange_site, config_.mjcf_path);
-
+  const Eigen::VectorXd home = Eigen::Map<const Eigen::VectorXd>(arm.home.data(), robot_->nq());
   loop_->Add("arm.read", Stage::kRead, arm.rate_hz,
              [this](double t, double) { return arm_->Read(t, &arm_state_); });
-  loop_->Add("arm.impedance", Stage::kUpdate, arm.rate_hz,
-             [this](double t, double) { return arm_ctrl_->Update(t, arm_state_, &arm_cmd_); });
+
+  if (controller == "joint") {
+    control::JointImpedanceController::Spec spec;
+    spec.stiffness = Eigen::Map<const Eigen::VectorXd>(arm.stiffness.data(), robot_->nq());
+    spec.damping = Eigen::Map<const Eigen::VectorXd>(arm.damping.data(), robot_->nq());
+    spec.tau_rate_limit = arm.tau_rate_limit;
+    arm_ctrl_ = std::make_unique<control::JointImpedanceController>(*robot_, spec);
+    (void)arm_ctrl_->SetTarget(home, Eigen::VectorXd::Zero(robot_->nq()));
+    loop_->Add("arm.joint_impedance", Stage::kUpdate, arm.rate_hz,
+               [this](double t, double) { return arm_ctrl_->Update(t, arm_state_, &arm_cmd_); });
+  } else {
+    const control::ExecutionPath path = control::ParseExecutionPath(controller);
+    Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
+    tool.translation() = Eigen::Map<const Eigen::Vector3d>(arm.tool_offset.data());
+    robot_->AppendToolFrame(tool);
+    control::ExecutionSpecs specs;
+    const Eigen::Vector3d k_rot =
+        Eigen::Map<const Eigen::Vector3d>(arm.rotational_stiffness.data());
+    specs.hybrid.rot_stiffness = k_rot;
+    specs.hybrid.joint_damping = Eigen::VectorXd::Constant(robot_->nq(), 2.0);
+    specs.hybrid.tau_rate_limit = arm.tau_rate_limit;
+    specs.cartesian.rot_stiffness = k_rot;
+    specs.cartesian.tau_rate_limit = arm.tau_rate_limit;
+    arm_exec_ = control::MakeExecution(path, *robot_, specs);
+    control::KinematicsData kin(*robot_);
+    control::ForwardKinematics(*robot_, kin, home);
+    const Eigen::Vector3d k = Eigen::Map<const Eigen::Vector3d>(arm.cartesian_stiffness.data());
+    (void)arm_exec_->SetTarget(kin.tip_pose, k);
+    // External force for the admittance path: the F/T reading in the base frame, tared on the
+    // first tick (payload identification and gravity compensation replace the tare later).
+    const mjModel* m = model_.get();
+    if (mj_name2id(m, mjOBJ_SENSOR, "ft_force") >= 0 &&
+        mj_name2id(m, mjOBJ_SENSOR, "ft_torque") >= 0) {
+      ft_ = std::make_unique<MujocoForceTorque>(m, data_.get(), "ft_force", "ft_torque",
+                                                config_.mjcf_path);
+      ft_site_ = m->sensor_objid[mj_name2id(m, mjOBJ_SENSOR, "ft_force")];
+    }
+    loop_->Add("arm." + controller, Stage::kUpdate, arm.rate_hz, [this](double t, double) {
+      if (ft_) {
+        (void)ft_->Read(t, &ft_sample_);
+        const Eigen::Vector3d f =
+            -(SitePose(data_.get(), ft_site_).linear() * ft_sample_.w.head<3>());
+        if (loop_->ticks() <= 1) ft_tare_ = f;  // tick 0 still has zero torques applied
+        f_ext_ = f - ft_tare_;
+      }
+      return arm_exec_->Update(t, arm_state_, f_ext_, &arm_cmd_);
+    });
+  }
   loop_->Add("arm.write", Stage::kWrite, arm.rate_hz,
              [this](double t, double) { return arm_->Write(t, arm_cmd_); });
 }

@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include "control/execution.h"
 #include "control/gripper_position.h"
 #include "control/joint_impedance.h"
 #include "control/robot_model.h"
@@ -25,6 +26,12 @@ class Twin {
  public:
   struct Options {
     std::uint64_t seed = 0;
+    std::string controller;  // overrides the scene's arm.controller when not empty
+    static Options WithSeed(std::uint64_t s) {
+      Options o;
+      o.seed = s;
+      return o;
+    }
   };
 
   // Loads and wires the scene. Throws core::UserError for bad files or names.
@@ -48,7 +55,7 @@ class Twin {
   [[nodiscard]] std::string warning_summary() const;
 
  private:
-  void WireArm(const ArmConfig& arm);
+  void WireArm(const ArmConfig& arm, const std::string& controller);
   void WireGripper(const GripperConfig& gripper);
   void WireHand(const HandConfig& hand, std::uint64_t seed);
 
@@ -63,6 +70,11 @@ class Twin {
   std::unique_ptr<control::RobotModel> robot_;
   std::unique_ptr<MujocoArm> arm_;
   std::unique_ptr<control::JointImpedanceController> arm_ctrl_;
+  std::unique_ptr<control::CartesianExecution> arm_exec_;
+  std::unique_ptr<MujocoForceTorque> ft_;
+  hal::WrenchSample ft_sample_;
+  Eigen::Vector3d ft_tare_ = Eigen::Vector3d::Zero(), f_ext_ = Eigen::Vector3d::Zero();
+  int ft_site_ = -1;
   hal::ArmState arm_state_;
   hal::ArmCommand arm_cmd_;
   int flange_site_ = -1;

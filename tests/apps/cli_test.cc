@@ -22,7 +22,8 @@ struct Result {
   std::string out, err;
 };
 
-Result RunCliCaptured(std::vector<std::string> args) {
+Result RunCliCaptured(
+    std::vector<std::string> args) {  // NOLINT(performance-unnecessary-value-param)
   args.insert(args.begin(), "omniumi");
   std::vector<const char*> argv;
   for (const auto& a : args) argv.push_back(a.c_str());
@@ -180,6 +181,26 @@ TEST_F(Cli, LogInMissingDirectory) {
   ExpectUserError(RunCliCaptured({"run", "--scene", "arm_home", "--seconds", "1", "--log",
                                   (dir_ / "no/dir/log.csv").string()}),
                   "--log: directory");
+}
+
+}  // namespace
+}  // namespace omniumi::app
+
+namespace omniumi::app {
+namespace {
+
+TEST(CliController, SelectsTheExecutionPathPerRun) {
+  const Result r = RunCliCaptured(
+      {"run", "--scene", "arm_home", "--seconds", "0.5", "--controller", "cartesian"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("arm controller: cartesian"), std::string::npos) << r.out;
+  const Result bad =
+      RunCliCaptured({"run", "--scene", "arm_home", "--seconds", "0.5", "--controller", "force"});
+  EXPECT_EQ(bad.code, 2);
+  const Result no_arm = RunCliCaptured(
+      {"run", "--scene", "handheld_free", "--seconds", "0.5", "--controller", "hybrid"});
+  EXPECT_EQ(no_arm.code, 2);
+  EXPECT_NE(no_arm.err.find("has no arm"), std::string::npos);
 }
 
 }  // namespace

@@ -39,7 +39,7 @@ class BadSceneConfig : public ::testing::Test {
     std::ofstream(path) << yaml;
     try {
       const SceneConfig c = LoadSceneConfig(path);
-      Twin twin(c, {0});
+      Twin twin(c, Twin::Options::WithSeed(0));
     } catch (const core::UserError& e) {
       return e.what();
     }

@@ -10,7 +10,7 @@ namespace omniumi::sim {
 namespace {
 
 TEST(Twin, ArmHomeHoldsTheFlangeWithin2mmFor5s) {
-  Twin twin(ResolveScene("arm_home"), {0});
+  Twin twin(ResolveScene("arm_home"), Twin::Options::WithSeed(0));
   const Eigen::Vector3d p0 = twin.FlangePose()->translation();
   double worst = 0.0;
   twin.Run(5.0, [&] { worst = std::max(worst, (twin.FlangePose()->translation() - p0).norm()); });
@@ -25,14 +25,14 @@ TEST(Twin, SoftGainsStillHoldBecauseGravityComesFromTheUrdfModel) {
   SceneConfig cfg = ResolveScene("arm_home");
   cfg.arm->stiffness.assign(7, 60.0);
   cfg.arm->damping.assign(7, 10.0);
-  Twin twin(cfg, {0});
+  Twin twin(cfg, Twin::Options::WithSeed(0));
   const Eigen::Vector3d p0 = twin.FlangePose()->translation();
   twin.Run(2.0);
   EXPECT_LT((twin.FlangePose()->translation() - p0).norm(), 2e-3);
 }
 
 TEST(Twin, HandheldFreeMovesWithoutWarningsAndCyclesTheGripper) {
-  Twin twin(ResolveScene("handheld_free"), {3});
+  Twin twin(ResolveScene("handheld_free"), Twin::Options::WithSeed(3));
   const int handle = RequireId(twin.model(), mjOBJ_BODY, "handle", "test");
   const int tendon = RequireId(twin.model(), mjOBJ_TENDON, "gripper_travel", "test");
   const Eigen::Vector3d p0 = BodyPose(twin.data(), handle).translation();
@@ -53,7 +53,7 @@ TEST(Twin, HandheldFreeMovesWithoutWarningsAndCyclesTheGripper) {
 }
 
 std::vector<std::uint64_t> Trajectory(const std::string& scene, std::uint64_t seed) {
-  Twin twin(ResolveScene(scene), {seed});
+  Twin twin(ResolveScene(scene), Twin::Options::WithSeed(seed));
   std::vector<std::uint64_t> hashes;
   twin.Run(2.0, [&] { hashes.push_back(twin.StateHash()); });
   return hashes;
@@ -75,7 +75,7 @@ TEST(Twin, TheSeedMatters) {
 class EveryScene : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryScene, LoadsAndStaysStableFor10sWithoutWarnings) {
-  Twin twin(ResolveScene(GetParam()), {1});
+  Twin twin(ResolveScene(GetParam()), Twin::Options::WithSeed(1));
   twin.Run(10.0);
   EXPECT_EQ(twin.warning_count(), 0) << twin.warning_summary();
   for (int i = 0; i < twin.model()->nq; ++i) ASSERT_TRUE(std::isfinite(twin.data()->qpos[i]));
@@ -99,7 +99,7 @@ TEST(Twin, ForceTorqueSensorCarriesTheGripperWeightInBothScenes) {
   for (const std::string scene : {"arm_home", "handheld_free"}) {
     SceneConfig cfg = ResolveScene(scene);
     cfg.hand.reset();  // hold still
-    Twin twin(cfg, {0});
+    Twin twin(cfg, Twin::Options::WithSeed(0));
     twin.Run(1.0);
     MujocoForceTorque ft(twin.model(), twin.data(), "ft_force", "ft_torque", scene);
     hal::WrenchSample w;
@@ -107,6 +107,35 @@ TEST(Twin, ForceTorqueSensorCarriesTheGripperWeightInBothScenes) {
     // Tool side of the sensor: F/T tool half (0.046 kg) + gripper (0.60 kg).
     EXPECT_NEAR(w.w.head<3>().norm(), 0.646 * 9.81, 0.02 * 0.646 * 9.81) << scene;
   }
+}
+
+}  // namespace
+}  // namespace omniumi::sim
+
+namespace omniumi::sim {
+namespace {
+
+class ArmControllers : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ArmControllers, EveryExecutionPathHoldsArmHomeWithin2mm) {
+  Twin::Options opt;
+  opt.controller = GetParam();
+  Twin twin(ResolveScene("arm_home"), opt);
+  const Eigen::Vector3d p0 = twin.FlangePose()->translation();
+  double worst = 0.0;
+  twin.Run(5.0, [&] { worst = std::max(worst, (twin.FlangePose()->translation() - p0).norm()); });
+  EXPECT_LT(worst, 2e-3) << GetParam();
+  EXPECT_EQ(twin.loop().faults(), 0) << twin.loop().first_fault();
+  EXPECT_EQ(twin.warning_count(), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Paths, ArmControllers,
+                         ::testing::Values("joint", "hybrid", "cartesian", "admittance"));
+
+TEST(ArmControllersErrors, UnknownControllerIsAUserError) {
+  Twin::Options opt;
+  opt.controller = "force";
+  EXPECT_THROW(Twin(ResolveScene("arm_home"), opt), core::UserError);
 }
 
 }  // namespace
