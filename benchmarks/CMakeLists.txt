@@ -1,5 +1,5 @@
 # Google Benchmarks: speed targets are measured here against a baseline in the same run
 # (raw MuJoCo stepping), never as timed unit tests.
-add_executable(omniumi_benchmarks step_benchmark.cc control_benchmark.cc)
+add_executable(omniumi_benchmarks step_benchmark.cc control_benchmark.cc sensing_benchmark.cc)
 target_link_libraries(omniumi_benchmarks PRIVATE omniumi_sim benchmark::benchmark benchmark::benchmark_main)
 omniumi_warnings(omniumi_benchmarks)

@@ -20,7 +20,7 @@ omniumi_test(hal_test SOURCES hal/clock_test.cc DEPS omniumi_hal LABEL unit)
 omniumi_test(sim_test
              SOURCES sim/mujoco_errors_test.cc sim/model_test.cc sim/loop_test.cc
                      sim/arm_model_test.cc sim/twin_test.cc sim/scene_config_test.cc
-                     sim/control_sim_test.cc
+                     sim/control_sim_test.cc sim/sensing_sim_test.cc
              DEPS omniumi_sim omniumi_urdfdom LABEL integration)
 target_compile_definitions(sim_test PRIVATE OMNIUMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 omniumi_test(cli_test SOURCES apps/cli_test.cc apps/kinematics_cli_test.cc

@@ -12,7 +12,8 @@
      r_g * theta / 2), so a motor torque tau squeezes with F = tau / r_g on each pad (paper eq.
      internal_force_estimation). Finger slides: q = closing travel of each finger (0 = open),
      width = 0.076 m - q_left - q_right. Reflected motor inertia = slide armature; gearbox
-     friction = frictionloss (Coulomb, 0.3 N per finger) + damping (viscous, 2 N s/m).
+     friction = frictionloss (Coulomb, 0.1 N per finger: a backdrivable transmission) + damping
+     (viscous, 2 N s/m).
      Masses: housing (motor, gearbox, electronics) 0.48 kg, each finger 0.05 kg + gel pad 0.01 kg.
      Each finger carries a biomimetic pad with a tactile gel (site pad_left / pad_right: origin at
      the gel surface centre, z = inward normal). -->

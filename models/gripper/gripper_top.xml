@@ -8,7 +8,7 @@
   <default>
     <default class="gripper">
       <joint type="slide" range="0 0.038" limited="true" armature="0.5" damping="2.0"
-             frictionloss="0.3"/>
+             frictionloss="0.1"/>
       <geom contype="1" conaffinity="1" group="1" rgba="0.2 0.2 0.22 1" condim="3"/>
       <site group="3" rgba="0 0.6 1 1"/>
       <default class="gripper_pad">

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include <mujoco/mujoco.h>
@@ -18,6 +19,7 @@
 #include "control/robot_model.h"
 
 #include "core/status.h"
+#include "sim/ft_calibration.h"
 #include "sim/mujoco_errors.h"
 #include "sim/scene.h"
 #include "sim/twin.h"
@@ -146,6 +148,91 @@ int CmdKinematics(const KinematicsArgs& a) {
   return 0;
 }
 
+struct CalibrateFtArgs {
+  int poses = 10;
+  double seconds_per_pose = 1.0;
+  std::uint64_t seed = 0;
+  std::string out, profile;
+};
+
+// Writes `text` to DIR/name through a temporary file renamed into place.
+void WriteFileAtomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream os(tmp);
+    os << text;
+    if (!os) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, path);
+}
+
+nlohmann::json Vec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+int CmdCalibrateFt(const CalibrateFtArgs& a) {
+  std::error_code ec;
+  fs::create_directories(a.out, ec);
+  if (ec || !fs::is_directory(a.out))
+    throw core::UserError("--out: cannot create directory " + a.out);
+  sim::FtCalibrationOptions o;
+  o.poses = a.poses;
+  o.seconds_per_pose = a.seconds_per_pose;
+  o.seed = a.seed;
+  o.profile_path = a.profile;
+  const auto res = sim::RunFtCalibration(
+      o, [](int k, int n) { std::fprintf(stderr, "calibrate-ft: pose %d/%d\n", k + 1, n); });
+  nlohmann::json j;
+  j["poses"] = a.poses;
+  j["seconds_per_pose"] = a.seconds_per_pose;
+  j["seed"] = a.seed;
+  j["frame"] = "sensor (ft_site): force load on the sensor, N";
+  j["raw_spread_N"] = Vec3(res.raw_spread);
+  j["compensated_spread_N"] = Vec3(res.compensated_spread);
+  j["mass_true_kg"] = res.truth.mass;
+  j["mass_identified_kg"] = res.identified.mass;
+  j["com_true_m"] = Vec3(res.truth.com);
+  j["com_identified_m"] = Vec3(res.identified.com);
+  j["force_bias_true_N"] = Vec3(res.truth.force_bias);
+  j["force_bias_identified_N"] = Vec3(res.identified.force_bias);
+  j["torque_bias_true_Nm"] = Vec3(res.truth.torque_bias);
+  j["torque_bias_identified_Nm"] = Vec3(res.identified.torque_bias);
+  j["fit_rms_residual"] = res.rms_residual;
+  j["contacts_while_recording"] = res.contacts;
+  std::ostringstream csv;
+  csv.precision(9);
+  csv << "pose,time,raw_fx,raw_fy,raw_fz,raw_tx,raw_ty,raw_tz,comp_fx,comp_fy,comp_fz,comp_tx,comp_"
+         "ty,comp_tz\n";
+  for (const auto& s : res.samples) {
+    csv << s.pose << ',' << s.t;
+    for (int i = 0; i < 6; ++i) csv << ',' << s.raw[i];
+    for (int i = 0; i < 6; ++i) csv << ',' << s.compensated[i];
+    csv << '\n';
+  }
+  const fs::path dir(a.out);
+  WriteFileAtomically(dir / "samples.csv", csv.str());
+  WriteFileAtomically(dir / "summary.json", j.dump(2) + "\n");
+  const std::string script = sim::DataDir() + "/scripts/plot_ft_calibration.py";
+  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + a.out + "'";
+  const int plot_rc = std::system(cmd.c_str());
+  std::printf("raw force spread over %d poses (sensor frame): [%.3f, %.3f, %.3f] N\n", a.poses,
+              res.raw_spread.x(), res.raw_spread.y(), res.raw_spread.z());
+  std::printf("compensated spread:                         [%.3f, %.3f, %.3f] N\n",
+              res.compensated_spread.x(), res.compensated_spread.y(), res.compensated_spread.z());
+  std::printf("payload mass: true %.4f kg, identified %.4f kg (%+.2f %%)\n", res.truth.mass,
+              res.identified.mass, 100.0 * (res.identified.mass / res.truth.mass - 1.0));
+  std::printf("payload com:  true [%.4f, %.4f, %.4f] m, identified [%.4f, %.4f, %.4f] m\n",
+              res.truth.com.x(), res.truth.com.y(), res.truth.com.z(), res.identified.com.x(),
+              res.identified.com.y(), res.identified.com.z());
+  std::printf("results: %s/summary.json, %s/samples.csv%s\n", a.out.c_str(), a.out.c_str(),
+              plot_rc == 0 ? (", " + a.out + "/forces.png").c_str() : "");
+  if (plot_rc != 0) {
+    std::fprintf(stderr,
+                 "omniumi: plot failed (%s); run scripts/install-deps for python3-matplotlib\n",
+                 cmd.c_str());
+    return 1;
+  }
+  return 0;
+}
+
 int CmdRun(const RunArgs& a) {
   const sim::SceneConfig cfg = sim::ResolveScene(a.scene);
   std::unique_ptr<AtomicFile> log;
@@ -263,6 +350,23 @@ int RunCli(int argc, const char* const* argv) {
       ->delimiter(',');
   kin->add_flag("--json", ka.json, "Print JSON instead of text");
 
+  CalibrateFtArgs ca;
+  auto* cal = app.add_subcommand(
+      "calibrate-ft",
+      "Paper Sec. 4.1 in the twin: F/T payload identification over static poses, raw vs "
+      "compensated forces");
+  cal->add_option("--poses", ca.poses, "Number of static orientations (>= 6)")
+      ->default_val(10)
+      ->check(CLI::Range(6, 100));
+  cal->add_option("--seconds-per-pose", ca.seconds_per_pose, "Recording time at each pose (s)")
+      ->default_val(1.0)
+      ->check(CLI::PositiveNumber);
+  cal->add_option("--seed", ca.seed, "Seed of the sensor's bias and noise")->default_val(0);
+  cal->add_option("--profile", ca.profile,
+                  "Sensor profile YAML (default models/sensors/default.yaml)");
+  cal->add_option("--out", ca.out, "Output directory (summary.json, samples.csv, forces.png)")
+      ->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -274,7 +378,8 @@ int RunCli(int argc, const char* const* argv) {
   } catch (const CLI::ParseError& e) {
     std::string msg = e.what();
     if (argc > 1 && argv[1][0] != '-' && app.get_subcommands().empty()) {
-      msg = std::string("unknown subcommand '") + argv[1] + "' (expected: list, run, kinematics)";
+      msg = std::string("unknown subcommand '") + argv[1] +
+            "' (expected: list, run, kinematics, calibrate-ft)";
     }
     for (char& c : msg) {
       if (c == '\n') c = ' ';
@@ -288,6 +393,7 @@ int RunCli(int argc, const char* const* argv) {
     if (*list) return CmdList();
     if (*run) return CmdRun(ra);
     if (*kin) return CmdKinematics(ka);
+    if (*cal) return CmdCalibrateFt(ca);
   } catch (const core::UserError& e) {
     std::fprintf(stderr, "omniumi: error: %s\n", e.what());
     return 2;

@@ -205,3 +205,35 @@ TEST(CliController, SelectsTheExecutionPathPerRun) {
 
 }  // namespace
 }  // namespace omniumi::app
+
+namespace omniumi::app {
+namespace {
+
+TEST(CliCalibrateFt, WritesSummaryCsvAndPlot) {
+  const fs::path out = fs::path(::testing::TempDir()) / ("calib_" + std::to_string(::getpid()));
+  const Result r = RunCliCaptured(
+      {"calibrate-ft", "--poses", "6", "--seconds-per-pose", "0.3", "--out", out.string()});
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("payload mass: true 0.6460 kg"), std::string::npos) << r.out;
+  std::ifstream js(out / "summary.json");
+  const std::string summary((std::istreambuf_iterator<char>(js)), {});
+  for (const char* key : {"raw_spread_N", "compensated_spread_N", "mass_true_kg",
+                          "mass_identified_kg", "com_true_m", "com_identified_m"}) {
+    EXPECT_NE(summary.find(std::string("\"") + key + "\""), std::string::npos) << key;
+  }
+  EXPECT_GT(fs::file_size(out / "samples.csv"), 1000u);
+  ASSERT_TRUE(fs::exists(out / "forces.png"));
+  EXPECT_GT(fs::file_size(out / "forces.png"), 10000u);  // a real plot, not an empty file
+  fs::remove_all(out);
+}
+
+TEST(CliCalibrateFt, BadFlagsAreUserErrors) {
+  EXPECT_EQ(RunCliCaptured({"calibrate-ft", "--poses", "3", "--out", "/tmp/x"}).code, 2);
+  EXPECT_EQ(RunCliCaptured({"calibrate-ft", "--seconds-per-pose", "-1", "--out", "/tmp/x"}).code,
+            2);
+  EXPECT_EQ(RunCliCaptured({"calibrate-ft"}).code, 2);
+  EXPECT_EQ(RunCliCaptured({"calibrate-ft", "--out", "/proc/nope/dir"}).code, 2);
+}
+
+}  // namespace
+}  // namespace omniumi::app

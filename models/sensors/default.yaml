@@ -1,0 +1,15 @@
+# omniumi sensor profile: noise, bias, drift, range and rates of the simulated transducers.
+# Values follow public data sheets of the device classes; every field is required.
+ft:                                   # 6-axis F/T, Mini45 class (ATI SI-145-5 calibration)
+  rate_hz: 1000
+  noise_force_N: 0.03                 # white noise std per axis (resolution 1/16 N)
+  noise_torque_Nm: 0.0005             # (resolution 1/752 N m)
+  bias_force_N: 1.5                   # std of the per-device zero offset drawn from the seed
+  bias_torque_Nm: 0.03
+  drift_force_N_per_sqrt_s: 0.001     # random-walk drift (thermal), N per sqrt(s)
+  drift_torque_Nm_per_sqrt_s: 0.00002
+  range_force_N: [145, 145, 290]      # saturation, x y z
+  range_torque_Nm: [5, 5, 5]
+motor_current:                        # gripper motor driver's current sensor
+  noise_A: 0.01                       # white noise std
+  quantization_A: 0.002               # LSB of the current reading (12-bit over +-4 A)

@@ -1,0 +1,82 @@
+#include "sim/sensor_models.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/model.h"
+#include "sim/scene.h"
+#include "sim/yaml_node.h"
+
+namespace omniumi::sim {
+
+SensorProfile LoadSensorProfile(const std::string& yaml_path) {
+  YamlNode root(ParseYamlFile(yaml_path), yaml_path, "");
+  SensorProfile p;
+  p.path = yaml_path;
+  {
+    YamlNode f = root.Child("ft");
+    p.ft.rate_hz = f.Number("rate_hz", std::nullopt, 1e-3);
+    p.ft.noise_force = f.Number("noise_force_N", std::nullopt, 0.0);
+    p.ft.noise_torque = f.Number("noise_torque_Nm", std::nullopt, 0.0);
+    p.ft.bias_force = f.Number("bias_force_N", std::nullopt, 0.0);
+    p.ft.bias_torque = f.Number("bias_torque_Nm", std::nullopt, 0.0);
+    p.ft.drift_force = f.Number("drift_force_N_per_sqrt_s", std::nullopt, 0.0);
+    p.ft.drift_torque = f.Number("drift_torque_Nm_per_sqrt_s", std::nullopt, 0.0);
+    const auto rf = f.Numbers("range_force_N", 3, 1e-9);
+    const auto rt = f.Numbers("range_torque_Nm", 3, 1e-9);
+    std::copy(rf.begin(), rf.end(), p.ft.range_force.begin());
+    std::copy(rt.begin(), rt.end(), p.ft.range_torque.begin());
+    f.Finish();
+  }
+  {
+    YamlNode c = root.Child("motor_current");
+    p.motor_current.noise = c.Number("noise_A", std::nullopt, 0.0);
+    p.motor_current.quantization = c.Number("quantization_A", std::nullopt, 0.0);
+    c.Finish();
+  }
+  root.Finish();
+  return p;
+}
+
+std::string DefaultSensorProfilePath() { return DataDir() + "/models/sensors/default.yaml"; }
+
+SimForceTorqueSensor::SimForceTorqueSensor(const mjModel* m, const mjData* d,
+                                           const FtProfile& profile, std::uint64_t seed,
+                                           std::uint64_t episode, const std::string& model_name)
+    : d_(d), p_(profile), noise_(seed, episode, "ft_noise") {
+  const int f = RequireId(m, mjOBJ_SENSOR, "ft_force", model_name);
+  const int tq = RequireId(m, mjOBJ_SENSOR, "ft_torque", model_name);
+  force_adr_ = m->sensor_adr[f];
+  torque_adr_ = m->sensor_adr[tq];
+  site_ = m->sensor_objid[f];
+  core::Rng bias(seed, episode, "ft_bias");
+  for (int i = 0; i < 3; ++i) bias_[i] = bias.Normal(0.0, p_.bias_force);
+  for (int i = 3; i < 6; ++i) bias_[i] = bias.Normal(0.0, p_.bias_torque);
+}
+
+hal::Status SimForceTorqueSensor::Read(double t, hal::WrenchSample* sample) {
+  const double dt = t_prev_ < 0.0 ? 0.0 : std::max(t - t_prev_, 0.0);
+  t_prev_ = t;
+  const double sq = std::sqrt(dt);
+  sample->stamp = t;
+  for (int i = 0; i < 3; ++i) {
+    drift_[i] += noise_.Normal(0.0, p_.drift_force * sq);
+    drift_[3 + i] += noise_.Normal(0.0, p_.drift_torque * sq);
+    const double f =
+        -d_->sensordata[force_adr_ + i] + bias_[i] + drift_[i] + noise_.Normal(0.0, p_.noise_force);
+    const double tq = -d_->sensordata[torque_adr_ + i] + bias_[3 + i] + drift_[3 + i] +
+                      noise_.Normal(0.0, p_.noise_torque);
+    const auto k = static_cast<size_t>(i);
+    sample->w[i] = std::clamp(f, -p_.range_force[k], p_.range_force[k]);
+    sample->w[3 + i] = std::clamp(tq, -p_.range_torque[k], p_.range_torque[k]);
+  }
+  return hal::Status::Ok();
+}
+
+double CurrentSensorModel::Measure(double current) {
+  double i = current + rng_.Normal(0.0, p_.noise);
+  if (p_.quantization > 0.0) i = p_.quantization * std::round(i / p_.quantization);
+  return i;
+}
+
+}  // namespace omniumi::sim

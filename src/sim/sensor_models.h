@@ -1,0 +1,71 @@
+#pragma once
+// Simulated transducers with the imperfections of real ones, driven by MuJoCo's ideal signals,
+// and the sensor profile (models/sensors/*.yaml) that parameterises them.
+//
+// F/T: w_raw = -(MuJoCo force/torque at ft_site) (the load the tool puts on the sensor: its
+// weight and inertia plus every contact on the gripper) + per-device bias (drawn once from the
+// seed) + random-walk drift + white noise, clamped to the range. Motor current: the driver's
+// current (ideal current loop) + white noise, quantised.
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include <mujoco/mujoco.h>
+
+#include "core/rng.h"
+#include "core/rotation.h"
+#include "hal/devices.h"
+
+namespace omniumi::sim {
+
+struct FtProfile {
+  double rate_hz = 1000, noise_force = 0, noise_torque = 0, bias_force = 0, bias_torque = 0;
+  double drift_force = 0, drift_torque = 0;
+  std::array<double, 3> range_force{}, range_torque{};
+};
+struct CurrentProfile {
+  double noise = 0, quantization = 0;
+};
+struct SensorProfile {
+  std::string path;
+  FtProfile ft;
+  CurrentProfile motor_current;
+};
+
+// Validated load: unknown key, missing field or negative noise -> core::UserError naming it.
+SensorProfile LoadSensorProfile(const std::string& yaml_path);
+std::string DefaultSensorProfilePath();  // <data dir>/models/sensors/default.yaml
+
+class SimForceTorqueSensor final : public hal::ForceTorqueSensor {
+ public:
+  // seed/episode give the device's bias and the noise stream.
+  SimForceTorqueSensor(const mjModel* m, const mjData* d, const FtProfile& profile,
+                       std::uint64_t seed, std::uint64_t episode, const std::string& model_name);
+  hal::Status Read(double t, hal::WrenchSample* sample) override;
+  [[nodiscard]] const core::Vector6d& bias() const { return bias_; }
+  [[nodiscard]] int site() const { return site_; }
+
+ private:
+  const mjData* d_;
+  FtProfile p_;
+  int force_adr_ = -1, torque_adr_ = -1, site_ = -1;
+  core::Rng noise_;
+  core::Vector6d bias_ = core::Vector6d::Zero(), drift_ = core::Vector6d::Zero();
+  double t_prev_ = -1.0;
+};
+
+// Measured motor current from the commanded one.
+class CurrentSensorModel {
+ public:
+  CurrentSensorModel(const CurrentProfile& p, std::uint64_t seed, std::uint64_t episode,
+                     const std::string& stream)
+      : p_(p), rng_(seed, episode, stream) {}
+  double Measure(double current);
+
+ private:
+  CurrentProfile p_;
+  core::Rng rng_;
+};
+
+}  // namespace omniumi::sim

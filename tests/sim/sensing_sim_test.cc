@@ -1,0 +1,120 @@
+// The sensing chain on MuJoCo signals: F/T calibration (paper Sec. 4.1) and grasp force from
+// motor current against MuJoCo's true contact forces.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include <unistd.h>
+
+#include "core/status.h"
+#include "sensors/grasp_force.h"
+#include "sim/ft_calibration.h"
+#include "sim/loop.h"
+#include "sim/model.h"
+#include "sim/mujoco_hal.h"
+#include "sim/scene.h"
+#include "sim/sensor_models.h"
+
+namespace omniumi::sim {
+namespace {
+
+TEST(FtCalibration, ReproducesThePapersGravityCompensationResult) {
+  const FtCalibrationResult r = RunFtCalibration({});
+  std::printf(
+      "raw spread [%.2f %.2f %.2f] N, compensated [%.3f %.3f %.3f] N, mass %.4f / %.4f kg\n",
+      r.raw_spread.x(), r.raw_spread.y(), r.raw_spread.z(), r.compensated_spread.x(),
+      r.compensated_spread.y(), r.compensated_spread.z(), r.identified.mass, r.truth.mass);
+  EXPECT_GT(r.raw_spread.maxCoeff(), 3.0);
+  EXPECT_LT(r.compensated_spread.maxCoeff(), 0.3);
+  EXPECT_NEAR(r.identified.mass, r.truth.mass, 0.02 * r.truth.mass);
+  EXPECT_LT((r.identified.com - r.truth.com).norm(), 2e-3);
+  EXPECT_LT((r.identified.force_bias - r.truth.force_bias).norm(), 0.05);
+  EXPECT_EQ(r.contacts, 0);
+  EXPECT_EQ(r.samples.size(), 10u * 1000u);
+  EXPECT_NEAR(r.truth.mass, 0.646, 1e-9);
+}
+
+TEST(FtCalibration, SameSeedSameResultOtherSeedOtherBias) {
+  FtCalibrationOptions o;
+  o.poses = 6;
+  o.seconds_per_pose = 0.2;
+  const auto a = RunFtCalibration(o), b = RunFtCalibration(o);
+  EXPECT_EQ(a.identified.mass, b.identified.mass);
+  EXPECT_EQ(a.samples.back().raw, b.samples.back().raw);
+  o.seed = 7;
+  EXPECT_NE(RunFtCalibration(o).truth.force_bias, a.truth.force_bias);
+  o.poses = 3;
+  EXPECT_THROW(RunFtCalibration(o), core::UserError);
+}
+
+TEST(SensorProfile, ValidationNamesTheField) {
+  const std::string src = DefaultSensorProfilePath();
+  std::ifstream in(src);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::string path =
+      ::testing::TempDir() + "/profile_" + std::to_string(::getpid()) + ".yaml";
+  auto error_of = [&](const std::string& yaml) -> std::string {
+    std::ofstream(path) << yaml;
+    try {
+      (void)LoadSensorProfile(path);
+    } catch (const core::UserError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(error_of(text), "");
+  std::string neg = text;
+  neg.replace(neg.find("noise_force_N: 0.03"), 19, "noise_force_N: -0.03");
+  EXPECT_NE(error_of(neg).find("ft.noise_force_N: value"), std::string::npos) << error_of(neg);
+  std::string unknown = text + "tactile_typo: {}\n";
+  EXPECT_NE(error_of(unknown).find("tactile_typo: unknown key"), std::string::npos);
+  std::string missing = text;
+  missing.erase(missing.find("  quantization_A"));
+  EXPECT_NE(error_of(missing).find("motor_current.quantization_A: missing required field"),
+            std::string::npos);
+}
+
+TEST(GraspForce, MotorCurrentEstimateWithin10PercentOfTheTrueNormalForce) {
+  const SceneConfig cfg = ResolveScene("handheld_block");
+  auto m = LoadModel(cfg.mjcf_path);
+  auto d = MakeData(m.get());
+  mj_resetDataKeyframe(m.get(), d.get(), mj_name2id(m.get(), mjOBJ_KEY, "start"));
+  mj_forward(m.get(), d.get());
+  const GripperParams gp = LoadGripperParams(DataDir() + "/models/gripper/gripper.yaml");
+  MujocoGripper gripper(
+      m.get(), d.get(),
+      {"gripper_travel", true, "gripper_motor", gp.k_tau, gp.r_g, gp.width_open, gp.r_g}, "block");
+  const SensorProfile profile = LoadSensorProfile(DefaultSensorProfilePath());
+  CurrentSensorModel current(profile.motor_current, 1, 0, "gripper_current");
+  const int pad = RequireId(m.get(), mjOBJ_GEOM, "pad_left_geom", "block");
+  const int block = RequireId(m.get(), mjOBJ_GEOM, "block_geom", "block");
+  Loop loop(m.get(), d.get());
+  double command = 0.0, f_int = 0.0;
+  sensors::GraspForceEstimator est({.k_tau = gp.k_tau, .r_g = gp.r_g});
+  hal::GripperState s;
+  loop.Add("gripper", Stage::kUpdate, 1000, [&](double t, double) {
+    (void)gripper.Read(t, &s);
+    (void)est.Update(current.Measure(s.motor_current), s.motor_velocity, &f_int);
+    return gripper.Write(t, {command});
+  });
+  for (double amps : {0.15, 0.3, 0.6, 1.2, 2.0}) {
+    command = amps;
+    loop.Run(1.0);
+    double normal = 0.0;
+    for (int i = 0; i < d->ncon; ++i) {
+      const mjContact& c = d->contact[i];
+      if ((c.geom1 == pad && c.geom2 == block) || (c.geom1 == block && c.geom2 == pad)) {
+        mjtNum w[6];
+        mj_contactForce(m.get(), d.get(), i, w);
+        normal += w[0];
+      }
+    }
+    std::printf("current %.2f A: F_int %.2f N, MuJoCo pad normal force %.2f N (%+.1f %%)\n", amps,
+                f_int, normal, 100.0 * (f_int / normal - 1.0));
+    ASSERT_GT(normal, 2.0);
+    EXPECT_NEAR(f_int, normal, 0.10 * normal);
+  }
+}
+
+}  // namespace
+}  // namespace omniumi::sim
