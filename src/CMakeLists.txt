@@ -9,7 +9,7 @@ omniumi_library(omniumi_hal
   DEPS omniumi_core)
 
 omniumi_library(omniumi_sensors
-  SOURCES sensors/low_pass_filter.cc sensors/wrench.cc sensors/grasp_force.cc
+  SOURCES sensors/low_pass_filter.cc sensors/wrench.cc sensors/grasp_force.cc sensors/tactile.cc
   DEPS omniumi_core)
 
 omniumi_library(omniumi_control
