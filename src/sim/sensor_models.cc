@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sim/model.h"
+#include "sim/mujoco_hal.h"
 #include "sim/scene.h"
 #include "sim/yaml_node.h"
 
@@ -71,6 +72,46 @@ hal::Status SimForceTorqueSensor::Read(double t, hal::WrenchSample* sample) {
     sample->w[3 + i] = std::clamp(tq, -p_.range_torque[k], p_.range_torque[k]);
   }
   return hal::Status::Ok();
+}
+
+SimTactileSensor::SimTactileSensor(const mjModel* m, const mjData* d, const std::string& pad_geom,
+                                   const std::string& pad_site,
+                                   const sensors::ElasticMarkerModel& model,
+                                   const std::string& model_name)
+    : m_(m), d_(d), model_(model) {
+  geom_ = RequireId(m, mjOBJ_GEOM, pad_geom, model_name);
+  site_ = RequireId(m, mjOBJ_SITE, pad_site, model_name);
+}
+
+hal::Status SimTactileSensor::Read(double /*t*/, double* marker_offsets) {
+  const Eigen::Isometry3d pad = SitePose(d_, site_);
+  const Eigen::Matrix3d Rt = pad.linear().transpose();
+  nloads_ = 0;
+  for (int i = 0; i < d_->ncon && nloads_ < static_cast<int>(loads_.size()); ++i) {
+    const mjContact& c = d_->contact[i];
+    if (c.geom1 != geom_ && c.geom2 != geom_) continue;
+    mjtNum f[6];
+    mj_contactForce(m_, d_, i, f);
+    // Contact frame rows: normal (from geom1 to geom2), then the two tangents. The force acts on
+    // geom2 along +normal; on geom1 it is the opposite.
+    Eigen::Vector3d fw = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k) fw += f[k] * Eigen::Map<const Eigen::Vector3d>(c.frame + 3 * k);
+    if (c.geom1 == geom_) fw = -fw;
+    sensors::PadLoad& l = loads_[static_cast<size_t>(nloads_++)];
+    const Eigen::Vector3d p = Rt * (Eigen::Map<const Eigen::Vector3d>(c.pos) - pad.translation());
+    l.position = p.head<2>();
+    l.force = Rt * fw;
+  }
+  model_.Compute(loads_.data(), nloads_, &dm_, &depth_);
+  Eigen::Map<sensors::MarkerField> out(marker_offsets);
+  out = dm_;
+  return hal::Status::Ok();
+}
+
+double SimTactileSensor::normal_force() const {
+  double f = 0.0;
+  for (int i = 0; i < nloads_; ++i) f += -loads_[static_cast<size_t>(i)].force.z();
+  return f;
 }
 
 double CurrentSensorModel::Measure(double current) {

@@ -16,6 +16,7 @@
 #include "core/rng.h"
 #include "core/rotation.h"
 #include "hal/devices.h"
+#include "sensors/tactile.h"
 
 namespace omniumi::sim {
 
@@ -53,6 +54,33 @@ class SimForceTorqueSensor final : public hal::ForceTorqueSensor {
   core::Rng noise_;
   core::Vector6d bias_ = core::Vector6d::Zero(), drift_ = core::Vector6d::Zero();
   double t_prev_ = -1.0;
+};
+
+// Marker field of one finger pad from MuJoCo's contacts on its gel geom: every contact force
+// on the pad geom (mj_contactForce, any other geom) becomes a point load in the pad site's
+// frame, and the hardware-shared elastic model gives the 126-D marker offsets.
+class SimTactileSensor final : public hal::TactileSensor {
+ public:
+  SimTactileSensor(const mjModel* m, const mjData* d, const std::string& pad_geom,
+                   const std::string& pad_site, const sensors::ElasticMarkerModel& model,
+                   const std::string& model_name);
+  [[nodiscard]] int markers() const override { return sensors::kMarkers; }
+  // marker_offsets: 126 values [dx0, dy0, ...] in metres, pad frame.
+  hal::Status Read(double t, double* marker_offsets) override;
+  // The loads of the last Read (pad frame), and the indentation per marker.
+  [[nodiscard]] int loads() const { return nloads_; }
+  [[nodiscard]] const sensors::PadLoad& load(int i) const { return loads_[static_cast<size_t>(i)]; }
+  [[nodiscard]] const sensors::MarkerDepth& depth() const { return depth_; }
+  [[nodiscard]] double normal_force() const;  // sum of pressing loads, N
+
+ private:
+  const mjModel* m_;
+  const mjData* d_;
+  const sensors::ElasticMarkerModel& model_;
+  int geom_ = -1, site_ = -1, nloads_ = 0;
+  std::array<sensors::PadLoad, 32> loads_{};
+  sensors::MarkerField dm_ = sensors::MarkerField::Zero();
+  sensors::MarkerDepth depth_ = sensors::MarkerDepth::Zero();
 };
 
 // Measured motor current from the commanded one.

@@ -118,3 +118,47 @@ TEST(GraspForce, MotorCurrentEstimateWithin10PercentOfTheTrueNormalForce) {
 
 }  // namespace
 }  // namespace omniumi::sim
+
+namespace omniumi::sim {
+namespace {
+
+TEST(Tactile, MarkerNormRisesMonotonicallyWithTheSqueezeOnARigidBlock) {
+  const SceneConfig cfg = ResolveScene("handheld_block");
+  auto m = LoadModel(cfg.mjcf_path);
+  auto d = MakeData(m.get());
+  mj_resetDataKeyframe(m.get(), d.get(), mj_name2id(m.get(), mjOBJ_KEY, "start"));
+  mj_forward(m.get(), d.get());
+  const GripperParams gp = LoadGripperParams(DataDir() + "/models/gripper/gripper.yaml");
+  MujocoGripper gripper(
+      m.get(), d.get(),
+      {"gripper_travel", true, "gripper_motor", gp.k_tau, gp.r_g, gp.width_open, gp.r_g}, "block");
+  const sensors::ElasticMarkerModel gel({});
+  SimTactileSensor left(m.get(), d.get(), "pad_left_geom", "pad_left", gel, "block");
+  SimTactileSensor right(m.get(), d.get(), "pad_right_geom", "pad_right", gel, "block");
+  Loop loop(m.get(), d.get());
+  double amps = 0.0;
+  loop.Add("gripper", Stage::kWrite, 1000,
+           [&](double t, double) { return gripper.Write(t, {amps}); });
+  std::array<double, sensors::kMarkerDims> buf{};
+  double prev = 0.0;
+  for (int step = 0; step <= 20; ++step) {
+    amps = 0.1 * step;
+    loop.Run(0.3);
+    ASSERT_TRUE(left.Read(d->time, buf.data()).ok());
+    const double norm = Eigen::Map<const sensors::MarkerField>(buf.data()).norm();
+    if (step > 1) {
+      EXPECT_GT(norm, prev) << "at " << amps << " A";
+      // The pad feels the squeeze: loads point into the gel with the motor's force.
+      EXPECT_NEAR(left.normal_force(), gp.k_tau * amps / gp.r_g, 0.1 * gp.k_tau * amps / gp.r_g);
+    }
+    prev = norm;
+  }
+  ASSERT_TRUE(right.Read(d->time, buf.data()).ok());
+  std::printf("tactile at 2 A (32 N): ||dm|| left %.3f mm, right %.3f mm, %d contact points\n",
+              1e3 * prev, 1e3 * Eigen::Map<const sensors::MarkerField>(buf.data()).norm(),
+              left.loads());
+  EXPECT_GT(prev, 1e-4);
+}
+
+}  // namespace
+}  // namespace omniumi::sim
