@@ -33,6 +33,8 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(mujoco 2.2 REQUIRED)
 find_package(Threads REQUIRED)
+set(OMNIUMI_OPENCV_MODULES core imgproc imgcodecs)
+include(cmake/OmniumiOpenCV.cmake)
 
 # urdfdom's config exports plain variables; wrap them in one imported target.
 add_library(omniumi_urdfdom INTERFACE)

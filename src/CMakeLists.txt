@@ -10,7 +10,8 @@ omniumi_library(omniumi_hal
 
 omniumi_library(omniumi_sensors
   SOURCES sensors/low_pass_filter.cc sensors/wrench.cc sensors/grasp_force.cc sensors/tactile.cc
-  DEPS omniumi_core)
+          sensors/tactile_image.cc
+  DEPS omniumi_core omniumi::opencv_core omniumi::opencv_imgproc)
 
 omniumi_library(omniumi_control
   SOURCES control/robot_model.cc control/kinematics.cc control/joint_impedance.cc

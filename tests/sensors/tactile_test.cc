@@ -132,3 +132,40 @@ TEST(TactilePca, RecoversALowRankFieldAndRoundTripsThroughAFile) {
 
 }  // namespace
 }  // namespace omniumi::sensors
+
+#include "sensors/tactile_image.h"
+
+namespace omniumi::sensors {
+namespace {
+
+TEST(TactileImage, ShowsMarkersAndDarkensWherePressed) {
+  ElasticMarkerModel m({});
+  PadLoad load;
+  load.position << 0.0, 0.006;
+  load.force << 0, 0, -8.0;
+  MarkerField dm;
+  MarkerDepth depth;
+  m.Compute(&load, 1, &dm, &depth);
+  cv::Mat img;
+  RenderTactileImage(m, dm, depth, {}, &img);
+  ASSERT_EQ(img.rows, 240);
+  ASSERT_EQ(img.cols, 320);
+  ASSERT_EQ(img.type(), CV_8UC3);
+  // Not blank: dark marker pixels exist, and the pressed side is darker than the far side.
+  int dark = 0;
+  for (int y = 0; y < img.rows; ++y) {
+    for (int x = 0; x < img.cols; ++x) dark += img.at<cv::Vec3b>(y, x)[0] < 60;
+  }
+  EXPECT_GT(dark, 63 * 20);
+  const cv::Scalar near = cv::mean(img(cv::Rect(250, 100, 20, 40)));  // pad y = +6 mm side
+  const cv::Scalar far = cv::mean(img(cv::Rect(40, 100, 20, 40)));
+  EXPECT_LT(near[1], far[1]);
+  MarkerField zero = MarkerField::Zero();
+  MarkerDepth none = MarkerDepth::Zero();
+  cv::Mat rest;
+  RenderTactileImage(m, zero, none, {}, &rest);
+  EXPECT_GT(cv::norm(img, rest, cv::NORM_L1), 0.0);
+}
+
+}  // namespace
+}  // namespace omniumi::sensors
