@@ -10,7 +10,7 @@ omniumi_library(omniumi_hal
 
 omniumi_library(omniumi_sensors
   SOURCES sensors/low_pass_filter.cc sensors/wrench.cc sensors/grasp_force.cc sensors/tactile.cc
-          sensors/tactile_image.cc
+          sensors/tactile_image.cc sensors/observation.cc
   DEPS omniumi_core omniumi::opencv_core omniumi::opencv_imgproc)
 
 omniumi_library(omniumi_control
@@ -24,7 +24,7 @@ omniumi_library(omniumi_control
 omniumi_library(omniumi_sim
   SOURCES sim/mujoco_errors.cc sim/model.cc sim/loop.cc sim/mujoco_hal.cc sim/scene.cc
           sim/scene_config.cc sim/twin.cc sim/sensor_models.cc
-          sim/ft_calibration.cc
+          sim/ft_calibration.cc sim/sensing.cc
   DEPS omniumi_core omniumi_hal omniumi_sensors omniumi_control mujoco::mujoco
   PRIVATE_DEPS yaml-cpp)
 target_compile_definitions(omniumi_sim PUBLIC OMNIUMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,6 +2,7 @@
 # Values follow public data sheets of the device classes; every field is required.
 ft:                                   # 6-axis F/T, Mini45 class (ATI SI-145-5 calibration)
   rate_hz: 1000
+  latency_s: 0.001                    # transducer + hub transport
   noise_force_N: 0.03                 # white noise std per axis (resolution 1/16 N)
   noise_torque_Nm: 0.0005             # (resolution 1/752 N m)
   bias_force_N: 1.5                   # std of the per-device zero offset drawn from the seed
@@ -11,5 +12,18 @@ ft:                                   # 6-axis F/T, Mini45 class (ATI SI-145-5 c
   range_force_N: [145, 145, 290]      # saturation, x y z
   range_torque_Nm: [5, 5, 5]
 motor_current:                        # gripper motor driver's current sensor
+  rate_hz: 1000
+  latency_s: 0.001
   noise_A: 0.01                       # white noise std
   quantization_A: 0.002               # LSB of the current reading (12-bit over +-4 A)
+tactile:                              # visuotactile pads (camera behind the gel)
+  rate_hz: 30
+  latency_s: 0.040                    # exposure + readout + transport
+tracker:                              # pose tracking of the device (UMI-style, relative to start)
+  rate_hz: 100
+  latency_s: 0.020
+  noise_position_m: 0.0005            # white noise std per axis
+  noise_rotation_rad: 0.002
+hub:                                  # the device hub's transport
+  jitter_s: 0.002                     # extra delay, uniform in [0, jitter]
+  drop_probability: 0.0               # per sample (default off)

@@ -17,6 +17,7 @@ SensorProfile LoadSensorProfile(const std::string& yaml_path) {
   {
     YamlNode f = root.Child("ft");
     p.ft.rate_hz = f.Number("rate_hz", std::nullopt, 1e-3);
+    p.ft.latency = f.Number("latency_s", std::nullopt, 0.0);
     p.ft.noise_force = f.Number("noise_force_N", std::nullopt, 0.0);
     p.ft.noise_torque = f.Number("noise_torque_Nm", std::nullopt, 0.0);
     p.ft.bias_force = f.Number("bias_force_N", std::nullopt, 0.0);
@@ -31,9 +32,31 @@ SensorProfile LoadSensorProfile(const std::string& yaml_path) {
   }
   {
     YamlNode c = root.Child("motor_current");
+    p.motor_current.rate_hz = c.Number("rate_hz", std::nullopt, 1e-3);
+    p.motor_current.latency = c.Number("latency_s", std::nullopt, 0.0);
     p.motor_current.noise = c.Number("noise_A", std::nullopt, 0.0);
     p.motor_current.quantization = c.Number("quantization_A", std::nullopt, 0.0);
     c.Finish();
+  }
+  {
+    YamlNode t = root.Child("tactile");
+    p.tactile.rate_hz = t.Number("rate_hz", std::nullopt, 1e-3);
+    p.tactile.latency = t.Number("latency_s", std::nullopt, 0.0);
+    t.Finish();
+  }
+  {
+    YamlNode t = root.Child("tracker");
+    p.tracker.rate_hz = t.Number("rate_hz", std::nullopt, 1e-3);
+    p.tracker.latency = t.Number("latency_s", std::nullopt, 0.0);
+    p.tracker.noise_position = t.Number("noise_position_m", std::nullopt, 0.0);
+    p.tracker.noise_rotation = t.Number("noise_rotation_rad", std::nullopt, 0.0);
+    t.Finish();
+  }
+  {
+    YamlNode h = root.Child("hub");
+    p.hub.jitter = h.Number("jitter_s", std::nullopt, 0.0);
+    p.hub.drop_probability = h.Number("drop_probability", std::nullopt, 0.0, 1.0);
+    h.Finish();
   }
   root.Finish();
   return p;

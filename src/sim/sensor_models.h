@@ -21,17 +21,30 @@
 namespace omniumi::sim {
 
 struct FtProfile {
-  double rate_hz = 1000, noise_force = 0, noise_torque = 0, bias_force = 0, bias_torque = 0;
+  double rate_hz = 1000, latency = 0, noise_force = 0, noise_torque = 0, bias_force = 0,
+         bias_torque = 0;
   double drift_force = 0, drift_torque = 0;
   std::array<double, 3> range_force{}, range_torque{};
 };
 struct CurrentProfile {
-  double noise = 0, quantization = 0;
+  double rate_hz = 1000, latency = 0, noise = 0, quantization = 0;
+};
+struct TactileProfile {
+  double rate_hz = 30, latency = 0;
+};
+struct TrackerProfile {
+  double rate_hz = 100, latency = 0, noise_position = 0, noise_rotation = 0;
+};
+struct HubProfile {
+  double jitter = 0, drop_probability = 0;
 };
 struct SensorProfile {
   std::string path;
   FtProfile ft;
   CurrentProfile motor_current;
+  TactileProfile tactile;
+  TrackerProfile tracker;
+  HubProfile hub;
 };
 
 // Validated load: unknown key, missing field or negative noise -> core::UserError naming it.

@@ -162,3 +162,93 @@ TEST(Tactile, MarkerNormRisesMonotonicallyWithTheSqueezeOnARigidBlock) {
 
 }  // namespace
 }  // namespace omniumi::sim
+
+#include "sim/sensing.h"
+#include "sim/twin.h"
+
+namespace omniumi::sim {
+namespace {
+
+struct FrameRun {
+  std::vector<sensors::ObservationFrame> frames;
+};
+
+FrameRun RunFrames(double drop, std::uint64_t seed) {
+  SceneConfig cfg = ResolveScene("handheld_block");
+  Twin twin(cfg, Twin::Options::WithSeed(seed));
+  SensingStack::Spec spec;
+  spec.profile = LoadSensorProfile(DefaultSensorProfilePath());
+  spec.profile.hub.drop_probability = drop;
+  spec.gripper = LoadGripperParams(DataDir() + "/models/gripper/gripper.yaml");
+  spec.payload.mass = 0.646;  // as calibrate-ft identifies it
+  spec.payload.com << 0, 0, 0.0434;
+  spec.seed = seed;
+  SensingStack sensing(twin.model(), twin.data(), &twin.loop(), spec, "handheld_block");
+  FrameRun run;
+  twin.loop().Add("policy", Stage::kUpdate, 10.0, [&](double t, double) {
+    sensors::ObservationFrame f;
+    sensing.Assemble(t, &f);
+    run.frames.push_back(f);
+    return core::Status::Ok();
+  });
+  twin.Run(3.0);
+  return run;
+}
+
+TEST(ObservationFrames, LatestSampleOfEachModalityWithItsAgeAtThePolicyRate) {
+  const FrameRun run = RunFrames(0.0, 2);
+  ASSERT_EQ(run.frames.size(), 30u);  // 10 Hz for 3 s
+  const auto& last = run.frames.back();
+  // Rates: 1 kHz F/T and current, 30 Hz tactile, 100 Hz tracker (received counts after 2.9 s).
+  EXPECT_NEAR(static_cast<double>(last.status[sensors::kWrench].received), 2900, 5);
+  EXPECT_NEAR(static_cast<double>(last.status[sensors::kTactileLeft].received), 87, 2);
+  EXPECT_NEAR(static_cast<double>(last.status[sensors::kTrajectory].received), 290, 2);
+  for (const auto& f : run.frames) {
+    if (f.t < 0.2) continue;
+    for (int m = 0; m < sensors::kModalities; ++m) {
+      ASSERT_TRUE(f.status[static_cast<size_t>(m)].valid) << sensors::ModalityName(m);
+      EXPECT_GE(f.status[static_cast<size_t>(m)].age, 0.0);
+    }
+    // Age <= latency + jitter + one sample period.
+    EXPECT_LE(f.status[sensors::kWrench].age, 0.001 + 0.002 + 0.001 + 1e-9);
+    EXPECT_GE(f.status[sensors::kTactileLeft].age, 0.040);
+    EXPECT_LE(f.status[sensors::kTactileLeft].age, 0.040 + 0.002 + 1.0 / 30 + 1e-9);
+  }
+  // The block scene closes the gripper on the block in its second second: grasp force and
+  // tactile respond; the device is held still, so the relative pose stays near identity.
+  double max_force = 0, max_tactile = 0;
+  for (const auto& f : run.frames) {
+    max_force = std::max(max_force, f.gripper.grasp_force);
+    max_tactile = std::max(max_tactile, f.tactile_left.norm());
+  }
+  EXPECT_GT(max_force, 2.0);
+  EXPECT_GT(max_tactile, 1e-4);
+  EXPECT_LT(last.tcp_relative.translation().norm(), 0.01);
+}
+
+TEST(ObservationFrames, DropsAreToleratedAndReported) {
+  const FrameRun run = RunFrames(0.2, 2);
+  const auto& last = run.frames.back();
+  const auto& w = last.status[sensors::kWrench];
+  const double frac = static_cast<double>(w.dropped) / static_cast<double>(w.dropped + w.received);
+  EXPECT_NEAR(frac, 0.2, 0.03);
+  for (const auto& f : run.frames) {
+    if (f.t > 0.2) {
+      EXPECT_TRUE(f.status[sensors::kWrench].valid);
+    }
+  }
+}
+
+TEST(ObservationFrames, SameSeedSameFrames) {
+  const FrameRun a = RunFrames(0.1, 5), b = RunFrames(0.1, 5);
+  ASSERT_EQ(a.frames.size(), b.frames.size());
+  for (size_t i = 0; i < a.frames.size(); ++i) {
+    EXPECT_EQ(a.frames[i].wrench, b.frames[i].wrench);
+    EXPECT_EQ(a.frames[i].tactile_left, b.frames[i].tactile_left);
+    EXPECT_EQ(a.frames[i].status[sensors::kTrajectory].stamp,
+              b.frames[i].status[sensors::kTrajectory].stamp);
+  }
+}
+
+}  // namespace
+}  // namespace omniumi::sim

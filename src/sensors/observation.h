@@ -1,0 +1,77 @@
+#pragma once
+// Synchronised observation frames: each modality arrives at its own rate and latency; the frame
+// handed to a policy at its rate holds the latest sample of each with its timestamp and age, as
+// on hardware, and reports missing and dropped samples instead of failing.
+
+#include <array>
+#include <cstdint>
+
+#include <Eigen/Geometry>
+
+#include "core/rotation.h"
+#include "sensors/hub.h"
+#include "sensors/tactile.h"
+
+namespace omniumi::sensors {
+
+enum Modality : int {
+  kWrench = 0,
+  kGripper,
+  kTactileLeft,
+  kTactileRight,
+  kTrajectory,
+  kModalities
+};
+const char* ModalityName(int modality);
+
+struct GripperSample {
+  double current = 0.0;      // A, measured
+  double grasp_force = 0.0;  // N, F_int estimate
+  double width = 0.0;        // m
+};
+
+struct ModalityStatus {
+  bool valid = false;  // at least one sample has arrived
+  double stamp = 0.0;  // s, when the sample was taken
+  double age = 0.0;    // s, frame time - stamp
+  std::uint64_t received = 0, dropped = 0;
+};
+
+struct ObservationFrame {
+  double t = 0.0;
+  core::Vector6d wrench = core::Vector6d::Zero();  // compensated external wrench, EE frame
+  GripperSample gripper;
+  MarkerField tactile_left = MarkerField::Zero(), tactile_right = MarkerField::Zero();
+  Eigen::Isometry3d tcp_relative = Eigen::Isometry3d::Identity();  // pose w.r.t. episode start
+  std::array<ModalityStatus, kModalities> status{};
+};
+
+class ObservationAssembler {
+ public:
+  struct Spec {
+    std::array<HubLinkSpec, kModalities> links{};
+  };
+  ObservationAssembler(const Spec& spec, std::uint64_t seed, std::uint64_t episode);
+
+  // Device side (each at its own rate): the sample and when it was taken.
+  void PushWrench(double t, const core::Vector6d& w) { wrench_.Push(t, w); }
+  void PushGripper(double t, const GripperSample& g) { gripper_.Push(t, g); }
+  void PushTactile(int pad, double t, const MarkerField& dm) {
+    (pad == 0 ? tactile_l_ : tactile_r_).Push(t, dm);
+  }
+  // Tracker pose in its world frame; the first pose pushed defines the episode start (UMI style).
+  void PushPose(double t, const Eigen::Isometry3d& T_world_tcp);
+
+  // Policy side: the latest of everything that has arrived by t. Allocation-free.
+  void Assemble(double t, ObservationFrame* frame) const;
+
+ private:
+  HubLink<core::Vector6d> wrench_;
+  HubLink<GripperSample> gripper_;
+  HubLink<MarkerField, 8> tactile_l_, tactile_r_;
+  HubLink<Eigen::Isometry3d, 16> pose_;
+  Eigen::Isometry3d start_inv_ = Eigen::Isometry3d::Identity();
+  bool has_start_ = false;
+};
+
+}  // namespace omniumi::sensors

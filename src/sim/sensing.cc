@@ -1,0 +1,94 @@
+#include "sim/sensing.h"
+
+#include "core/rotation.h"
+#include "sim/model.h"
+
+namespace omniumi::sim {
+
+sensors::ObservationAssembler::Spec HubSpecFromProfile(const SensorProfile& p) {
+  sensors::ObservationAssembler::Spec s;
+  auto link = [&](double latency) {
+    return sensors::HubLinkSpec{latency, p.hub.jitter, p.hub.drop_probability};
+  };
+  s.links[sensors::kWrench] = link(p.ft.latency);
+  s.links[sensors::kGripper] = link(p.motor_current.latency);
+  s.links[sensors::kTactileLeft] = link(p.tactile.latency);
+  s.links[sensors::kTactileRight] = link(p.tactile.latency);
+  s.links[sensors::kTrajectory] = link(p.tracker.latency);
+  return s;
+}
+
+SensingStack::SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& spec,
+                           const std::string& model_name)
+    : spec_(spec),
+      d_(d),
+      gel_(sensors::ElasticMarkerModel::Spec{}),
+      grasp_({.k_tau = spec.gripper.k_tau,
+              .r_g = spec.gripper.r_g,
+              .rate_hz = spec.profile.motor_current.rate_hz}),
+      assembler_(HubSpecFromProfile(spec.profile), spec.seed, spec.episode),
+      tracker_noise_(spec.seed, spec.episode, "tracker_noise") {
+  const SensorProfile& p = spec.profile;
+  ft_ = std::make_unique<SimForceTorqueSensor>(m, d, p.ft, spec.seed, spec.episode, model_name);
+  gripper_ = std::make_unique<MujocoGripper>(
+      m, d,
+      MujocoGripper::Spec{"gripper_travel", true, "gripper_motor", spec.gripper.k_tau,
+                          spec.gripper.r_g, spec.gripper.width_open, spec.gripper.r_g},
+      model_name);
+  current_ = std::make_unique<CurrentSensorModel>(p.motor_current, spec.seed, spec.episode,
+                                                  "gripper_current");
+  tac_l_ = std::make_unique<SimTactileSensor>(m, d, "pad_left_geom", "pad_left", gel_, model_name);
+  tac_r_ =
+      std::make_unique<SimTactileSensor>(m, d, "pad_right_geom", "pad_right", gel_, model_name);
+  tcp_site_ = RequireId(m, mjOBJ_SITE, spec.tcp_site, model_name);
+  // The TCP in the sensor frame, from the model's mount (constant: both are on the tool side).
+  mj_kinematics(m, d);
+  T_sensor_tcp_ = SitePose(d, ft_->site()).inverse() * SitePose(d, tcp_site_);
+  sensors::WrenchCompensator::Spec cs;
+  cs.payload = spec.payload;
+  cs.T_sensor_ee = T_sensor_tcp_;
+  cs.rate_hz = p.ft.rate_hz;
+  compensator_ = std::make_unique<sensors::WrenchCompensator>(cs);
+
+  loop->Add("sensing.ft", Stage::kRead, p.ft.rate_hz, [this](double t, double) {
+    (void)ft_->Read(t, &w_);
+    // The sensor's orientation: on hardware from the tracker or the robot's FK; here the site.
+    core::Vector6d w_ee;
+    const core::Status s = compensator_->Update(SitePose(d_, ft_->site()).linear(), w_.w, &w_ee);
+    assembler_.PushWrench(t, w_ee);
+    return s;
+  });
+  // The gripper's current sensor reads what the driver applies (the last ctrl written).
+  const int act = RequireId(m, mjOBJ_ACTUATOR, "gripper_motor", model_name);
+  loop->Add("sensing.gripper", Stage::kRead, p.motor_current.rate_hz,
+            [this, act](double t, double) {
+              (void)gripper_->Read(t, &g_);
+              const double i = current_->Measure(d_->ctrl[act] / spec_.gripper.k_tau);
+              sensors::GripperSample gs;
+              gs.current = i;
+              gs.width = g_.width;
+              const core::Status s = grasp_.Update(i, g_.motor_velocity, &gs.grasp_force);
+              assembler_.PushGripper(t, gs);
+              return s;
+            });
+  loop->Add("sensing.tactile", Stage::kRead, p.tactile.rate_hz, [this](double t, double) {
+    (void)tac_l_->Read(t, dm_.data());
+    assembler_.PushTactile(0, t, dm_);
+    (void)tac_r_->Read(t, dm_.data());
+    assembler_.PushTactile(1, t, dm_);
+    return core::Status::Ok();
+  });
+  loop->Add("sensing.tracker", Stage::kRead, p.tracker.rate_hz, [this](double t, double) {
+    Eigen::Isometry3d T = SitePose(d_, tcp_site_);
+    const TrackerProfile& tp = spec_.profile.tracker;
+    for (int i = 0; i < 3; ++i) T.translation()[i] += tracker_noise_.Normal(0.0, tp.noise_position);
+    const Eigen::Vector3d w(tracker_noise_.Normal(0.0, tp.noise_rotation),
+                            tracker_noise_.Normal(0.0, tp.noise_rotation),
+                            tracker_noise_.Normal(0.0, tp.noise_rotation));
+    T.linear() = core::ExpSO3(w) * T.linear();
+    assembler_.PushPose(t, T);
+    return core::Status::Ok();
+  });
+}
+
+}  // namespace omniumi::sim

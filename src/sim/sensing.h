@@ -1,0 +1,65 @@
+#pragma once
+// The twin's sensing stack: MuJoCo -> simulated transducers (sensor_models.h) -> the
+// hardware-shared processing (wrench compensation, grasp force from current, tactile marker
+// fields) -> the hub -> synchronised observation frames. Each modality runs as a loop task at
+// its profile rate; the policy side calls Assemble() at its own rate.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include <mujoco/mujoco.h>
+
+#include "sensors/grasp_force.h"
+#include "sensors/observation.h"
+#include "sensors/tactile.h"
+#include "sensors/wrench.h"
+#include "sim/loop.h"
+#include "sim/mujoco_hal.h"
+#include "sim/scene_config.h"
+#include "sim/sensor_models.h"
+
+namespace omniumi::sim {
+
+class SensingStack {
+ public:
+  struct Spec {
+    SensorProfile profile;
+    GripperParams gripper;
+    sensors::PayloadParams payload;  // from payload identification (calibrate-ft)
+    std::string tcp_site = "tcp";
+    std::uint64_t seed = 0, episode = 0;
+  };
+  // Wires the tasks into `loop`; names are resolved now (core::UserError if missing).
+  SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& spec,
+               const std::string& model_name);
+
+  void Assemble(double t, sensors::ObservationFrame* frame) const { assembler_.Assemble(t, frame); }
+  // For reports and tests.
+  [[nodiscard]] const SimForceTorqueSensor& ft() const { return *ft_; }
+  [[nodiscard]] const SimTactileSensor& tactile(int pad) const {
+    return pad == 0 ? *tac_l_ : *tac_r_;
+  }
+
+ private:
+  Spec spec_;
+  const mjData* d_;
+  std::unique_ptr<SimForceTorqueSensor> ft_;
+  std::unique_ptr<MujocoGripper> gripper_;
+  std::unique_ptr<CurrentSensorModel> current_;
+  sensors::ElasticMarkerModel gel_;
+  std::unique_ptr<SimTactileSensor> tac_l_, tac_r_;
+  std::unique_ptr<sensors::WrenchCompensator> compensator_;
+  sensors::GraspForceEstimator grasp_;
+  sensors::ObservationAssembler assembler_;
+  core::Rng tracker_noise_;
+  int tcp_site_ = -1;
+  Eigen::Isometry3d T_sensor_tcp_ = Eigen::Isometry3d::Identity();
+  hal::WrenchSample w_;
+  hal::GripperState g_;
+  sensors::MarkerField dm_ = sensors::MarkerField::Zero();
+};
+
+sensors::ObservationAssembler::Spec HubSpecFromProfile(const SensorProfile& p);
+
+}  // namespace omniumi::sim
