@@ -7,6 +7,7 @@
 
 #include "core/rotation.h"
 #include "sensors/grasp_force.h"
+#include "sensors/tactile.h"
 #include "sensors/wrench.h"
 
 namespace omniumi {
@@ -30,6 +31,67 @@ void BM_SensorTick(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_SensorTick);
+
+// The tactile model of one pad (4 contact points, the box-on-box maximum) plus its embedding; it
+// runs at 30 Hz, so its share of a 1 kHz tick is this time / 33.
+void BM_TactilePadUpdate(benchmark::State& st) {
+  sensors::ElasticMarkerModel gel({});
+  sensors::PadLoad loads[4];
+  for (int i = 0; i < 4; ++i) {
+    loads[i].position << 0.005 * (i % 2) - 0.0025, 0.008 * (i / 2) - 0.004;
+    loads[i].force << 0.2, -0.1, -3.0;
+  }
+  Eigen::MatrixXd X = Eigen::MatrixXd::Random(200, sensors::kMarkerDims) * 1e-4;
+  const auto pca = sensors::TactilePca::Fit(X, 16);
+  sensors::MarkerField dm;
+  sensors::MarkerDepth depth;
+  Eigen::VectorXd z(16);
+  for (auto _ : st) {
+    loads[0].force.z() -= 1e-6;
+    gel.Compute(loads, 4, &dm, &depth);
+    pca.Encode(dm, &z);
+    benchmark::DoNotOptimize(z.data());
+  }
+}
+BENCHMARK(BM_TactilePadUpdate);
+
+// The budgeted figure: one 1 kHz tick of wrench compensation + F_int, plus both tactile pads
+// (model + embedding) every 33rd tick as at 30 Hz, i.e. the tactile cost amortised. Target < 20 us.
+void BM_SensorTickAmortized(benchmark::State& st) {
+  sensors::WrenchCompensator::Spec spec;
+  spec.payload.mass = 0.646;
+  spec.payload.com << 0, 0, 0.043;
+  sensors::WrenchCompensator comp(spec);
+  sensors::GraspForceEstimator grasp({});
+  sensors::ElasticMarkerModel gel({});
+  sensors::PadLoad loads[4];
+  for (int i = 0; i < 4; ++i) {
+    loads[i].position << 0.005 * (i % 2) - 0.0025, 0.008 * (i / 2) - 0.004;
+    loads[i].force << 0.2, -0.1, -3.0;
+  }
+  Eigen::MatrixXd X = Eigen::MatrixXd::Random(200, sensors::kMarkerDims) * 1e-4;
+  const auto pca = sensors::TactilePca::Fit(X, 16);
+  sensors::MarkerField dm;
+  sensors::MarkerDepth depth;
+  Eigen::VectorXd z(16);
+  const Eigen::Matrix3d R = core::ExpSO3({0.3, -0.2, 0.1});
+  core::Vector6d raw = sensors::PayloadWrench(spec.payload, R, spec.g_world), out;
+  double f = 0;
+  long tick = 0;
+  for (auto _ : st) {
+    raw[2] += 1e-6;
+    benchmark::DoNotOptimize(comp.Update(R, raw, &out));
+    benchmark::DoNotOptimize(grasp.Update(0.5, 0.1, &f));
+    if (tick++ % 33 == 0) {
+      for (int pad = 0; pad < 2; ++pad) {
+        gel.Compute(loads, 4, &dm, &depth);
+        pca.Encode(dm, &z);
+      }
+      benchmark::DoNotOptimize(z.data());
+    }
+  }
+}
+BENCHMARK(BM_SensorTickAmortized);
 
 }  // namespace
 }  // namespace omniumi

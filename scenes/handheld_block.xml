@@ -1,7 +1,8 @@
 <!-- Handheld device over a rigid block fixed in the world between its open fingers (40 mm wide
      along the closing axis): a grasp of a rigid object for the bilateral gripper and grasp-force
      checks. The hand holds the device 1 m above the floor, gripper pointing down; the block is
-     centred on the TCP (world z = 1 - 0.1457 m). -->
+     centred on the TCP (world z = 1 - 0.1457 m). The block is a mocap body: static for the
+     physics, but a recorder can slide it between the pads (omniumi fit-tactile). -->
 <mujoco model="handheld_block">
   <include file="common_options.xml"/>
   <include file="../models/handheld/device_top.xml"/>
@@ -10,7 +11,7 @@
   <worldbody>
     <light pos="0 0 3" dir="0 0 -1" directional="true"/>
     <geom name="floor" type="plane" size="2 2 0.1" material="grid"/>
-    <body name="block" pos="0 0 0.8543">
+    <body name="block" mocap="true" pos="0 0 0.8543">
       <geom name="block_geom" type="box" size="0.012 0.02 0.012" rgba="0.3 0.6 0.3 1"
             friction="1 0.005 0.0001" solref="0.002 1" solimp="0.95 0.99 0.001"/>
     </body>
@@ -20,6 +21,7 @@
     <include file="../models/handheld/device.xml"/>
   </worldbody>
   <keyframe>
-    <key name="start" qpos="0 0 1 0 1 0 0 0 0 0" mpos="0 0 1" mquat="0 1 0 0"/>
+    <!-- mocap order: block, hand -->
+    <key name="start" qpos="0 0 1 0 1 0 0 0 0 0" mpos="0 0 0.8543 0 0 1" mquat="1 0 0 0 0 1 0 0"/>
   </keyframe>
 </mujoco>

@@ -24,7 +24,7 @@ omniumi_library(omniumi_control
 omniumi_library(omniumi_sim
   SOURCES sim/mujoco_errors.cc sim/model.cc sim/loop.cc sim/mujoco_hal.cc sim/scene.cc
           sim/scene_config.cc sim/twin.cc sim/sensor_models.cc
-          sim/ft_calibration.cc sim/sensing.cc
+          sim/ft_calibration.cc sim/sensing.cc sim/tactile_fit.cc
   DEPS omniumi_core omniumi_hal omniumi_sensors omniumi_control mujoco::mujoco
   PRIVATE_DEPS yaml-cpp)
 target_compile_definitions(omniumi_sim PUBLIC OMNIUMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

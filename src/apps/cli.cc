@@ -22,6 +22,7 @@
 #include "sim/ft_calibration.h"
 #include "sim/mujoco_errors.h"
 #include "sim/scene.h"
+#include "sim/tactile_fit.h"
 #include "sim/twin.h"
 
 namespace omniumi::app {
@@ -233,6 +234,30 @@ int CmdCalibrateFt(const CalibrateFtArgs& a) {
   return 0;
 }
 
+struct FitTactileArgs {
+  double seconds = 60.0;
+  int dims = 16;
+  std::uint64_t seed = 0;
+  std::string out;
+};
+
+int CmdFitTactile(const FitTactileArgs& a) {
+  const fs::path parent = fs::absolute(fs::path(a.out)).parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(parent, ec))
+    throw core::UserError("--out: directory " + parent.string() + " does not exist");
+  const auto r = sim::FitTactileEmbedding(a.seconds, a.dims, a.seed);
+  r.pca.Save(a.out);
+  std::printf(
+      "tactile embedding: %d components fitted on %d marker fields (%.0f s at 30 Hz, both pads)\n",
+      a.dims, r.samples, a.seconds);
+  std::printf("largest ||dm|| recorded: %.2f mm\n", 1e3 * r.max_norm);
+  std::printf("explained variance: %.2f %%; first components:", 100.0 * r.explained);
+  for (int i = 0; i < std::min(4, a.dims); ++i) std::printf(" %.3g", r.pca.explained_variance()[i]);
+  std::printf(" m^2\nwritten: %s\n", a.out.c_str());
+  return 0;
+}
+
 int CmdRun(const RunArgs& a) {
   const sim::SceneConfig cfg = sim::ResolveScene(a.scene);
   std::unique_ptr<AtomicFile> log;
@@ -367,6 +392,17 @@ int RunCli(int argc, const char* const* argv) {
   cal->add_option("--out", ca.out, "Output directory (summary.json, samples.csv, forces.png)")
       ->required();
 
+  FitTactileArgs fa;
+  auto* fit = app.add_subcommand(
+      "fit-tactile",
+      "Fit the tactile embedding (PCA of marker fields) on data recorded in the twin");
+  fit->add_option("--seconds", fa.seconds, "Recording time (s)")
+      ->default_val(60.0)
+      ->check(CLI::PositiveNumber);
+  fit->add_option("--dims", fa.dims, "Embedding size")->default_val(16)->check(CLI::Range(1, 126));
+  fit->add_option("--seed", fa.seed, "Seed of the recording")->default_val(0);
+  fit->add_option("--out", fa.out, "Output file (e.g. models/sensors/tactile_pca.txt)")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -379,7 +415,7 @@ int RunCli(int argc, const char* const* argv) {
     std::string msg = e.what();
     if (argc > 1 && argv[1][0] != '-' && app.get_subcommands().empty()) {
       msg = std::string("unknown subcommand '") + argv[1] +
-            "' (expected: list, run, kinematics, calibrate-ft)";
+            "' (expected: list, run, kinematics, calibrate-ft, fit-tactile)";
     }
     for (char& c : msg) {
       if (c == '\n') c = ' ';
@@ -394,6 +430,7 @@ int RunCli(int argc, const char* const* argv) {
     if (*run) return CmdRun(ra);
     if (*kin) return CmdKinematics(ka);
     if (*cal) return CmdCalibrateFt(ca);
+    if (*fit) return CmdFitTactile(fa);
   } catch (const core::UserError& e) {
     std::fprintf(stderr, "omniumi: error: %s\n", e.what());
     return 2;

@@ -237,3 +237,22 @@ TEST(CliCalibrateFt, BadFlagsAreUserErrors) {
 
 }  // namespace
 }  // namespace omniumi::app
+
+namespace omniumi::app {
+namespace {
+
+TEST(CliFitTactile, WritesALoadableEncoder) {
+  const std::string out = ::testing::TempDir() + "/pca_cli_" + std::to_string(::getpid()) + ".txt";
+  const Result r = RunCliCaptured({"fit-tactile", "--seconds", "4", "--dims", "8", "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream in(out);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "omniumi-tactile-pca 1 126 8");
+  EXPECT_EQ(RunCliCaptured({"fit-tactile", "--dims", "0", "--out", out}).code, 2);
+  EXPECT_EQ(RunCliCaptured({"fit-tactile", "--out", "/no/such/dir/p.txt"}).code, 2);
+  fs::remove(out);
+}
+
+}  // namespace
+}  // namespace omniumi::app

@@ -252,3 +252,22 @@ TEST(ObservationFrames, SameSeedSameFrames) {
 
 }  // namespace
 }  // namespace omniumi::sim
+
+#include "sim/tactile_fit.h"
+
+namespace omniumi::sim {
+namespace {
+
+TEST(TactileEmbedding, ShippedEncoderLoadsAndEncodesRecordedFields) {
+  const auto pca = sensors::TactilePca::Load(DataDir() + "/models/sensors/tactile_pca.txt");
+  EXPECT_EQ(pca.dims(), 16);
+  // A fresh recording (other seed) is encoded and decoded with most of its variance kept.
+  const TactileFitResult fresh = FitTactileEmbedding(6.0, 16, 99);
+  EXPECT_EQ(fresh.samples, 360);
+  EXPECT_GT(fresh.explained, 0.85);
+  EXPECT_GT(fresh.max_norm, 1e-4);
+  EXPECT_THROW(FitTactileEmbedding(0.0, 16, 1), core::UserError);
+}
+
+}  // namespace
+}  // namespace omniumi::sim
