@@ -26,7 +26,7 @@ AdmittanceController::AdmittanceController(const RobotModel& model, Spec spec)
   xd_.setZero();
   q_d_.setZero(n);
   tau_.setZero(n);
-  tau_prev_.setZero(n);
+  out_.Init(n);
 }
 
 core::Status AdmittanceController::SetTarget(const Eigen::Isometry3d& pose,
@@ -44,12 +44,12 @@ core::Status AdmittanceController::SetTarget(const Eigen::Isometry3d& pose,
 core::Status AdmittanceController::Update(double t, const hal::ArmState& state,
                                           const Eigen::Vector3d& f_ext, hal::ArmCommand* command) {
   const Eigen::Index n = model_.nq();
-  if (state.q.size() != n || state.qd.size() != n || command->tau.size() != n) {
+  const ArmInputs inputs = CheckArmInputs(state, *command, n, t);
+  if (inputs == ArmInputs::kBadSize)
     return {core::StatusCode::kInvalidArgument, "admittance: size mismatch"};
-  }
-  if (!state.q.allFinite() || !state.qd.allFinite() || !f_ext.allFinite() || !std::isfinite(t)) {
+  if (inputs == ArmInputs::kNonFinite || !f_ext.allFinite()) {
     faulted_ = true;
-    command->tau = tau_prev_;
+    out_.Hold(command);
     return {core::StatusCode::kFault, "admittance: non-finite input, holding last command"};
   }
   if (!initialised_) {
@@ -59,7 +59,7 @@ core::Status AdmittanceController::Update(double t, const hal::ArmState& state,
     if (!has_target_) target_ = cmd_pose_;
     initialised_ = true;
   }
-  const double dt = has_prev_ ? std::max(t - t_prev_, 0.0) : 0.0;
+  const double dt = out_.Elapsed(t);
   // Semi-implicit Euler of the admittance dynamics.
   const Eigen::Vector3d acc =
       (f_ext - spec_.damping.cwiseProduct(xd_) - k_.cwiseProduct(x_ - target_.translation()))
@@ -72,12 +72,7 @@ core::Status AdmittanceController::Update(double t, const hal::ArmState& state,
   (void)ik_.Step(state.q, cmd_pose_, &q_d_);
   tau_ = spec_.position_kp.cwiseProduct(q_d_ - state.q) - spec_.position_kd.cwiseProduct(state.qd);
   tau_ += Rnea(model_, dyn_, state.q, state.qd, dyn_.zeros);
-  ClampTorques(spec_.tau_limit, spec_.tau_rate_limit, has_prev_ ? t - t_prev_ : -1.0, tau_prev_,
-               &tau_);
-  command->tau = tau_;
-  tau_prev_ = tau_;
-  t_prev_ = t;
-  has_prev_ = true;
+  out_.Commit(t, spec_.tau_limit, spec_.tau_rate_limit, &tau_, command);
   return core::Status::Ok();
 }
 

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "control/gain_checks.h"
 #include "control/ik.h"
 #include "control/kinematics.h"
 #include "control/robot_model.h"
@@ -47,9 +48,9 @@ class AdmittanceController {
   KinematicsData dyn_;
   Eigen::Isometry3d target_ = Eigen::Isometry3d::Identity(), cmd_pose_ = target_;
   Eigen::Vector3d k_, x_, xd_;
-  Eigen::VectorXd q_d_, tau_, tau_prev_;
-  double t_prev_ = 0.0;
-  bool initialised_ = false, has_target_ = false, has_prev_ = false, faulted_ = false;
+  Eigen::VectorXd q_d_, tau_;
+  TorqueOutput out_;
+  bool initialised_ = false, has_target_ = false, faulted_ = false;
 };
 
 }  // namespace omniumi::control

@@ -31,7 +31,7 @@ CartesianImpedanceController::CartesianImpedanceController(const RobotModel& mod
   q_ns_ = spec_.q_nullspace.size() ? spec_.q_nullspace : Eigen::VectorXd::Zero(n);
   tau_.setZero(n);
   tau_ns_.setZero(n);
-  tau_prev_.setZero(n);
+  out_.Init(n);
   buf_.setZero(n);
 }
 
@@ -50,12 +50,12 @@ core::Status CartesianImpedanceController::SetTarget(const Eigen::Isometry3d& po
 core::Status CartesianImpedanceController::Update(double t, const hal::ArmState& state,
                                                   hal::ArmCommand* command) {
   const Eigen::Index n = model_.nq();
-  if (state.q.size() != n || state.qd.size() != n || command->tau.size() != n) {
+  const ArmInputs inputs = CheckArmInputs(state, *command, n, t);
+  if (inputs == ArmInputs::kBadSize)
     return {core::StatusCode::kInvalidArgument, "cartesian impedance: size mismatch"};
-  }
-  if (!state.q.allFinite() || !state.qd.allFinite() || !std::isfinite(t)) {
+  if (inputs == ArmInputs::kNonFinite) {
     faulted_ = true;
-    command->tau = tau_prev_;
+    out_.Hold(command);
     return {core::StatusCode::kFault,
             "cartesian impedance: non-finite state, holding last command"};
   }
@@ -102,12 +102,7 @@ core::Status CartesianImpedanceController::Update(double t, const hal::ArmState&
   tau_ns_.noalias() = nullspace_ * buf_;
   tau_ += tau_ns_;
   tau_ += Rnea(model_, kin_, state.q, state.qd, kin_.zeros);
-  ClampTorques(spec_.tau_limit, spec_.tau_rate_limit, has_prev_ ? t - t_prev_ : -1.0, tau_prev_,
-               &tau_);
-  command->tau = tau_;
-  tau_prev_ = tau_;
-  t_prev_ = t;
-  has_prev_ = true;
+  out_.Commit(t, spec_.tau_limit, spec_.tau_rate_limit, &tau_, command);
   return core::Status::Ok();
 }
 

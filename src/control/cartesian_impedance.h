@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "control/gain_checks.h"
 #include "control/kinematics.h"
 #include "control/robot_model.h"
 #include "core/rotation.h"
@@ -52,9 +53,9 @@ class CartesianImpedanceController {
   Eigen::Vector3d k_target_, k_filtered_;
   Eigen::Matrix<double, 6, 1> e_, f_;
   Eigen::MatrixXd nullspace_, jt_pinv_;
-  Eigen::VectorXd q_ns_, tau_, tau_ns_, tau_prev_, buf_;
-  double t_prev_ = 0.0;
-  bool initialised_ = false, has_target_ = false, has_prev_ = false, faulted_ = false;
+  Eigen::VectorXd q_ns_, tau_, tau_ns_, buf_;
+  TorqueOutput out_;
+  bool initialised_ = false, has_target_ = false, faulted_ = false;
 };
 
 }  // namespace omniumi::control

@@ -3,52 +3,27 @@
 namespace omniumi::control {
 namespace {
 
-class Hybrid final : public CartesianExecution {
+// One adapter for the three controllers; only the admittance path consumes the measured force.
+template <class Controller, bool kUsesForce>
+class Adapter final : public CartesianExecution {
  public:
-  Hybrid(const RobotModel& m, const HybridImpedanceController::Spec& s) : c_(m, s) {}
-  core::Status SetTarget(const Eigen::Isometry3d& p, const Eigen::Vector3d& k) override {
-    return c_.SetTarget(p, k);
-  }
-  core::Status Update(double t, const hal::ArmState& s, const Eigen::Vector3d&,
-                      hal::ArmCommand* cmd) override {
-    return c_.Update(t, s, cmd);
-  }
-  [[nodiscard]] bool faulted() const override { return c_.faulted(); }
-
- private:
-  HybridImpedanceController c_;
-};
-
-class Cartesian final : public CartesianExecution {
- public:
-  Cartesian(const RobotModel& m, const CartesianImpedanceController::Spec& s) : c_(m, s) {}
-  core::Status SetTarget(const Eigen::Isometry3d& p, const Eigen::Vector3d& k) override {
-    return c_.SetTarget(p, k);
-  }
-  core::Status Update(double t, const hal::ArmState& s, const Eigen::Vector3d&,
-                      hal::ArmCommand* cmd) override {
-    return c_.Update(t, s, cmd);
-  }
-  [[nodiscard]] bool faulted() const override { return c_.faulted(); }
-
- private:
-  CartesianImpedanceController c_;
-};
-
-class Admittance final : public CartesianExecution {
- public:
-  Admittance(const RobotModel& m, const AdmittanceController::Spec& s) : c_(m, s) {}
+  Adapter(const RobotModel& m, const typename Controller::Spec& s) : c_(m, s) {}
   core::Status SetTarget(const Eigen::Isometry3d& p, const Eigen::Vector3d& k) override {
     return c_.SetTarget(p, k);
   }
   core::Status Update(double t, const hal::ArmState& s, const Eigen::Vector3d& f,
                       hal::ArmCommand* cmd) override {
-    return c_.Update(t, s, f, cmd);
+    if constexpr (kUsesForce) {
+      return c_.Update(t, s, f, cmd);
+    } else {
+      (void)f;
+      return c_.Update(t, s, cmd);
+    }
   }
   [[nodiscard]] bool faulted() const override { return c_.faulted(); }
 
  private:
-  AdmittanceController c_;
+  Controller c_;
 };
 
 }  // namespace
@@ -77,11 +52,11 @@ std::unique_ptr<CartesianExecution> MakeExecution(ExecutionPath path, const Robo
                                                   const ExecutionSpecs& specs) {
   switch (path) {
     case ExecutionPath::kHybrid:
-      return std::make_unique<Hybrid>(model, specs.hybrid);
+      return std::make_unique<Adapter<HybridImpedanceController, false>>(model, specs.hybrid);
     case ExecutionPath::kCartesian:
-      return std::make_unique<Cartesian>(model, specs.cartesian);
+      return std::make_unique<Adapter<CartesianImpedanceController, false>>(model, specs.cartesian);
     case ExecutionPath::kAdmittance:
-      return std::make_unique<Admittance>(model, specs.admittance);
+      return std::make_unique<Adapter<AdmittanceController, true>>(model, specs.admittance);
   }
   throw core::UserError("unknown execution path");
 }

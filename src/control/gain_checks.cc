@@ -44,4 +44,23 @@ void ClampTorques(const Eigen::VectorXd& limit, double rate, double dt,
   }
 }
 
+ArmInputs CheckArmInputs(const hal::ArmState& state, const hal::ArmCommand& command, Eigen::Index n,
+                         double t) {
+  if (state.q.size() != n || state.qd.size() != n || command.tau.size() != n) {
+    return ArmInputs::kBadSize;
+  }
+  if (!state.q.allFinite() || !state.qd.allFinite() || !std::isfinite(t))
+    return ArmInputs::kNonFinite;
+  return ArmInputs::kOk;
+}
+
+void TorqueOutput::Commit(double t, const Eigen::VectorXd& limit, double rate, Eigen::VectorXd* tau,
+                          hal::ArmCommand* command) {
+  ClampTorques(limit, rate, has_prev_ ? std::max(t - t_prev_, 0.0) : -1.0, prev_, tau);
+  command->tau = *tau;
+  prev_ = *tau;
+  t_prev_ = t;
+  has_prev_ = true;
+}
+
 }  // namespace omniumi::control

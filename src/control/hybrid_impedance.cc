@@ -30,7 +30,7 @@ HybridImpedanceController::HybridImpedanceController(const RobotModel& model, Sp
   q_d_.setZero(n);
   qd_d_.setZero(n);
   tau_.setZero(n);
-  tau_prev_.setZero(n);
+  out_.Init(n);
   kx_.tail<3>() = spec_.rot_stiffness;
   dx_.tail<3>() = 2.0 * spec_.damping_ratio * spec_.rot_stiffness.cwiseSqrt();
 }
@@ -54,12 +54,12 @@ core::Status HybridImpedanceController::SetTarget(const Eigen::Isometry3d& pose,
 core::Status HybridImpedanceController::Update(double t, const hal::ArmState& state,
                                                hal::ArmCommand* command) {
   const Eigen::Index n = model_.nq();
-  if (state.q.size() != n || state.qd.size() != n || command->tau.size() != n) {
+  const ArmInputs inputs = CheckArmInputs(state, *command, n, t);
+  if (inputs == ArmInputs::kBadSize)
     return {core::StatusCode::kInvalidArgument, "hybrid impedance: state/command size mismatch"};
-  }
-  if (!state.q.allFinite() || !state.qd.allFinite() || !std::isfinite(t)) {
+  if (inputs == ArmInputs::kNonFinite) {
     faulted_ = true;
-    command->tau = tau_prev_;
+    out_.Hold(command);
     return {core::StatusCode::kFault, "hybrid impedance: non-finite state, holding last command"};
   }
   if (!has_target_) {
@@ -94,12 +94,7 @@ core::Status HybridImpedanceController::Update(double t, const hal::ArmState& st
   tau_.noalias() += kd_q_ * err_;
   tau_ += spec_.coriolis_compensation ? Rnea(model_, dyn_, state.q, state.qd, dyn_.zeros)
                                       : GravityTorques(model_, dyn_, state.q);
-  ClampTorques(spec_.tau_limit, spec_.tau_rate_limit, has_prev_ ? t - t_prev_ : -1.0, tau_prev_,
-               &tau_);
-  command->tau = tau_;
-  tau_prev_ = tau_;
-  t_prev_ = t;
-  has_prev_ = true;
+  out_.Commit(t, spec_.tau_limit, spec_.tau_rate_limit, &tau_, command);
   return core::Status::Ok();
 }
 

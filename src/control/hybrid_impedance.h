@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "control/gain_checks.h"
 #include "control/ik.h"
 #include "control/kinematics.h"
 #include "control/robot_model.h"
@@ -59,9 +60,9 @@ class HybridImpedanceController {
   core::Vector6d twist_ = core::Vector6d::Zero(), xi_ = core::Vector6d::Zero();
   Eigen::Matrix<double, 6, 1> kx_ = Eigen::Matrix<double, 6, 1>::Zero(), dx_ = kx_;
   Eigen::MatrixXd kp_q_, kd_q_, jt_k_;
-  Eigen::VectorXd err_, q_d_, qd_d_, tau_, tau_prev_;
-  double t_prev_ = 0.0;
-  bool has_target_ = false, has_prev_ = false, faulted_ = false;
+  Eigen::VectorXd err_, q_d_, qd_d_, tau_;
+  TorqueOutput out_;
+  bool has_target_ = false, faulted_ = false;
 };
 
 }  // namespace omniumi::control

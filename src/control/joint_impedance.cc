@@ -18,7 +18,7 @@ JointImpedanceController::JointImpedanceController(const RobotModel& model, Spec
   q_des_.setZero(n);
   qd_des_.setZero(n);
   tau_.setZero(n);
-  tau_prev_.setZero(n);
+  out_.Init(n);
 }
 
 core::Status JointImpedanceController::SetTarget(const Eigen::VectorXd& q_des,
@@ -37,13 +37,13 @@ core::Status JointImpedanceController::SetTarget(const Eigen::VectorXd& q_des,
 
 core::Status JointImpedanceController::Update(double t, const hal::ArmState& state,
                                               hal::ArmCommand* command) {
-  if (state.q.size() != q_des_.size() || state.qd.size() != q_des_.size() ||
-      command->tau.size() != q_des_.size()) {
+  const ArmInputs inputs = CheckArmInputs(state, *command, q_des_.size(), t);
+  if (inputs == ArmInputs::kBadSize) {
     return {core::StatusCode::kInvalidArgument, "joint impedance: state/command size mismatch"};
   }
-  if (!state.q.allFinite() || !state.qd.allFinite() || !std::isfinite(t)) {
+  if (inputs == ArmInputs::kNonFinite) {
     faulted_ = true;
-    command->tau = tau_prev_;
+    out_.Hold(command);
     return {core::StatusCode::kFault, "joint impedance: non-finite state, holding last command"};
   }
   tau_.noalias() = spec_.stiffness.cwiseProduct(q_des_ - state.q);
@@ -53,12 +53,7 @@ core::Status JointImpedanceController::Update(double t, const hal::ArmState& sta
   } else if (spec_.gravity_compensation) {
     tau_ += GravityTorques(model_, data_, state.q);
   }
-  ClampTorques(spec_.tau_limit, spec_.tau_rate_limit, has_prev_ ? std::max(t - t_prev_, 0.0) : -1.0,
-               tau_prev_, &tau_);
-  command->tau = tau_;
-  tau_prev_ = tau_;
-  t_prev_ = t;
-  has_prev_ = true;
+  out_.Commit(t, spec_.tau_limit, spec_.tau_rate_limit, &tau_, command);
   return core::Status::Ok();
 }
 

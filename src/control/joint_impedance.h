@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "control/gain_checks.h"
 #include "control/kinematics.h"
 #include "control/robot_model.h"
 #include "core/status.h"
@@ -40,9 +41,8 @@ class JointImpedanceController {
   const RobotModel& model_;
   Spec spec_;
   KinematicsData data_;
-  Eigen::VectorXd q_des_, qd_des_, tau_, tau_prev_;
-  double t_prev_ = 0.0;
-  bool has_prev_ = false;
+  Eigen::VectorXd q_des_, qd_des_, tau_;
+  TorqueOutput out_;
   bool faulted_ = false;
 };
 
