@@ -32,17 +32,26 @@ void BM_SensorTick(benchmark::State& st) {
 }
 BENCHMARK(BM_SensorTick);
 
+// Four contact points (the box-on-box maximum) and a 16-D encoder, for the tactile benchmarks.
+struct TactileFixture {
+  TactileFixture() {
+    for (int i = 0; i < 4; ++i) {
+      loads[i].position << 0.005 * (i % 2) - 0.0025, 0.008 * (i / 2) - 0.004;
+      loads[i].force << 0.2, -0.1, -3.0;
+    }
+  }
+  sensors::PadLoad loads[4];
+  sensors::TactilePca pca =
+      sensors::TactilePca::Fit(Eigen::MatrixXd::Random(200, sensors::kMarkerDims) * 1e-4, 16);
+};
+
 // The tactile model of one pad (4 contact points, the box-on-box maximum) plus its embedding; it
 // runs at 30 Hz, so its share of a 1 kHz tick is this time / 33.
 void BM_TactilePadUpdate(benchmark::State& st) {
   sensors::ElasticMarkerModel gel({});
-  sensors::PadLoad loads[4];
-  for (int i = 0; i < 4; ++i) {
-    loads[i].position << 0.005 * (i % 2) - 0.0025, 0.008 * (i / 2) - 0.004;
-    loads[i].force << 0.2, -0.1, -3.0;
-  }
-  Eigen::MatrixXd X = Eigen::MatrixXd::Random(200, sensors::kMarkerDims) * 1e-4;
-  const auto pca = sensors::TactilePca::Fit(X, 16);
+  TactileFixture fx;
+  sensors::PadLoad* loads = fx.loads;
+  const sensors::TactilePca& pca = fx.pca;
   sensors::MarkerField dm;
   sensors::MarkerDepth depth;
   Eigen::VectorXd z(16);
@@ -64,13 +73,9 @@ void BM_SensorTickAmortized(benchmark::State& st) {
   sensors::WrenchCompensator comp(spec);
   sensors::GraspForceEstimator grasp({});
   sensors::ElasticMarkerModel gel({});
-  sensors::PadLoad loads[4];
-  for (int i = 0; i < 4; ++i) {
-    loads[i].position << 0.005 * (i % 2) - 0.0025, 0.008 * (i / 2) - 0.004;
-    loads[i].force << 0.2, -0.1, -3.0;
-  }
-  Eigen::MatrixXd X = Eigen::MatrixXd::Random(200, sensors::kMarkerDims) * 1e-4;
-  const auto pca = sensors::TactilePca::Fit(X, 16);
+  TactileFixture fx;
+  sensors::PadLoad* loads = fx.loads;
+  const sensors::TactilePca& pca = fx.pca;
   sensors::MarkerField dm;
   sensors::MarkerDepth depth;
   Eigen::VectorXd z(16);

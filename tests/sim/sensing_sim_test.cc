@@ -74,16 +74,30 @@ TEST(SensorProfile, ValidationNamesTheField) {
             std::string::npos);
 }
 
+// scenes/handheld_block at its start keyframe with the slave gripper as a hal device.
+struct BlockRig {
+  BlockRig()
+      : m(LoadModel(ResolveScene("handheld_block").mjcf_path)),
+        d(MakeData(m.get())),
+        gp(LoadGripperParams(DataDir() + "/models/gripper/gripper.yaml")),
+        gripper(m.get(), d.get(),
+                {"gripper_travel", true, "gripper_motor", gp.k_tau, gp.r_g, gp.width_open, gp.r_g},
+                "block") {
+    mj_resetDataKeyframe(m.get(), d.get(), mj_name2id(m.get(), mjOBJ_KEY, "start"));
+    mj_forward(m.get(), d.get());
+  }
+  ModelPtr m;
+  DataPtr d;
+  GripperParams gp;
+  MujocoGripper gripper;
+};
+
 TEST(GraspForce, MotorCurrentEstimateWithin10PercentOfTheTrueNormalForce) {
-  const SceneConfig cfg = ResolveScene("handheld_block");
-  auto m = LoadModel(cfg.mjcf_path);
-  auto d = MakeData(m.get());
-  mj_resetDataKeyframe(m.get(), d.get(), mj_name2id(m.get(), mjOBJ_KEY, "start"));
-  mj_forward(m.get(), d.get());
-  const GripperParams gp = LoadGripperParams(DataDir() + "/models/gripper/gripper.yaml");
-  MujocoGripper gripper(
-      m.get(), d.get(),
-      {"gripper_travel", true, "gripper_motor", gp.k_tau, gp.r_g, gp.width_open, gp.r_g}, "block");
+  BlockRig rig;
+  ModelPtr& m = rig.m;
+  DataPtr& d = rig.d;
+  const GripperParams& gp = rig.gp;
+  MujocoGripper& gripper = rig.gripper;
   const SensorProfile profile = LoadSensorProfile(DefaultSensorProfilePath());
   CurrentSensorModel current(profile.motor_current, 1, 0, "gripper_current");
   const int pad = RequireId(m.get(), mjOBJ_GEOM, "pad_left_geom", "block");
@@ -123,15 +137,11 @@ namespace omniumi::sim {
 namespace {
 
 TEST(Tactile, MarkerNormRisesMonotonicallyWithTheSqueezeOnARigidBlock) {
-  const SceneConfig cfg = ResolveScene("handheld_block");
-  auto m = LoadModel(cfg.mjcf_path);
-  auto d = MakeData(m.get());
-  mj_resetDataKeyframe(m.get(), d.get(), mj_name2id(m.get(), mjOBJ_KEY, "start"));
-  mj_forward(m.get(), d.get());
-  const GripperParams gp = LoadGripperParams(DataDir() + "/models/gripper/gripper.yaml");
-  MujocoGripper gripper(
-      m.get(), d.get(),
-      {"gripper_travel", true, "gripper_motor", gp.k_tau, gp.r_g, gp.width_open, gp.r_g}, "block");
+  BlockRig rig;
+  ModelPtr& m = rig.m;
+  DataPtr& d = rig.d;
+  const GripperParams& gp = rig.gp;
+  MujocoGripper& gripper = rig.gripper;
   const sensors::ElasticMarkerModel gel({});
   SimTactileSensor left(m.get(), d.get(), "pad_left_geom", "pad_left", gel, "block");
   SimTactileSensor right(m.get(), d.get(), "pad_right_geom", "pad_right", gel, "block");
