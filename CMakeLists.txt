@@ -33,7 +33,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(mujoco 2.2 REQUIRED)
 find_package(Threads REQUIRED)
-set(OMNIUMI_OPENCV_MODULES core imgproc imgcodecs)
+set(OMNIUMI_OPENCV_MODULES core imgproc imgcodecs calib3d videoio)
 include(cmake/OmniumiOpenCV.cmake)
 
 # urdfdom's config exports plain variables; wrap them in one imported target.

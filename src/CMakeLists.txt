@@ -10,8 +10,10 @@ omniumi_library(omniumi_hal
 
 omniumi_library(omniumi_sensors
   SOURCES sensors/low_pass_filter.cc sensors/wrench.cc sensors/grasp_force.cc sensors/tactile.cc
-          sensors/tactile_image.cc sensors/observation.cc
-  DEPS omniumi_core omniumi::opencv_core omniumi::opencv_imgproc)
+          sensors/tactile_image.cc sensors/observation.cc sensors/fisheye.cc
+          sensors/depth_camera.cc
+  DEPS omniumi_core omniumi::opencv_core omniumi::opencv_imgproc
+  PRIVATE_DEPS omniumi::opencv_calib3d)
 
 omniumi_library(omniumi_control
   SOURCES control/robot_model.cc control/kinematics.cc control/joint_impedance.cc
@@ -24,15 +26,16 @@ omniumi_library(omniumi_control
 omniumi_library(omniumi_sim
   SOURCES sim/mujoco_errors.cc sim/model.cc sim/loop.cc sim/mujoco_hal.cc sim/scene.cc
           sim/scene_config.cc sim/twin.cc sim/sensor_models.cc
-          sim/ft_calibration.cc sim/sensing.cc sim/tactile_fit.cc
+          sim/ft_calibration.cc sim/sensing.cc sim/tactile_fit.cc sim/gl_context.cc
+          sim/renderer.cc sim/cameras.cc sim/camera_rig.cc sim/video.cc
   DEPS omniumi_core omniumi_hal omniumi_sensors omniumi_control mujoco::mujoco
-  PRIVATE_DEPS yaml-cpp)
+  PRIVATE_DEPS yaml-cpp omniumi::opencv_videoio ${CMAKE_DL_LIBS})
 target_compile_definitions(omniumi_sim PUBLIC OMNIUMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 omniumi_library(omniumi_app
-  SOURCES apps/cli.cc
+  SOURCES apps/cli.cc apps/render_cmds.cc
   DEPS omniumi_sim
-  PRIVATE_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json omniumi::opencv_imgcodecs)
 target_compile_definitions(omniumi_app PRIVATE OMNIUMI_VERSION="${PROJECT_VERSION}")
 
 add_executable(omniumi apps/main.cc)

@@ -7,8 +7,10 @@ set(OMNIUMI_FIXTURES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
 omniumi_test(core_test SOURCES core/rotation_test.cc core/rng_test.cc core/status_test.cc
              DEPS omniumi_core LABEL unit)
 omniumi_test(sensors_test SOURCES sensors/low_pass_filter_test.cc sensors/wrench_test.cc
-                          sensors/tactile_test.cc
-             DEPS omniumi_sensors LABEL unit)
+                          sensors/tactile_test.cc sensors/fisheye_test.cc
+                          sensors/depth_camera_test.cc common/alloc_counter.cc
+             DEPS omniumi_sensors omniumi::opencv_calib3d LABEL unit)
+target_include_directories(sensors_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 omniumi_test(control_test
              SOURCES control/robot_model_test.cc control/kinematics_test.cc
                      control/joint_impedance_test.cc control/gripper_position_test.cc
@@ -21,11 +23,12 @@ omniumi_test(hal_test SOURCES hal/clock_test.cc DEPS omniumi_hal LABEL unit)
 omniumi_test(sim_test
              SOURCES sim/mujoco_errors_test.cc sim/model_test.cc sim/loop_test.cc
                      sim/arm_model_test.cc sim/twin_test.cc sim/scene_config_test.cc
-                     sim/control_sim_test.cc sim/sensing_sim_test.cc
-             DEPS omniumi_sim omniumi_urdfdom LABEL integration)
+                     sim/control_sim_test.cc sim/sensing_sim_test.cc sim/camera_test.cc
+             DEPS omniumi_sim omniumi_urdfdom omniumi::opencv_imgcodecs LABEL integration)
 target_compile_definitions(sim_test PRIVATE OMNIUMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-omniumi_test(cli_test SOURCES apps/cli_test.cc apps/kinematics_cli_test.cc
-             DEPS omniumi_app omniumi_urdfdom nlohmann_json::nlohmann_json LABEL integration)
+omniumi_test(cli_test SOURCES apps/cli_test.cc apps/kinematics_cli_test.cc apps/render_cli_test.cc
+             DEPS omniumi_app omniumi_urdfdom nlohmann_json::nlohmann_json
+                  omniumi::opencv_imgcodecs omniumi::opencv_videoio LABEL integration)
 target_include_directories(cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(cli_test PRIVATE OMNIUMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

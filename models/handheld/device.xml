@@ -16,7 +16,9 @@
     <geom name="grip" type="capsule" fromto="0 0 -0.03 -0.11 0 -0.09" size="0.018" mass="0.2"/>
     <geom name="hub" type="box" size="0.04 0.045 0.025" mass="0.25"/>
     <site name="tracker" pos="-0.03 0 0.03" size="0.006" rgba="0 1 0 1"/>
-    <!-- MuJoCo cameras look along their -z: rotate 180 deg about x to look along +z. -->
+    <!-- MuJoCo cameras look along their -z: rotate 180 deg about x to look along +z. These are
+         the mounts (poses) only: the intrinsics come from the sensor profile (fisheye: and
+         depth: in models/sensors/default.yaml); fovy only matters in MuJoCo's own viewer. -->
     <camera name="fisheye_mount" pos="0.045 0 0.02" quat="0 1 0 0" fovy="90"/>
     <camera name="depth_mount" pos="0.045 0.03 0.02" quat="0 1 0 0" fovy="58"/>
     <include file="../models/handheld/master_gripper.xml"/>

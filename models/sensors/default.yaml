@@ -27,3 +27,28 @@ tracker:                              # pose tracking of the device (UMI-style, 
 hub:                                  # the device hub's transport
   jitter_s: 0.002                     # extra delay, uniform in [0, jitter]
   drop_probability: 0.0               # per sample (default off)
+fisheye:                              # wrist fisheye RGB, GoPro class (UMI's calibration)
+  rate_hz: 30
+  width: 224                          # UMI's policy input: centre crop of the native image, resized
+  height: 224
+  face_scale: 1.0                     # cube-map face resolution / image-centre resolution
+  calibration:                        # Kannala-Brandt (OpenCV fisheye) at the native resolution
+    width: 2704
+    height: 2028
+    f: 796.85                         # px
+    cx: 1354.43
+    cy: 1011.48
+    k: [-0.02196, -0.01896, 0.001694, -0.000168]
+depth:                                # pinhole depth camera, RealSense D435 class
+  rate_hz: 30
+  width: 320
+  height: 240
+  focal_px: 168.6                     # 87 deg horizontal field of view
+  cx: 159.5
+  cy: 119.5
+  min_range_m: 0.1                    # nearer or farther reads 0 (invalid)
+  max_range_m: 3.0
+  noise:
+    enabled: true
+    sigma_at_1m_m: 0.0036             # std ~ d^2: 0.08 px subpixel, f 447 px (848 x 480), 50 mm baseline
+    edge_threshold_m: 0.03            # pixels next to a larger depth jump read 0 (stereo dropout)

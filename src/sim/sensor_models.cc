@@ -58,6 +58,43 @@ SensorProfile LoadSensorProfile(const std::string& yaml_path) {
     p.hub.drop_probability = h.Number("drop_probability", std::nullopt, 0.0, 1.0);
     h.Finish();
   }
+  {
+    YamlNode f = root.Child("fisheye");
+    p.fisheye.rate_hz = f.Number("rate_hz", std::nullopt, 1e-3);
+    p.fisheye.width = static_cast<int>(f.Number("width", std::nullopt, 8, 4096));
+    p.fisheye.height = static_cast<int>(f.Number("height", std::nullopt, 8, 4096));
+    p.fisheye.face_scale = f.Number("face_scale", std::nullopt, 0.1, 4.0);
+    YamlNode c = f.Child("calibration");
+    auto& kb = p.fisheye.native;
+    kb.width = static_cast<int>(c.Number("width", std::nullopt, 8, 16384));
+    kb.height = static_cast<int>(c.Number("height", std::nullopt, 8, 16384));
+    kb.fx = kb.fy = c.Number("f", std::nullopt, 1.0);
+    kb.cx = c.Number("cx", std::nullopt, 0.0, kb.width);
+    kb.cy = c.Number("cy", std::nullopt, 0.0, kb.height);
+    const auto k = c.Numbers("k", 4);
+    std::copy(k.begin(), k.end(), kb.k.begin());
+    c.Finish();
+    f.Finish();
+  }
+  {
+    YamlNode d = root.Child("depth");
+    p.depth.rate_hz = d.Number("rate_hz", std::nullopt, 1e-3);
+    auto& in = p.depth.intrinsics;
+    in.width = static_cast<int>(d.Number("width", std::nullopt, 8, 4096));
+    in.height = static_cast<int>(d.Number("height", std::nullopt, 8, 4096));
+    in.f = d.Number("focal_px", std::nullopt, 1.0);
+    in.cx = d.Number("cx", std::nullopt, -0.5, in.width - 0.5);
+    in.cy = d.Number("cy", std::nullopt, -0.5, in.height - 0.5);
+    auto& n = p.depth.noise;
+    n.min_range = d.Number("min_range_m", std::nullopt, 1e-3);
+    n.max_range = d.Number("max_range_m", std::nullopt, n.min_range);
+    YamlNode z = d.Child("noise");
+    n.enabled = z.Bool("enabled", std::nullopt);
+    n.sigma_at_1m = z.Number("sigma_at_1m_m", std::nullopt, 0.0);
+    n.edge_threshold = z.Number("edge_threshold_m", std::nullopt, 1e-6);
+    z.Finish();
+    d.Finish();
+  }
   root.Finish();
   return p;
 }

@@ -16,6 +16,8 @@
 #include "core/rng.h"
 #include "core/rotation.h"
 #include "hal/devices.h"
+#include "sensors/depth_camera.h"
+#include "sensors/fisheye.h"
 #include "sensors/tactile.h"
 
 namespace omniumi::sim {
@@ -38,6 +40,19 @@ struct TrackerProfile {
 struct HubProfile {
   double jitter = 0, drop_probability = 0;
 };
+// Wrist fisheye RGB: the native calibration is cropped and scaled to width x height; the cube
+// map's faces have face_scale x the pixel density of the image centre (cameras.h).
+struct FisheyeProfile {
+  double rate_hz = 30;
+  int width = 224, height = 224;
+  double face_scale = 1.0;
+  sensors::KannalaBrandt native = sensors::UmiGoProFisheye();
+};
+struct DepthProfile {
+  double rate_hz = 30;
+  sensors::PinholeIntrinsics intrinsics;
+  sensors::DepthNoiseSpec noise;
+};
 struct SensorProfile {
   std::string path;
   FtProfile ft;
@@ -45,6 +60,8 @@ struct SensorProfile {
   TactileProfile tactile;
   TrackerProfile tracker;
   HubProfile hub;
+  FisheyeProfile fisheye;
+  DepthProfile depth;
 };
 
 // Validated load: unknown key, missing field or negative noise -> core::UserError naming it.

@@ -61,6 +61,14 @@ class YamlNode {
     return v.as<std::string>();
   }
 
+  bool Bool(const std::string& key, std::optional<bool> fallback) {
+    YAML::Node v = Get(key, !fallback.has_value());
+    if (!v) return *fallback;
+    bool b = false;
+    if (!v.IsScalar() || !YAML::convert<bool>::decode(v, b)) Fail(key, "expected true or false");
+    return b;
+  }
+
   std::vector<double> Numbers(const std::string& key, std::optional<size_t> size,
                               double lo = -INFINITY) {
     YAML::Node v = Get(key, true);

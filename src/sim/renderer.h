@@ -1,0 +1,82 @@
+#pragma once
+// Offscreen rendering over MuJoCo's mjr_* API: one GL context (gl_context.h), one mjvScene and one
+// mjrContext, owned by the thread that made them. A frame is UpdateScene (geometry from mjData,
+// once) -> one or more views drawn into the offscreen buffer -> one Read.
+
+#include <memory>
+#include <string>
+
+#include <mujoco/mujoco.h>
+#include <Eigen/Core>
+
+#include "sim/gl_context.h"
+#include "sim/model.h"
+
+namespace omniumi::sim {
+
+// Shadows, multisampling and reflections dominate software-rendering cost (README "Cameras").
+struct RenderSettings {
+  bool shadows = false;
+  bool reflections = false;
+  int multisamples = 0;
+  // "fast" (the default: benchmarks, policies) or "quality" (figures); else core::UserError.
+  static RenderSettings Preset(const std::string& name);
+};
+
+// A pinhole view. The camera frame follows OpenCV (x right, y down, z forward); [u0,u1]x[v0,v1]
+// is the window of the tangent plane (x/z, y/z) it covers; x,y,w,h its pixel rectangle with
+// top-down rows inside a frame of the given height. (u1-u0)/(v1-v0) must equal w/h.
+struct PinholeView {
+  Eigen::Matrix3d R_world_cam = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p_world = Eigen::Vector3d::Zero();
+  double u0 = -1, u1 = 1, v0 = -1, v1 = 1;
+  double znear = 0.01, zfar = 20.0;  // m
+  int x = 0, y = 0, w = 0, h = 0;
+};
+
+class Renderer {
+ public:
+  // Copies the model (so the settings can change its offscreen options) and makes the context.
+  // core::UserError if the backend cannot start.
+  Renderer(const mjModel* m, GlBackend backend, const RenderSettings& settings);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  [[nodiscard]] int buffer_width() const { return con_.offWidth; }
+  [[nodiscard]] int buffer_height() const { return con_.offHeight; }
+  [[nodiscard]] GlBackend backend() const { return gl_->backend(); }
+  [[nodiscard]] const std::string& gl_description() const { return gl_->description(); }
+  [[nodiscard]] const mjModel* model() const { return model_.get(); }
+  // core::UserError "<what>: W x H exceeds the offscreen buffer ..." when it does not fit.
+  void CheckFits(int width, int height, const std::string& what) const;
+
+  // Scene geometry from d. headlight=false drops the camera-attached light (cube-map faces must
+  // share one lighting).
+  void UpdateScene(mjData* d, bool headlight);
+  // Draws a view of the scene last updated.
+  void Draw(const PinholeView& view, int frame_height);
+  // Draws through a MuJoCo camera (fixed camera id, or -1 for the model's free camera) into the
+  // w x h rectangle at the buffer's origin; geometry from d.
+  void DrawMujocoCamera(mjData* d, int camera_id, int width, int height);
+  // Reads the w x h rectangle at the origin; rows bottom-up (OpenGL). Either pointer may be null.
+  void Read(int width, int height, unsigned char* rgb, float* depth);
+
+ private:
+  void Begin();
+  ModelPtr model_;
+  RenderSettings settings_;
+  std::unique_ptr<GlContext> gl_;
+  mjvScene scn_{};
+  mjrContext con_{};
+  mjvOption opt_{};
+  mjvCamera cam_{};
+  bool ready_ = false;
+};
+
+// z-buffer value (0..1) -> metric depth along the optical axis for a perspective projection.
+inline float LinearDepth(float z, double znear, double zfar) {
+  return static_cast<float>(znear / (1.0 - z * (1.0 - znear / zfar)));
+}
+
+}  // namespace omniumi::sim

@@ -1,0 +1,276 @@
+// Headless camera checks: the fisheye image honours the Kannala-Brandt model over the whole field
+// (spheres at known directions land where cv::fisheye::projectPoints puts them), depth matches
+// mj_ray, and bad backends or sizes fail with a clear error.
+
+#include <cmath>
+#include <cstdlib>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/status.h"
+#include "sensors/fisheye.h"
+#include "sim/camera_rig.h"
+#include "sim/cameras.h"
+#include "sim/loop.h"
+#include "sim/model.h"
+#include "sim/mujoco_errors.h"
+#include "sim/renderer.h"
+#include "sim/sensor_models.h"
+
+namespace omniumi::sim {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+struct Marker {
+  double theta, phi;  // direction in the OpenCV camera frame (rad)
+  int r, g, b;
+};
+
+// Directions up to 80 degrees off the axis, each sphere its own colour.
+std::vector<Marker> Markers() {
+  std::vector<Marker> m;
+  const int palette[][3] = {{255, 0, 0},    {0, 255, 0},   {0, 0, 255},   {255, 255, 0},
+                            {255, 0, 255},  {0, 255, 255}, {255, 128, 0}, {128, 0, 255},
+                            {0, 128, 255},  {255, 0, 128}, {128, 255, 0}, {0, 255, 128},
+                            {255, 255, 255}};
+  const double dirs[][2] = {{0, 0},    {20, 0},   {40, 90},  {60, 180}, {70, 270},
+                            {80, 0},   {80, 90},  {80, 180}, {80, 270}, {50, 45},
+                            {65, 135}, {75, 225}, {80, 315}};
+  for (int i = 0; i < 13; ++i)
+    m.push_back(
+        {dirs[i][0] * kDeg, dirs[i][1] * kDeg, palette[i][0], palette[i][1], palette[i][2]});
+  return m;
+}
+
+Eigen::Vector3d CvDirection(const Marker& k) {
+  return {std::sin(k.theta) * std::cos(k.phi), std::sin(k.theta) * std::sin(k.phi),
+          std::cos(k.theta)};
+}
+
+// The camera sits at the origin with MuJoCo's default orientation (looking along world -z, y up):
+// OpenCV frame = (x, -y, -z) of the world.
+std::string SphereScene(double radius) {
+  std::ostringstream xml;
+  const auto markers = Markers();
+  xml << "<mujoco><visual><global offwidth='1280' offheight='1024'/></visual><asset>";
+  for (size_t i = 0; i < markers.size(); ++i) {
+    const auto& k = markers[i];
+    xml << "<material name='m" << i << "' rgba='" << k.r / 255.0 << " " << k.g / 255.0 << " "
+        << k.b / 255.0 << " 1' emission='1' specular='0'/>";
+  }
+  xml << "</asset><worldbody><camera name='cam' pos='0 0 0'/>";
+  for (size_t i = 0; i < markers.size(); ++i) {
+    const Eigen::Vector3d d = CvDirection(markers[i]);
+    xml << "<geom type='sphere' size='" << radius << "' pos='" << d.x() << " " << -d.y() << " "
+        << -d.z() << "' material='m" << i << "' contype='0' conaffinity='0'/>";
+  }
+  xml << "</worldbody></mujoco>";
+  return xml.str();
+}
+
+TEST(FisheyeCamera, SpheresLandWhereOpenCvProjectsThem) {
+  InstallMujocoHandlers();
+  const auto m = LoadModelFromString(SphereScene(0.015), "spheres.xml");
+  auto d = MakeData(m.get());
+  mj_forward(m.get(), d.get());
+  Renderer renderer(m.get(), GlBackend::kOsmesa, RenderSettings{});
+  FisheyeProfile profile;
+  profile.width = profile.height = 448;
+  SimFisheyeCamera cam(&renderer, d.get(), "cam", profile, "spheres.xml");
+  const int W = cam.width(), H = cam.height();
+  std::vector<unsigned char> rgb(static_cast<size_t>(W * H * 3));
+  hal::ImageView view{W, H, 3, rgb.data(), nullptr};
+  ASSERT_TRUE(cam.Grab(0.0, &view).ok());
+  if (const char* dump = std::getenv("OMNIUMI_DUMP_DIR")) {
+    cv::Mat bgr;
+    cv::cvtColor(cv::Mat(H, W, CV_8UC3, rgb.data()), bgr, cv::COLOR_RGB2BGR);
+    cv::imwrite(std::string(dump) + "/spheres_fisheye.png", bgr);
+  }
+
+  const auto markers = Markers();
+  std::vector<double> sx(markers.size()), sy(markers.size()), n(markers.size());
+  for (int r = 0; r < H; ++r) {
+    for (int c = 0; c < W; ++c) {
+      const unsigned char* p = &rgb[static_cast<size_t>((r * W + c) * 3)];
+      for (size_t i = 0; i < markers.size(); ++i) {
+        const int e = std::abs(p[0] - markers[i].r) + std::abs(p[1] - markers[i].g) +
+                      std::abs(p[2] - markers[i].b);
+        if (e < 40) sx[i] += c, sy[i] += r, n[i] += 1;
+      }
+    }
+  }
+  for (size_t i = 0; i < markers.size(); ++i) {
+    SCOPED_TRACE("marker at theta " + std::to_string(markers[i].theta / kDeg) + " deg, phi " +
+                 std::to_string(markers[i].phi / kDeg) + " deg");
+    ASSERT_GT(n[i], 5) << "sphere not visible";
+    const cv::Point2d want = sensors::Project(cam.intrinsics(), CvDirection(markers[i]));
+    EXPECT_NEAR(sx[i] / n[i], want.x, 2.0);
+    EXPECT_NEAR(sy[i] / n[i], want.y, 2.0);
+  }
+}
+
+// A wall tilted about two axes ~1 m in front of the camera and a rotated block before it (flat
+// faces: MuJoCo draws spheres as facets, whose depth differs from mj_ray's exact sphere).
+constexpr const char* kDepthScene = R"(
+<mujoco><option timestep="0.001"/><visual><global offwidth="1280" offheight="1024"/></visual>
+  <worldbody>
+    <light pos="0 0 1" dir="0 0 -1"/>
+    <camera name="cam" pos="0 0 0"/>
+    <geom name="wall" type="box" size="2 2 0.01" pos="0 0 -1.0" euler="0.3 0.2 0"/>
+    <geom name="block" type="box" size="0.08 0.06 0.05" pos="0.15 -0.1 -0.8" euler="0.4 -0.5 0.3"/>
+  </worldbody>
+</mujoco>)";
+
+TEST(DepthCamera, MatchesMjRayWithinOneCentimetreAtOneMetre) {
+  InstallMujocoHandlers();
+  const auto m = LoadModelFromString(kDepthScene, "depth.xml");
+  auto d = MakeData(m.get());
+  mj_forward(m.get(), d.get());
+  Renderer renderer(m.get(), GlBackend::kOsmesa, RenderSettings{});
+  DepthProfile p;
+  p.intrinsics = {320, 240, 168.6, 159.5, 119.5};
+  p.noise.enabled = false;
+  SimDepthCamera cam(&renderer, d.get(), "cam", p, 0, 0, "depth.xml");
+  std::vector<float> z(320 * 240);
+  hal::ImageView view{320, 240, 1, nullptr, z.data()};
+  ASSERT_TRUE(cam.Grab(0.0, &view).ok());
+  Eigen::Matrix3d R;
+  Eigen::Vector3d pos;
+  OpenCvCameraPose(d.get(), 0, &R, &pos);
+  int checked = 0, on_ball = 0;
+  double worst = 0.0;
+  for (int r = 2; r < 240; r += 7) {
+    for (int c = 2; c < 320; c += 7) {
+      const Eigen::Vector3d ray_cam((c - 159.5) / 168.6, (r - 119.5) / 168.6, 1.0);
+      const Eigen::Vector3d dir = (R * ray_cam).normalized();
+      int geom = -1;
+      const mjtNum dist = mj_ray(m.get(), d.get(), pos.data(), dir.data(), nullptr, 1, -1, &geom);
+      if (geom < 0) continue;
+      const double want = dist / ray_cam.norm();  // along the optical axis
+      const double got = z[static_cast<size_t>(r * 320 + c)];
+      // Skip silhouette pixels, where a pixel's area straddles two surfaces.
+      const Eigen::Vector3d ray_next((c + 1 - 159.5) / 168.6, (r - 119.5) / 168.6, 1.0);
+      int g2 = -1;
+      mj_ray(m.get(), d.get(), pos.data(), (R * ray_next).normalized().data(), nullptr, 1, -1, &g2);
+      if (g2 != geom) continue;
+      worst = std::max(worst, std::abs(got - want));
+      EXPECT_NEAR(got, want, 0.01) << "pixel (" << c << ", " << r << ")";
+      ++checked;
+      if (geom == 1) ++on_ball;
+    }
+  }
+  EXPECT_GT(checked, 1000);
+  EXPECT_GT(on_ball, 5);
+  EXPECT_EQ(cam.ideal().at<float>(0, 0), z[0]);  // noise off: the ideal image passes through
+  std::printf("depth vs mj_ray: %d pixels, worst error %.2f mm\n", checked, 1e3 * worst);
+}
+
+TEST(DepthCamera, NoiseGrowsWithDistanceAndIsSeeded) {
+  InstallMujocoHandlers();
+  const auto m = LoadModelFromString(kDepthScene, "depth.xml");
+  auto d = MakeData(m.get());
+  mj_forward(m.get(), d.get());
+  Renderer renderer(m.get(), GlBackend::kOsmesa, RenderSettings{});
+  DepthProfile p;
+  p.intrinsics = {160, 120, 84.3, 79.5, 59.5};
+  const auto grab = [&](std::uint64_t seed) {
+    SimDepthCamera cam(&renderer, d.get(), "cam", p, seed, 0, "depth.xml");
+    std::vector<float> z(160 * 120);
+    hal::ImageView view{160, 120, 1, nullptr, z.data()};
+    EXPECT_TRUE(cam.Grab(0.0, &view).ok());
+    double err2 = 0;
+    int n = 0;
+    for (size_t i = 0; i < z.size(); ++i) {
+      const float ideal = cam.ideal().ptr<float>()[i];
+      if (z[i] > 0 && ideal > 0) err2 += (z[i] - ideal) * (z[i] - ideal), ++n;
+    }
+    return std::make_pair(z, std::sqrt(err2 / n));
+  };
+  const auto [a, rms_a] = grab(1);
+  const auto [b, rms_b] = grab(1);
+  const auto [c, rms_c] = grab(2);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  // ~0.0036 m * d^2 at d ~ 0.8-1.3 m.
+  EXPECT_GT(rms_a, 0.002);
+  EXPECT_LT(rms_a, 0.008);
+}
+
+TEST(Renderer, UnavailableBackendIsAClearError) {
+  ::setenv("OMNIUMI_EGL_LIBRARY", "/nonexistent/libEGL.so.1", 1);
+  const auto m = LoadModelFromString(kDepthScene, "depth.xml");
+  try {
+    Renderer renderer(m.get(), GlBackend::kEgl, RenderSettings{});
+    FAIL() << "expected core::UserError";
+  } catch (const core::UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("--gl egl unavailable"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(ParseGlBackend("vulkan"), core::UserError);
+}
+
+TEST(Renderer, EglBackendRendersWhereAvailable) {
+  const auto m = LoadModelFromString(kDepthScene, "depth.xml");
+  auto d = MakeData(m.get());
+  mj_forward(m.get(), d.get());
+  Renderer renderer(m.get(), GlBackend::kEgl, RenderSettings{});
+  FisheyeProfile p;
+  SimFisheyeCamera cam(&renderer, d.get(), "cam", p, "depth.xml");
+  std::vector<unsigned char> rgb(static_cast<size_t>(cam.width() * cam.height() * 3));
+  hal::ImageView view{cam.width(), cam.height(), 3, rgb.data(), nullptr};
+  ASSERT_TRUE(cam.Grab(0.0, &view).ok());
+  cv::Scalar mean, sd;
+  cv::meanStdDev(cv::Mat(cam.height(), cam.width(), CV_8UC3, rgb.data()), mean, sd);
+  EXPECT_GT(mean[0] + mean[1] + mean[2], 30.0);
+  EXPECT_GT(sd[0], 5.0);
+  // This process bound EGL; OSMesa is refused rather than silently broken.
+  EXPECT_THROW(Renderer(m.get(), GlBackend::kOsmesa, RenderSettings{}), core::UserError);
+}
+
+TEST(Renderer, SizesAboveTheOffscreenBufferAreClearErrors) {
+  const auto m = LoadModelFromString(kDepthScene, "depth.xml");
+  auto d = MakeData(m.get());
+  mj_forward(m.get(), d.get());
+  Renderer renderer(m.get(), GlBackend::kOsmesa, RenderSettings{});
+  FisheyeProfile f;
+  f.width = f.height = 1500;
+  try {
+    SimFisheyeCamera cam(&renderer, d.get(), "cam", f, "depth.xml");
+    FAIL() << "expected core::UserError";
+  } catch (const core::UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("exceeds the offscreen buffer 1280 x 1024"),
+              std::string::npos)
+        << e.what();
+  }
+  DepthProfile p;
+  p.intrinsics = {1400, 800, 700, 699.5, 399.5};
+  EXPECT_THROW(SimDepthCamera(&renderer, d.get(), "cam", p, 0, 0, "depth.xml"), core::UserError);
+  EXPECT_THROW(SimFisheyeCamera(&renderer, d.get(), "no_such_camera", FisheyeProfile{}, "x"),
+               core::UserError);
+}
+
+TEST(CameraRig, RendersAtTheCameraRatesNotPerPhysicsStep) {
+  const auto m = LoadModelFromString(kDepthScene, "depth.xml");
+  auto d = MakeData(m.get());
+  Loop loop(m.get(), d.get());
+  CameraRig::Spec spec;
+  spec.fisheye_camera = spec.depth_camera = "cam";
+  spec.fisheye_profile.rate_hz = 30;
+  spec.depth_profile.rate_hz = 15;
+  spec.depth_profile.intrinsics = {160, 120, 84.3, 79.5, 59.5};
+  CameraRig rig(m.get(), d.get(), &loop, spec, "depth.xml");
+  loop.Run(1.0);
+  EXPECT_EQ(loop.ticks(), 1000);
+  EXPECT_EQ(rig.fisheye().count, 30);
+  EXPECT_EQ(rig.depth().count, 15);
+  EXPECT_NEAR(rig.fisheye().stamp, 29.0 / 30.0, 1e-3);
+}
+
+}  // namespace
+}  // namespace omniumi::sim
