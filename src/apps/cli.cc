@@ -18,12 +18,16 @@
 #include "control/kinematics.h"
 #include "control/robot_model.h"
 
+#include "apps/render_cmds.h"
 #include "core/status.h"
+#include "sim/cameras.h"
 #include "sim/ft_calibration.h"
 #include "sim/mujoco_errors.h"
+#include "sim/renderer.h"
 #include "sim/scene.h"
 #include "sim/tactile_fit.h"
 #include "sim/twin.h"
+#include "sim/video.h"
 
 namespace omniumi::app {
 namespace {
@@ -75,6 +79,8 @@ struct RunArgs {
   std::uint64_t seed = 0;
   std::string log;
   std::string controller;
+  std::string video, video_camera = "third", gl = "osmesa", quality = "fast";
+  double video_fps = 30.0;
 };
 
 int CmdList() {
@@ -269,6 +275,32 @@ int CmdRun(const RunArgs& a) {
   const mjModel* m = twin.model();
   mjData* d = twin.data();
 
+  // Video: one camera rendered at the video's rate as a loop task, never per physics step.
+  std::unique_ptr<sim::Renderer> renderer;
+  std::unique_ptr<hal::Camera> camera;
+  std::unique_ptr<sim::VideoRecorder> video;
+  std::vector<unsigned char> frame;
+  if (!a.video.empty()) {
+    renderer = std::make_unique<sim::Renderer>(m, sim::ParseGlBackend(a.gl),
+                                               sim::RenderSettings::Preset(a.quality));
+    if (a.video_camera == "fisheye") {
+      camera = std::make_unique<sim::SimFisheyeCamera>(
+          renderer.get(), d, "fisheye_mount",
+          sim::LoadSensorProfile(sim::DefaultSensorProfilePath()).fisheye, cfg.mjcf_path);
+    } else {
+      camera = std::make_unique<sim::ThirdPersonCamera>(renderer.get(), d, 640, 480);
+    }
+    video = std::make_unique<sim::VideoRecorder>(a.video, a.video_fps, camera->width(),
+                                                 camera->height());
+    frame.resize(static_cast<size_t>(camera->width() * camera->height() * 3));
+    twin.loop().Add("camera.video", sim::Stage::kRead, a.video_fps, [&](double t, double) {
+      hal::ImageView v{camera->width(), camera->height(), 3, frame.data(), nullptr};
+      const core::Status st = camera->Grab(t, &v);
+      if (st.ok()) video->Write(frame.data());
+      return st;
+    });
+  }
+
   if (log) {
     auto& os = log->stream();
     os << "time";
@@ -312,6 +344,7 @@ int CmdRun(const RunArgs& a) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (tty && total >= 10000) std::fprintf(stderr, "\r%40s\r", "");
   if (log) log->Commit();
+  if (video) video->Commit();
 
   if (cfg.arm) {
     std::printf("arm controller: %s\n",
@@ -333,6 +366,9 @@ int CmdRun(const RunArgs& a) {
                 twin.loop().first_fault().c_str());
   }
   if (log) std::printf("log: %s\n", a.log.c_str());
+  if (video)
+    std::printf("video: %s (%ld frames at %g fps, %s camera)\n", a.video.c_str(), video->frames(),
+                a.video_fps, a.video_camera.c_str());
   return 0;
 }
 
@@ -363,6 +399,64 @@ int RunCli(int argc, const char* const* argv) {
                   "Arm execution path: joint (joint impedance), hybrid (the paper's virtual-target "
                   "law), cartesian (franka-style), admittance; default: the scene's")
       ->check(CLI::IsMember({"joint", "hybrid", "cartesian", "admittance"}));
+  run->add_option("--video", ra.video,
+                  "Record an episode video (.mp4 or .avi), rendered offscreen");
+  run->add_option("--video-camera", ra.video_camera, "Camera of the video: third or fisheye")
+      ->check(CLI::IsMember({"third", "fisheye"}))
+      ->default_val("third");
+  run->add_option("--video-fps", ra.video_fps, "Frame rate of the video (frames of simulated time)")
+      ->default_val(30.0)
+      ->check(CLI::Range(1.0, 240.0));
+  run->add_option("--gl", ra.gl, "OpenGL backend for rendering: osmesa (software) or egl")
+      ->default_val("osmesa");
+  run->add_option("--quality", ra.quality,
+                  "Render preset: fast (no shadows or multisampling) or quality")
+      ->default_val("fast");
+
+  RenderArgs rn;
+  auto* render = app.add_subcommand(
+      "render", "Render one camera image of a scene offscreen (PNG; depth as 16-bit millimetres)");
+  render->add_option("--scene", rn.scene, "Scene name (see 'omniumi list') or .yaml/.xml path")
+      ->required();
+  render->add_option("--camera", rn.camera, "fisheye | depth | tactile | third")
+      ->check(CLI::IsMember({"fisheye", "depth", "tactile", "third"}))
+      ->default_val("fisheye");
+  render->add_option("--out", rn.out, "Output .png (depth also writes NAME.preview.png)")
+      ->required();
+  render->add_option("--width", rn.width, "Image width (default: the sensor profile's)")
+      ->check(CLI::PositiveNumber);
+  render->add_option("--height", rn.height, "Image height (with --width)")
+      ->check(CLI::PositiveNumber);
+  render->add_option("--at", rn.at, "Simulated time before the frame (s)")
+      ->default_val(0.5)
+      ->check(CLI::NonNegativeNumber);
+  render->add_option("--seed", rn.seed, "Random seed (hand motion, depth noise)")->default_val(0);
+  render->add_option("--gl", rn.gl, "OpenGL backend: osmesa (software) or egl")
+      ->default_val("osmesa");
+  render->add_option("--quality", rn.quality, "fast (default) or quality (shadows, 4x MSAA)")
+      ->default_val("fast");
+  render->add_option("--profile", rn.profile,
+                     "Sensor profile YAML (default models/sensors/default.yaml)");
+
+  auto* perf = app.add_subcommand("perf", "Performance measurements");
+  perf->require_subcommand(1);
+  PerfRenderArgs pr;
+  auto* perf_render = perf->add_subcommand(
+      "render",
+      "Frames per second of the fisheye, depth and tactile images vs a raw MuJoCo render");
+  perf_render->add_option("--scene", pr.scene, "Scene with the handheld device's cameras")
+      ->default_val("handheld_block");
+  perf_render->add_option("--json", pr.json, "Write the results as JSON");
+  perf_render->add_option("--frames", pr.frames, "Frames timed per camera (after 5 warm-up)")
+      ->default_val(200)
+      ->check(CLI::Range(1, 100000));
+  perf_render->add_option("--width", pr.width, "Fisheye width (default: the profile's)")
+      ->check(CLI::PositiveNumber);
+  perf_render->add_option("--height", pr.height, "Fisheye height (with --width)")
+      ->check(CLI::PositiveNumber);
+  perf_render->add_option("--gl", pr.gl, "osmesa or egl")->default_val("osmesa");
+  perf_render->add_option("--quality", pr.quality, "fast or quality")->default_val("fast");
+  perf_render->add_option("--profile", pr.profile, "Sensor profile YAML");
 
   KinematicsArgs ka;
   auto* kin = app.add_subcommand(
@@ -415,7 +509,7 @@ int RunCli(int argc, const char* const* argv) {
     std::string msg = e.what();
     if (argc > 1 && argv[1][0] != '-' && app.get_subcommands().empty()) {
       msg = std::string("unknown subcommand '") + argv[1] +
-            "' (expected: list, run, kinematics, calibrate-ft, fit-tactile)";
+            "' (expected: list, run, render, perf, kinematics, calibrate-ft, fit-tactile)";
     }
     for (char& c : msg) {
       if (c == '\n') c = ' ';
@@ -431,6 +525,8 @@ int RunCli(int argc, const char* const* argv) {
     if (*kin) return CmdKinematics(ka);
     if (*cal) return CmdCalibrateFt(ca);
     if (*fit) return CmdFitTactile(fa);
+    if (*render) return CmdRender(rn);
+    if (*perf_render) return CmdPerfRender(pr);
   } catch (const core::UserError& e) {
     std::fprintf(stderr, "omniumi: error: %s\n", e.what());
     return 2;
