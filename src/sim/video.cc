@@ -30,7 +30,10 @@ VideoRecorder::VideoRecorder(const std::string& path, double fps, int width, int
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
     throw UserError("--video " + path + ": directory " + dir.string() + " does not exist");
-  tmp_ = (dir / ("." + p.stem().string() + ".partial-" + std::to_string(getpid()) + ext)).string();
+  // (Appended piecewise: GCC 12 at -O3 warns falsely on "." + std::string, -Wrestrict.)
+  std::string name = ".";
+  name.append(p.stem().string()).append(".partial-").append(std::to_string(getpid())).append(ext);
+  tmp_ = (dir / name).string();
   writer_ = std::make_unique<cv::VideoWriter>();
   if (!writer_->open(tmp_, cv::CAP_FFMPEG, fourcc, fps, cv::Size(width, height), true))
     throw UserError("--video " + path + ": OpenCV's FFmpeg writer cannot open " + tmp_ +
