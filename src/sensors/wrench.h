@@ -78,6 +78,8 @@ class WrenchCompensator {
   // EE origin) through `world`.
   core::Status Update(const Eigen::Matrix3d& R_world_sensor, const Vector6d& w_raw, Vector6d* w_ee);
   [[nodiscard]] const Spec& spec() const { return spec_; }
+  // New payload parameters (e.g. after re-taring the bias); the filter keeps its state.
+  void SetPayload(const PayloadParams& payload) { spec_.payload = payload; }
 
  private:
   Spec spec_;

@@ -50,11 +50,29 @@ SensingStack::SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& 
   cs.rate_hz = p.ft.rate_hz;
   compensator_ = std::make_unique<sensors::WrenchCompensator>(cs);
 
+  tare_done_ = spec.tare_seconds <= 0.0;
   loop->Add("sensing.ft", Stage::kRead, p.ft.rate_hz, [this](double t, double) {
     (void)ft_->Read(t, &w_);
     // The sensor's orientation: on hardware from the tracker or the robot's FK; here the site.
+    const Eigen::Matrix3d R = SitePose(d_, ft_->site()).linear();
+    if (!tare_done_) {
+      sensors::PayloadParams unbiased = compensator_->spec().payload;
+      unbiased.force_bias.setZero();
+      unbiased.torque_bias.setZero();
+      tare_sum_ += w_.w - sensors::PayloadWrench(unbiased, R, compensator_->spec().g_world);
+      ++tare_n_;
+      if (t + 1e-9 >= spec_.tare_seconds) {
+        const core::Vector6d bias = tare_sum_ / static_cast<double>(tare_n_);
+        unbiased.force_bias = bias.head<3>();
+        unbiased.torque_bias = bias.tail<3>();
+        compensator_->SetPayload(unbiased);
+        tare_done_ = true;
+      }
+      assembler_.PushWrench(t, core::Vector6d::Zero());
+      return core::Status::Ok();
+    }
     core::Vector6d w_ee;
-    const core::Status s = compensator_->Update(SitePose(d_, ft_->site()).linear(), w_.w, &w_ee);
+    const core::Status s = compensator_->Update(R, w_.w, &w_ee);
     assembler_.PushWrench(t, w_ee);
     return s;
   });

@@ -29,6 +29,10 @@ class SensingStack {
     sensors::PayloadParams payload;  // from payload identification (calibrate-ft)
     std::string tcp_site = "tcp";
     std::uint64_t seed = 0, episode = 0;
+    // > 0: re-tare the sensor's bias over the first tare_seconds, holding still, with the
+    // payload's identified mass and centre of mass (what a deployment does at start-up; the
+    // bias drifts between sessions). The wrench reads zero until the tare is done.
+    double tare_seconds = 0.0;
   };
   // Wires the tasks into `loop`; names are resolved now (core::UserError if missing).
   SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& spec,
@@ -39,6 +43,10 @@ class SensingStack {
   [[nodiscard]] const SimForceTorqueSensor& ft() const { return *ft_; }
   [[nodiscard]] const SimTactileSensor& tactile(int pad) const {
     return pad == 0 ? *tac_l_ : *tac_r_;
+  }
+  [[nodiscard]] bool tared() const { return tare_done_; }
+  [[nodiscard]] const sensors::PayloadParams& payload() const {
+    return compensator_->spec().payload;
   }
 
  private:
@@ -56,6 +64,9 @@ class SensingStack {
   int tcp_site_ = -1;
   Eigen::Isometry3d T_sensor_tcp_ = Eigen::Isometry3d::Identity();
   hal::WrenchSample w_;
+  core::Vector6d tare_sum_ = core::Vector6d::Zero();
+  long tare_n_ = 0;
+  bool tare_done_ = true;
   hal::GripperState g_;
   sensors::MarkerField dm_ = sensors::MarkerField::Zero();
 };
