@@ -45,6 +45,7 @@
                   <geom type="capsule" fromto="0 0 -0.01 0 0 0.08" size="0.045"/>
                   <body name="fr3_link8" pos="0 0 0.107">
                     <site name="flange" size="0.01"/>
+                    <include file="../models/arm/wrist_cameras.xml"/>
                     <include file="../models/ft_sensor/ft_sensor.xml"/>
                   </body>
                 </body>

@@ -138,7 +138,8 @@ void Twin::WireGripper(const GripperConfig& g) {
   loop_->Add("gripper.position", Stage::kUpdate, g.rate_hz,
              [this, cycle, period, params](double t, double) {
                const auto k = static_cast<size_t>(std::floor(t / period)) % cycle.size();
-               gripper_ctrl_->SetTarget((params.width_open - cycle[k]) / params.r_g);
+               const double w = gripper_width_ ? *gripper_width_ : cycle[k];
+               gripper_ctrl_->SetTarget((params.width_open - w) / params.r_g);
                return gripper_ctrl_->Update(t, gripper_state_, &gripper_cmd_);
              });
   loop_->Add("gripper.write", Stage::kWrite, g.rate_hz,
@@ -192,6 +193,22 @@ void Twin::Run(double seconds, const std::function<void()>& after_tick) {
 std::optional<Eigen::Isometry3d> Twin::FlangePose() const {
   if (flange_site_ < 0) return std::nullopt;
   return SitePose(data_.get(), flange_site_);
+}
+
+std::optional<Eigen::Isometry3d> Twin::TcpPose() {
+  if (!arm_exec_) return std::nullopt;
+  if (!tcp_kin_) tcp_kin_ = std::make_unique<control::KinematicsData>(*robot_);
+  control::ForwardKinematics(*robot_, *tcp_kin_, arm_state_.q);
+  return tcp_kin_->tip_pose;
+}
+
+core::Status Twin::SetArmTarget(const Eigen::Isometry3d& T_base_tcp,
+                                const Eigen::Vector3d& stiffness) {
+  if (!arm_exec_)
+    throw UserError(config_.yaml_path +
+                    ": the arm runs joint impedance; a Cartesian target needs "
+                    "arm.controller hybrid, cartesian or admittance");
+  return arm_exec_->SetTarget(T_base_tcp, stiffness);
 }
 
 std::uint64_t Twin::StateHash() const {

@@ -13,6 +13,7 @@
 #include "control/execution.h"
 #include "control/gripper_position.h"
 #include "control/joint_impedance.h"
+#include "control/kinematics.h"
 #include "control/robot_model.h"
 #include "hal/types.h"
 #include "sim/loop.h"
@@ -42,11 +43,23 @@ class Twin {
 
   [[nodiscard]] const mjModel* model() const { return model_.get(); }
   [[nodiscard]] mjData* data() const { return data_.get(); }
+  // For domain randomisation before the episode starts (tasks); call mj_setConst after changing
+  // masses or inertias.
+  [[nodiscard]] mjModel* mutable_model() { return model_.get(); }
   [[nodiscard]] const SceneConfig& config() const { return config_; }
   [[nodiscard]] Loop& loop() { return *loop_; }
 
   // Flange pose in the world (scenes with an arm).
   [[nodiscard]] std::optional<Eigen::Isometry3d> FlangePose() const;
+  // The arm's TCP pose in its base frame from the URDF forward kinematics of the measured joint
+  // angles (proprioception, as on the robot); scenes with a Cartesian execution path.
+  [[nodiscard]] std::optional<Eigen::Isometry3d> TcpPose();
+  // Commands for tasks. SetArmTarget: TCP target and translational stiffness of the Cartesian
+  // execution path (core::UserError if the scene's arm runs joint impedance). SetGripperWidth:
+  // replaces the scene's width cycle from now on.
+  core::Status SetArmTarget(const Eigen::Isometry3d& T_base_tcp, const Eigen::Vector3d& stiffness);
+  void SetGripperWidth(double width) { gripper_width_ = width; }
+  [[nodiscard]] const hal::GripperState& gripper_state() const { return gripper_state_; }
   // FNV-1a hash of qpos, qvel and time, for determinism checks.
   [[nodiscard]] std::uint64_t StateHash() const;
 
@@ -84,6 +97,8 @@ class Twin {
   std::unique_ptr<control::GripperPositionController> gripper_ctrl_;
   hal::GripperState gripper_state_;
   hal::GripperCommand gripper_cmd_;
+  std::optional<double> gripper_width_;
+  std::unique_ptr<control::KinematicsData> tcp_kin_;
 };
 
 }  // namespace omniumi::sim
