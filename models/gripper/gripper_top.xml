@@ -3,7 +3,8 @@
      acts on it with gear 1/r_g = 80, so ctrl is the motor torque tau (N m) and each finger is
      pushed with 80 * tau N. The equality keeps both racks on the one pinion. ctrlrange = +-2.5 A
      * k_tau. Pads: condim 4 (torsional friction stops objects spinning about the grasp axis),
-     friction 1.0 (silicone gel; MuJoCo takes the max of the pair), stiff contact. -->
+     friction 0.5 (silicone gel; MuJoCo takes the max of the pair, so each object model sets the
+     pair's coefficient: PET, felt, cups), stiff contact. -->
 <mujoco>
   <default>
     <default class="gripper">
@@ -12,7 +13,7 @@
       <geom contype="1" conaffinity="1" group="1" rgba="0.2 0.2 0.22 1" condim="3"/>
       <site group="3" rgba="0 0.6 1 1"/>
       <default class="gripper_pad">
-        <geom condim="4" friction="1.0 0.005 0.0001" rgba="0.85 0.85 0.8 1"
+        <geom condim="4" friction="0.5 0.005 0.0001" rgba="0.85 0.85 0.8 1"
               solref="0.002 1" solimp="0.95 0.99 0.001"/>
       </default>
     </default>
