@@ -11,7 +11,7 @@ omniumi_library(omniumi_hal
 omniumi_library(omniumi_sensors
   SOURCES sensors/low_pass_filter.cc sensors/wrench.cc sensors/grasp_force.cc sensors/tactile.cc
           sensors/tactile_image.cc sensors/observation.cc sensors/fisheye.cc
-          sensors/depth_camera.cc
+          sensors/depth_camera.cc sensors/depth_perception.cc
   DEPS omniumi_core omniumi::opencv_core omniumi::opencv_imgproc
   PRIVATE_DEPS omniumi::opencv_calib3d)
 
@@ -32,9 +32,14 @@ omniumi_library(omniumi_sim
   PRIVATE_DEPS yaml-cpp omniumi::opencv_videoio ${CMAKE_DL_LIBS})
 target_compile_definitions(omniumi_sim PUBLIC OMNIUMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+omniumi_library(omniumi_tasks
+  SOURCES tasks/action.cc tasks/task.cc tasks/metrics.cc tasks/bottle_task.cc tasks/ref_policies.cc
+          tasks/registry.cc
+  DEPS omniumi_sim)
+
 omniumi_library(omniumi_app
-  SOURCES apps/cli.cc apps/render_cmds.cc
-  DEPS omniumi_sim
+  SOURCES apps/cli.cc apps/render_cmds.cc apps/task_cmds.cc
+  DEPS omniumi_sim omniumi_tasks
   PRIVATE_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json omniumi::opencv_imgcodecs)
 target_compile_definitions(omniumi_app PRIVATE OMNIUMI_VERSION="${PROJECT_VERSION}")
 

@@ -8,7 +8,8 @@ omniumi_test(core_test SOURCES core/rotation_test.cc core/rng_test.cc core/statu
              DEPS omniumi_core LABEL unit)
 omniumi_test(sensors_test SOURCES sensors/low_pass_filter_test.cc sensors/wrench_test.cc
                           sensors/tactile_test.cc sensors/fisheye_test.cc
-                          sensors/depth_camera_test.cc common/alloc_counter.cc
+                          sensors/depth_camera_test.cc sensors/depth_perception_test.cc
+                          common/alloc_counter.cc
              DEPS omniumi_sensors omniumi::opencv_calib3d LABEL unit)
 target_include_directories(sensors_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 omniumi_test(control_test
@@ -26,7 +27,11 @@ omniumi_test(sim_test
                      sim/control_sim_test.cc sim/sensing_sim_test.cc sim/camera_test.cc
              DEPS omniumi_sim omniumi_urdfdom omniumi::opencv_imgcodecs LABEL integration)
 target_compile_definitions(sim_test PRIVATE OMNIUMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+omniumi_test(tasks_unit_test SOURCES tasks/metrics_test.cc DEPS omniumi_tasks LABEL unit)
+omniumi_test(tasks_test SOURCES tasks/task_test.cc DEPS omniumi_tasks LABEL integration)
+
 omniumi_test(cli_test SOURCES apps/cli_test.cc apps/kinematics_cli_test.cc apps/render_cli_test.cc
+                      apps/task_cli_test.cc
              DEPS omniumi_app omniumi_urdfdom nlohmann_json::nlohmann_json
                   omniumi::opencv_imgcodecs omniumi::opencv_videoio LABEL integration)
 target_include_directories(cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

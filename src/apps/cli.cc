@@ -19,6 +19,7 @@
 #include "control/robot_model.h"
 
 #include "apps/render_cmds.h"
+#include "apps/task_cmds.h"
 #include "core/status.h"
 #include "sim/cameras.h"
 #include "sim/ft_calibration.h"
@@ -88,7 +89,7 @@ int CmdList() {
   for (const auto& s : sim::ListScenes()) {
     std::printf("  %-16s %s\n", s.name.c_str(), s.description.c_str());
   }
-  std::cout << "tasks: none yet\npolicies: none yet\n";
+  std::cout << DescribeTasks();
   return 0;
 }
 
@@ -387,11 +388,16 @@ int RunCli(int argc, const char* const* argv) {
 
   RunArgs ra;
   auto* run = app.add_subcommand("run", "Run a scene headless and report real-time factor");
-  run->add_option("--scene", ra.scene, "Scene name (see 'omniumi list') or path to a .yaml/.xml")
-      ->required();
+  TaskRunArgs ta;
+  run->add_option("--scene", ra.scene,
+                  "Scene name (see 'omniumi list') or path to a .yaml/.xml (with --seconds)");
   run->add_option("--seconds", ra.seconds, "Simulated duration in seconds (> 0)")
-      ->required()
       ->check(CLI::PositiveNumber);
+  run->add_option("--task", ta.task, "Run one episode of a task instead (with --policy)");
+  run->add_option("--policy", ta.policy, "Policy of the episode (see 'omniumi list')");
+  run->add_option("--param", ta.params, "Task parameter override key=value (repeatable)");
+  run->add_option("--json", ta.json, "Write the episode's result as JSON (with --task)");
+  run->add_flag("--trace", ta.trace, "With --task: one stderr line per control period");
   run->add_option("--seed", ra.seed, "Random seed (hand motion, later randomisation)")
       ->default_val(0);
   run->add_option("--log", ra.log, "Write a CSV of time, qpos (and flange position) per step");
@@ -521,6 +527,19 @@ int RunCli(int argc, const char* const* argv) {
   try {
     sim::InstallMujocoHandlers();
     if (*list) return CmdList();
+    if (*run && !ta.task.empty()) {
+      if (!ra.scene.empty() || ra.seconds > 0.0)
+        throw core::UserError(
+            "--task runs its own scene for its own duration: drop --scene/--seconds");
+      ta.seed = ra.seed;
+      ta.video = ra.video;
+      ta.gl = ra.gl;
+      return CmdRunTask(ta);
+    }
+    if (*run && (ra.scene.empty() || ra.seconds <= 0.0))
+      throw core::UserError("run: give --scene NAME --seconds S, or --task NAME --policy NAME");
+    if (*run && (!ta.policy.empty() || !ta.params.empty() || !ta.json.empty()))
+      throw core::UserError("--policy, --param and --json go with --task");
     if (*run) return CmdRun(ra);
     if (*kin) return CmdKinematics(ka);
     if (*cal) return CmdCalibrateFt(ca);

@@ -104,7 +104,11 @@ TEST_F(RenderCli, BadInputsAreOneLineErrors) {
                   "exceeds the offscreen buffer");
   ExpectUserError(Cli({"render", "--scene", "handheld_block", "--quality", "ultra", "--out", out}),
                   "ultra");
-  ExpectUserError(Cli({"render", "--scene", "arm_home", "--out", out}), "fisheye_mount");
+  const std::string nocam = ::testing::TempDir() + "/nocam_" + std::to_string(::getpid()) + ".xml";
+  std::ofstream(nocam)
+      << "<mujoco><worldbody><geom type='plane' size='1 1 1'/></worldbody></mujoco>";
+  ExpectUserError(Cli({"render", "--scene", nocam, "--out", out}), "fisheye_mount");
+  fs::remove(nocam);
   ExpectUserError(Cli({"render", "--scene", "handheld_block", "--out", "/no/such/dir/x.png"}),
                   "/no/such/dir");
 }

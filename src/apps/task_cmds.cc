@@ -1,0 +1,97 @@
+#include "apps/task_cmds.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/status.h"
+#include "tasks/ref_policies.h"
+#include "tasks/registry.h"
+
+namespace omniumi::app {
+
+namespace fs = std::filesystem;
+using core::UserError;
+
+std::string DescribeTasks() {
+  std::ostringstream os;
+  os << "tasks (--task NAME; --param key=value):\n";
+  for (const auto& t : tasks::ListTasks()) {
+    char line[256];
+    std::snprintf(line, sizeof line, "  %-20s %s\n", t.name.c_str(), t.doc.c_str());
+    os << line;
+    const auto task = tasks::MakeTask(t.name);
+    for (const auto& p : task->params().docs()) {
+      std::snprintf(line, sizeof line, "      %-20s %-8g %s\n", p.key.c_str(), p.value,
+                    p.doc.c_str());
+      os << line;
+    }
+  }
+  os << "policies (--policy NAME):\n";
+  for (const auto& p : tasks::ReferencePolicies()) {
+    char line[256];
+    std::snprintf(line, sizeof line, "  %-20s %-18s %s\n", p.name.c_str(), p.task.c_str(),
+                  p.doc.c_str());
+    os << line;
+  }
+  return os.str();
+}
+
+int CmdRunTask(const TaskRunArgs& a) {
+  if (a.policy.empty()) throw UserError("--task needs --policy (see 'omniumi list')");
+  if (!a.json.empty()) {
+    const fs::path parent = fs::absolute(fs::path(a.json)).parent_path();
+    std::error_code ec;
+    if (!fs::is_directory(parent, ec))
+      throw UserError("--json: directory " + parent.string() + " does not exist");
+  }
+  auto task = tasks::MakeTask(a.task);
+  for (const auto& kv : a.params) task->params().SetFromString(kv);
+  auto policy = tasks::MakeReferencePolicy(a.policy);
+  for (const auto& p : tasks::ReferencePolicies()) {
+    if (p.name == a.policy && p.task != a.task)
+      throw UserError("--policy " + a.policy + " is a reference policy of task " + p.task +
+                      ", not " + a.task);
+  }
+  tasks::RunOptions opt;
+  opt.gl = sim::ParseGlBackend(a.gl);
+  opt.video = a.video;
+  opt.trace = a.trace;
+  const tasks::EpisodeResult r = task->Run(*policy, a.seed, opt);
+
+  std::printf("task %s, policy %s, seed %llu: %s (%s): %s\n", r.task.c_str(), r.policy.c_str(),
+              static_cast<unsigned long long>(r.seed), r.success ? "SUCCESS" : "FAILURE",
+              r.outcome.c_str(), r.reason.c_str());
+  for (const auto& [k, v] : r.metrics) std::printf("  %-22s %.6g\n", k.c_str(), v);
+  std::printf("  simulated %.2f s in %.2f s wall\n", r.sim_seconds, r.wall_seconds);
+  if (!a.json.empty()) {
+    nlohmann::json j;
+    j["task"] = r.task;
+    j["policy"] = r.policy;
+    j["seed"] = r.seed;
+    j["success"] = r.success;
+    j["outcome"] = r.outcome;
+    j["reason"] = r.reason;
+    j["metrics"] = r.metrics;
+    j["sim_seconds"] = r.sim_seconds;
+    j["wall_seconds"] = r.wall_seconds;
+    nlohmann::json params;
+    for (const auto& p : task->params().docs()) params[p.key] = p.value;
+    j["params"] = params;
+    const std::string tmp = a.json + ".tmp." + std::to_string(::getpid());
+    {
+      std::ofstream os(tmp);
+      os << j.dump(2) << "\n";
+      if (!os) throw UserError("--json: cannot write " + a.json);
+    }
+    fs::rename(tmp, a.json);
+  }
+  return 0;
+}
+
+}  // namespace omniumi::app

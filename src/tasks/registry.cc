@@ -1,0 +1,22 @@
+#include "tasks/registry.h"
+
+#include "core/status.h"
+#include "tasks/bottle_task.h"
+
+namespace omniumi::tasks {
+
+const std::vector<TaskInfo>& ListTasks() {
+  static const std::vector<TaskInfo> list = {
+      {"bottle_pick_place", "full water bottle into the tray without slipping (grasp force)"},
+  };
+  return list;
+}
+
+std::unique_ptr<Task> MakeTask(const std::string& name) {
+  if (name == "bottle_pick_place") return std::make_unique<BottleTask>();
+  std::string known;
+  for (const auto& t : ListTasks()) known += (known.empty() ? "" : ", ") + t.name;
+  throw core::UserError("--task: unknown task '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace omniumi::tasks

@@ -1,0 +1,19 @@
+#pragma once
+// The benchmark's tasks by name.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tasks/task.h"
+
+namespace omniumi::tasks {
+
+struct TaskInfo {
+  std::string name, doc;
+};
+const std::vector<TaskInfo>& ListTasks();
+// core::UserError for an unknown name (listing the known ones).
+std::unique_ptr<Task> MakeTask(const std::string& name);
+
+}  // namespace omniumi::tasks

@@ -1,0 +1,126 @@
+#pragma once
+// A benchmark task: a scene, domain randomisation at reset(seed), observations through the
+// sensing stack (and cameras when the policy wants them), actions executed by the
+// virtual-target impedance controller, termination and the paper's metrics.
+//
+// Episode: load the scene -> randomise -> hold still for `settle` s (the F/T sensor is tared
+// meanwhile) -> every 1/policy_hz s: observe, ask the policy for a chunk, execute its actions
+// one per period (targets interpolated at 1 kHz) -> until the task says done or time runs out.
+// A policy reply that is empty, non-finite or out of range ends the episode as a failure with
+// the reason; the process goes on.
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "control/virtual_target.h"
+#include "core/rng.h"
+#include "sensors/depth_camera.h"
+#include "sensors/observation.h"
+#include "sim/camera_rig.h"
+#include "sim/gl_context.h"
+#include "sim/sensing.h"
+#include "sim/twin.h"
+#include "tasks/action.h"
+
+namespace omniumi::tasks {
+
+struct TaskObservation {
+  double t = 0.0;                   // s since the episode started (after settling)
+  sensors::ObservationFrame frame;  // wrench (TCP frame), gripper (current, F_int, width), tactile
+  Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();  // TCP w.r.t. the episode start (FK)
+  Eigen::Isometry3d T_base_start = Eigen::Isometry3d::Identity();  // start TCP in the robot base
+                                                                   // frame (the robot's own FK)
+  double gripper_width = 0.0;                                      // m, motor encoder
+  const sim::CameraFrame* fisheye = nullptr;                       // when the policy wants images
+  const sim::CameraFrame* depth = nullptr;
+  sensors::PinholeIntrinsics depth_intrinsics;
+  Eigen::Isometry3d T_tcp_depth = Eigen::Isometry3d::Identity();  // calibrated camera mount
+};
+
+class Policy {
+ public:
+  virtual ~Policy() = default;
+  [[nodiscard]] virtual std::string name() const = 0;
+  virtual void Reset(std::uint64_t seed) = 0;
+  // One chunk, executed one action per control period. Empty = the policy gave up (failure).
+  virtual ActionChunk Act(const TaskObservation& obs) = 0;
+  [[nodiscard]] virtual bool wants_depth() const { return false; }
+  [[nodiscard]] virtual bool wants_fisheye() const { return false; }
+};
+
+struct ParamDoc {
+  std::string key;
+  double value, lo, hi;
+  std::string doc;
+};
+
+// Task parameters: documented keys with defaults and ranges; --param key=value overrides.
+class Params {
+ public:
+  explicit Params(std::vector<ParamDoc> docs);
+  // core::UserError for an unknown key (listing the known ones) or a value out of range.
+  void Set(const std::string& key, double value);
+  // "key=value" as on the command line.
+  void SetFromString(const std::string& assignment);
+  [[nodiscard]] double Get(const std::string& key) const;
+  [[nodiscard]] const std::vector<ParamDoc>& docs() const { return docs_; }
+
+ private:
+  std::vector<ParamDoc> docs_;
+};
+
+struct EpisodeResult {
+  std::string task, policy;
+  std::uint64_t seed = 0;
+  bool success = false;
+  std::string outcome, reason;
+  std::map<std::string, double> metrics;
+  double sim_seconds = 0.0, wall_seconds = 0.0;
+};
+
+struct RunOptions {
+  sim::GlBackend gl = sim::GlBackend::kOsmesa;
+  std::string video;   // "" = none; else .mp4/.avi of the third-person view at 30 fps
+  bool trace = false;  // one stderr line per control period: time, TCP, action, gripper, wrench
+};
+
+class Task {
+ public:
+  virtual ~Task() = default;
+  [[nodiscard]] virtual std::string name() const = 0;
+  [[nodiscard]] Params& params() { return params_; }
+  // One episode; deterministic for (seed, params, policy).
+  EpisodeResult Run(Policy& policy, std::uint64_t seed, const RunOptions& options = {});
+
+ protected:
+  explicit Task(std::vector<ParamDoc> params);
+  // Scene name (scenes/NAME.yaml).
+  [[nodiscard]] virtual std::string scene() const = 0;
+  // Domain randomisation after loading (model constants and initial state); Run then calls
+  // mj_setConst (keeping the state) for changed masses and inertias.
+  virtual void Randomize(core::Rng& rng, mjModel* m, mjData* d) = 0;
+  // After randomisation, before the first tick: resolve names, reset metric state.
+  virtual void Begin(const mjModel* m, mjData* d) = 0;
+  // Every physics tick after settling (privileged state: metrics only, never observations).
+  virtual void Monitor(double t, const mjModel* m, const mjData* d) = 0;
+  [[nodiscard]] virtual bool Done(double t) const = 0;
+  // Metrics, success, outcome and reason at the end (result has task/policy/seed filled).
+  virtual void Finish(const mjModel* m, const mjData* d, EpisodeResult* result) = 0;
+  [[nodiscard]] virtual double time_limit() const { return 25.0; }
+
+  // Shared randomisation helpers.
+  static void ScaleBodyMass(mjModel* m, int body, double scale);
+  static void ScaleLights(core::Rng& rng, mjModel* m, double spread);
+
+  Params params_;
+  double settle_seconds_ = 0.5;
+  double policy_hz_ = 10.0;
+  control::StiffnessSchedule::Spec schedule_;
+};
+
+}  // namespace omniumi::tasks

@@ -1,0 +1,88 @@
+// omniumi run --task: the JSON contract, and one-line exit-2 errors for bad names and params.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/cli.h"
+
+namespace omniumi::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+Result Cli(std::vector<std::string> args) {  // NOLINT(performance-unnecessary-value-param)
+  args.insert(args.begin(), "omniumi");
+  std::vector<const char*> argv;
+  for (const auto& a : args) argv.push_back(a.c_str());
+  ::testing::internal::CaptureStdout();
+  ::testing::internal::CaptureStderr();
+  const int code = RunCli(static_cast<int>(argv.size()), argv.data());
+  return {code, ::testing::internal::GetCapturedStdout(), ::testing::internal::GetCapturedStderr()};
+}
+
+void ExpectUserError(const Result& r, const std::string& needle) {
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not one line: " << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+}
+
+TEST(TaskCli, WritesTheEpisodeJson) {
+  const std::string out = ::testing::TempDir() + "/episode_" + std::to_string(::getpid()) + ".json";
+  const Result r = Cli({"run", "--task", "bottle_pick_place", "--policy", "ref-grasp-force",
+                        "--seed", "2", "--param", "mass_spread=0", "--json", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("SUCCESS (placed)"), std::string::npos) << r.out;
+  std::ifstream in(out);
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["task"], "bottle_pick_place");
+  EXPECT_EQ(j["policy"], "ref-grasp-force");
+  EXPECT_EQ(j["seed"], 2);
+  EXPECT_EQ(j["success"], true);
+  EXPECT_EQ(j["outcome"], "placed");
+  EXPECT_TRUE(j["reason"].is_string());
+  for (const char* k : {"slip_m", "in_tray", "mean_pad_force_N", "bottle_mass_kg"})
+    EXPECT_TRUE(j["metrics"].contains(k)) << k;
+  EXPECT_DOUBLE_EQ(j["metrics"]["bottle_mass_kg"].get<double>(), 0.57);  // spread 0
+  fs::remove(out);
+}
+
+TEST(TaskCli, BadNamesAndParamsAreOneLineErrors) {
+  ExpectUserError(Cli({"run", "--task", "juggle", "--policy", "ref-grasp-force"}), "juggle");
+  ExpectUserError(Cli({"run", "--task", "bottle_pick_place", "--policy", "ref-x"}), "ref-x");
+  ExpectUserError(Cli({"run", "--task", "bottle_pick_place"}), "--policy");
+  ExpectUserError(Cli({"run", "--task", "bottle_pick_place", "--policy", "ref-grasp-force",
+                       "--param", "wobble=1"}),
+                  "wobble");
+  ExpectUserError(Cli({"run", "--task", "bottle_pick_place", "--policy", "ref-grasp-force",
+                       "--param", "mass_kg=lots"}),
+                  "mass_kg");
+  ExpectUserError(Cli({"run", "--task", "bottle_pick_place", "--policy", "ref-grasp-force",
+                       "--scene", "arm_home"}),
+                  "--scene");
+  ExpectUserError(
+      Cli({"run", "--policy", "ref-grasp-force", "--scene", "arm_home", "--seconds", "1"}),
+      "--task");
+  ExpectUserError(Cli({"run"}), "--task");
+}
+
+TEST(TaskCli, ListShowsTasksPoliciesAndParameterKeys) {
+  const Result r = Cli({"list"});
+  ASSERT_EQ(r.code, 0);
+  for (const char* s : {"bottle_pick_place", "ref-grasp-force", "ref-no-grasp-force",
+                        "slip_threshold_m", "friction_min"})
+    EXPECT_NE(r.out.find(s), std::string::npos) << s;
+}
+
+}  // namespace
+}  // namespace omniumi::app

@@ -1,0 +1,90 @@
+// Tasks end to end: parameters, the action checks, a policy that emits NaN, determinism, and the
+// bottle task's reference policies (with grasp force: placed; without: slipped).
+#include "tasks/task.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "core/status.h"
+#include "tasks/ref_policies.h"
+#include "tasks/registry.h"
+
+namespace omniumi::tasks {
+namespace {
+
+TEST(Params, UnknownKeysAndBadValuesAreUserErrors) {
+  auto task = MakeTask("bottle_pick_place");
+  task->params().SetFromString("mass_kg=0.6");
+  EXPECT_DOUBLE_EQ(task->params().Get("mass_kg"), 0.6);
+  EXPECT_THROW(task->params().SetFromString("mass=0.6"), core::UserError);
+  EXPECT_THROW(task->params().SetFromString("mass_kg=heavy"), core::UserError);
+  EXPECT_THROW(task->params().SetFromString("mass_kg=0.6x"), core::UserError);
+  EXPECT_THROW(task->params().SetFromString("mass_kg=-1"), core::UserError);
+  EXPECT_THROW(task->params().SetFromString("mass_kg"), core::UserError);
+  EXPECT_THROW(MakeTask("juggling"), core::UserError);
+  EXPECT_THROW(MakeReferencePolicy("ref-magic"), core::UserError);
+}
+
+TEST(Action, ChecksNamedProblems) {
+  Action a;
+  EXPECT_EQ(CheckAction(a), "");
+  a.f.x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(CheckAction(a).find("not finite"), std::string::npos);
+  a = Action();
+  a.r6d.setZero();
+  EXPECT_NE(CheckAction(a).find("rotation"), std::string::npos);
+  a = Action();
+  a.w_g = 0.5;
+  EXPECT_NE(CheckAction(a).find("width"), std::string::npos);
+  const auto arr = Action().ToArray();
+  EXPECT_EQ(Action::FromArray(arr.data()).ToArray(), arr);
+}
+
+class NanPolicy final : public Policy {
+ public:
+  [[nodiscard]] std::string name() const override { return "nan"; }
+  void Reset(std::uint64_t) override { n_ = 0; }
+  ActionChunk Act(const TaskObservation&) override {
+    Action a;
+    if (++n_ > 3) a.d.z() = std::numeric_limits<double>::quiet_NaN();
+    return {a};
+  }
+
+ private:
+  int n_ = 0;
+};
+
+TEST(Task, APolicyThatEmitsNanEndsItsEpisodeAsAFailureAndTheProcessGoesOn) {
+  auto task = MakeTask("bottle_pick_place");
+  NanPolicy nan;
+  const EpisodeResult r = task->Run(nan, 3);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.outcome, "policy_error");
+  EXPECT_NE(r.reason.find("not finite"), std::string::npos) << r.reason;
+  EXPECT_LT(r.sim_seconds, 1.0);
+  // The next episode runs normally.
+  const EpisodeResult again = task->Run(nan, 4);
+  EXPECT_EQ(again.outcome, "policy_error");
+}
+
+TEST(BottleTask, WithGraspForcePlacesWithoutItSlipsAndSeedsRepeat) {
+  auto task = MakeTask("bottle_pick_place");
+  auto with = MakeReferencePolicy("ref-grasp-force");
+  auto without = MakeReferencePolicy("ref-no-grasp-force");
+  const EpisodeResult a = task->Run(*with, 5);
+  EXPECT_TRUE(a.success) << a.outcome << ": " << a.reason;
+  EXPECT_EQ(a.outcome, "placed");
+  EXPECT_NEAR(a.metrics.at("mean_pad_force_N"), 10.0, 1.5);  // the 10 N the policy regulates
+  EXPECT_LT(a.metrics.at("slip_m"), 0.005);
+  EXPECT_EQ(a.metrics.at("mujoco_warnings"), 0.0);
+  const EpisodeResult b = task->Run(*without, 5);
+  EXPECT_FALSE(b.success);
+  EXPECT_EQ(b.outcome, "slipped") << b.reason;
+  // Same seed, same episode.
+  const EpisodeResult a2 = task->Run(*with, 5);
+  EXPECT_EQ(a2.metrics, a.metrics);
+}
+
+}  // namespace
+}  // namespace omniumi::tasks
