@@ -33,13 +33,18 @@ def mean(xs):
     return sum(xs) / len(xs) if xs else float("nan")
 
 
+def num(x, fmt="{:.1f}"):
+    return "-" if x != x else fmt.format(x)
+
+
 COLUMNS = {
     # task: [(header, function(episodes) -> cell)]
     "bottle_pick_place": [
         ("success (placed, no slip)", lambda e: rate(sum(x["success"] for x in e), len(e))),
         ("slipped", lambda e: rate(sum(x["outcome"] == "slipped" for x in e), len(e))),
         ("mean pad force in the air (N)",
-         lambda e: f"{mean([x['metrics']['mean_pad_force_N'] for x in e if x['metrics']['mean_pad_force_N'] > 0]):.1f}"),
+         lambda e: num(mean([x['metrics']['mean_pad_force_N'] for x in e
+                             if x['metrics']['mean_pad_force_N'] > 0]))),
         ("max slip, median (mm)",
          lambda e: f"{1e3 * sorted(x['metrics']['slip_m'] for x in e)[len(e) // 2]:.1f}"),
     ],
