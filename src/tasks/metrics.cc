@@ -35,4 +35,11 @@ void GraspTracker::Update(const Tick& k) {
   }
 }
 
+CupOutcome ClassifyCupRelease(double inner_dz, double outer_dz, double drop_distance) {
+  const bool inner = inner_dz < -drop_distance, outer = outer_dz < -drop_distance;
+  if (outer) return {false, "both_dropped"};  // the inner cannot stay in a fallen outer cup
+  if (inner) return {true, "selective_release"};
+  return {false, "both_retained"};
+}
+
 }  // namespace omniumi::tasks

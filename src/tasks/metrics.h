@@ -34,4 +34,11 @@ class GraspTracker {
   bool established_ = false, lost_ = false, touching_ = false, zone_at_letting_go_ = false;
 };
 
+// Nested-cup outcome from the cups' drops below their held places (m, negative = down).
+struct CupOutcome {
+  bool success;
+  const char* outcome;  // selective_release | both_retained | both_dropped
+};
+CupOutcome ClassifyCupRelease(double inner_dz, double outer_dz, double drop_distance);
+
 }  // namespace omniumi::tasks

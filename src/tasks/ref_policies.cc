@@ -169,6 +169,67 @@ class BottlePolicy final : public Policy {
   int timer_ = 0, stable_ = 0;
 };
 
+// ---------------------------------------------------------------------------------------------
+// Nested-cup selective release. Both variants hold the TCP still and loosen the grip from the
+// start-up squeeze at 0.5 mm/s of width.
+//   ref-tactile     watches both pads' marker fields: the inner cup leaving makes the load on
+//                   the pads step down (the squeeze it took goes), a fall of a fifth within one
+//                   period against a few per cent from loosening; it then tightens 0.3 mm and
+//                   holds the outer cup.
+//   ref-no-tactile  has the width (and vision, which cannot see the clear inner cup through
+//                   the outer one): it opens by the median opening at which the inner cup
+//                   dropped in the demonstrations (ref-tactile, seeds 0-19: 4.55 mm, range
+//                   3.9-4.9 mm), then holds.
+class CupPolicy final : public Policy {
+ public:
+  explicit CupPolicy(bool use_tactile) : tactile_(use_tactile) {}
+  [[nodiscard]] std::string name() const override {
+    return tactile_ ? "ref-tactile" : "ref-no-tactile";
+  }
+  void Reset(std::uint64_t) override {
+    started_ = false;
+    stopped_ = false;
+    prev_load_ = 0.0;
+  }
+  ActionChunk Act(const TaskObservation& o) override {
+    const Eigen::Vector3d hold = (o.T_base_start * o.tcp).translation();
+    if (!started_) {
+      started_ = true;
+      p_ = hold;
+      w0_ = w_ = o.gripper_command;
+    }
+    const double load = o.frame.tactile_left.norm() + o.frame.tactile_right.norm();
+    if (!stopped_) {
+      if (tactile_) {
+        // The inner cup leaving: the pads' marker motion falls by a fifth within one period
+        // (smooth loosening changes it by a few per cent; contact flicker by ~1 um).
+        if (o.t > 0.5 && load < kStepRatio * prev_load_ && prev_load_ - load > kMinStep) {
+          stopped_ = true;
+          w_ -= kRetighten;
+        } else {
+          w_ += kRate * kDt;
+        }
+      } else {
+        w_ = std::min(w_ + kRate * kDt, w0_ + kDemoOpening);
+        stopped_ = w_ >= w0_ + kDemoOpening;
+      }
+    }
+    prev_load_ = load;
+    return {ActionAt(o, p_, std::min(w_, kOpen))};
+  }
+
+ private:
+  static constexpr double kRate = 0.0005;          // m/s of width
+  static constexpr double kStepRatio = 0.8;        // load falls below this x the last one ...
+  static constexpr double kMinStep = 2e-6;         // ... by at least this much marker motion (m)
+  static constexpr double kRetighten = 0.0003;     // m
+  static constexpr double kDemoOpening = 0.00455;  // m: median over 20 ref-tactile runs
+  bool tactile_, started_ = false, stopped_ = false;
+  Eigen::Vector3d p_ = Eigen::Vector3d::Zero();
+  double w0_ = 0.0, w_ = 0.0;
+  double prev_load_ = 0.0;
+};
+
 }  // namespace
 
 const std::vector<PolicyInfo>& ReferencePolicies() {
@@ -177,6 +238,10 @@ const std::vector<PolicyInfo>& ReferencePolicies() {
        "depth-located grasp, grasp force from motor current regulated to 10 N"},
       {"ref-no-grasp-force", "bottle_pick_place",
        "same motion, width only: closes to the demonstrated grasp width"},
+      {"ref-tactile", "nested_cup_release",
+       "loosens until the pads' marker fields step as the inner cup leaves, then holds"},
+      {"ref-no-tactile", "nested_cup_release",
+       "loosens by the demonstrations' median release opening, then holds"},
   };
   return list;
 }
@@ -184,6 +249,8 @@ const std::vector<PolicyInfo>& ReferencePolicies() {
 std::unique_ptr<Policy> MakeReferencePolicy(const std::string& name) {
   if (name == "ref-grasp-force") return std::make_unique<BottlePolicy>(true);
   if (name == "ref-no-grasp-force") return std::make_unique<BottlePolicy>(false);
+  if (name == "ref-tactile") return std::make_unique<CupPolicy>(true);
+  if (name == "ref-no-tactile") return std::make_unique<CupPolicy>(false);
   std::string known;
   for (const auto& p : ReferencePolicies()) known += (known.empty() ? "" : ", ") + p.name;
   throw core::UserError("--policy: unknown policy '" + name + "' (known: " + known + ")");

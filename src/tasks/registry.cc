@@ -2,18 +2,21 @@
 
 #include "core/status.h"
 #include "tasks/bottle_task.h"
+#include "tasks/cup_task.h"
 
 namespace omniumi::tasks {
 
 const std::vector<TaskInfo>& ListTasks() {
   static const std::vector<TaskInfo> list = {
       {"bottle_pick_place", "full water bottle into the tray without slipping (grasp force)"},
+      {"nested_cup_release", "drop the inner of two nested cups, keep the outer (tactile)"},
   };
   return list;
 }
 
 std::unique_ptr<Task> MakeTask(const std::string& name) {
   if (name == "bottle_pick_place") return std::make_unique<BottleTask>();
+  if (name == "nested_cup_release") return std::make_unique<CupTask>();
   std::string known;
   for (const auto& t : ListTasks()) known += (known.empty() ? "" : ", ") + t.name;
   throw core::UserError("--task: unknown task '" + name + "' (known: " + known + ")");

@@ -176,8 +176,10 @@ EpisodeResult Task::Run(Policy& policy, std::uint64_t seed, const RunOptions& op
     return twin.SetArmTarget(Interpolate(from, to, s), k_from + s * (k_to - k_from));
   });
 
-  twin.SetGripperWidth(cfg.gripper->params.width_open);
+  double gripper_command = hold_width() >= 0.0 ? hold_width() : cfg.gripper->params.width_open;
+  twin.SetGripperWidth(gripper_command);
   twin.Run(settle_seconds_);
+  Start(m, d);
   const Eigen::Isometry3d T_start = *twin.TcpPose();
   from = to = T_start;
   active = true;
@@ -209,6 +211,7 @@ EpisodeResult Task::Run(Policy& policy, std::uint64_t seed, const RunOptions& op
     sensing.Assemble(d->time, &obs.frame);
     obs.tcp = T_start.inverse() * *twin.TcpPose();
     obs.gripper_width = twin.gripper_state().width;
+    obs.gripper_command = gripper_command;
     obs.fisheye = rig && policy.wants_fisheye() ? &rig->fisheye() : nullptr;
     obs.depth = rig && policy.wants_depth() ? &rig->depth() : nullptr;
     const ActionChunk chunk = policy.Act(obs);
@@ -218,10 +221,11 @@ EpisodeResult Task::Run(Policy& policy, std::uint64_t seed, const RunOptions& op
           chunk.empty() ? Eigen::Vector3d::Zero() : (T_start * chunk[0].d).eval();
       std::fprintf(stderr,
                    "t %6.2f tcp %.4f %.4f %.4f cmd %.4f %.4f %.4f w %.4f w_g %.4f F_int %6.2f "
-                   "wrench %6.2f %6.2f %6.2f\n",
+                   "wrench %6.2f %6.2f %6.2f tactile %7.2f %7.2f um\n",
                    t, p.x(), p.y(), p.z(), c.x(), c.y(), c.z(), obs.gripper_width,
                    chunk.empty() ? 0.0 : chunk[0].w_g, obs.frame.gripper.grasp_force,
-                   obs.frame.wrench[0], obs.frame.wrench[1], obs.frame.wrench[2]);
+                   obs.frame.wrench[0], obs.frame.wrench[1], obs.frame.wrench[2],
+                   1e6 * obs.frame.tactile_left.norm(), 1e6 * obs.frame.tactile_right.norm());
     }
     if (chunk.empty()) policy_error = "the policy returned no actions";
     for (const Action& a : chunk) {
@@ -240,6 +244,7 @@ EpisodeResult Task::Run(Policy& policy, std::uint64_t seed, const RunOptions& op
       k_to = vt.stiffness;
       seg_t0 = d->time;
       twin.SetGripperWidth(a.w_g);
+      gripper_command = a.w_g;
       twin.Run(period, monitor);
       if (Done(d->time - t0) || d->time - t0 >= time_limit()) break;
     }

@@ -36,6 +36,7 @@ struct TaskObservation {
   Eigen::Isometry3d T_base_start = Eigen::Isometry3d::Identity();  // start TCP in the robot base
                                                                    // frame (the robot's own FK)
   double gripper_width = 0.0;                                      // m, motor encoder
+  double gripper_command = 0.0;                                    // m, the width commanded now
   const sim::CameraFrame* fisheye = nullptr;                       // when the policy wants images
   const sim::CameraFrame* depth = nullptr;
   sensors::PinholeIntrinsics depth_intrinsics;
@@ -112,6 +113,10 @@ class Task {
   // Metrics, success, outcome and reason at the end (result has task/policy/seed filled).
   virtual void Finish(const mjModel* m, const mjData* d, EpisodeResult* result) = 0;
   [[nodiscard]] virtual double time_limit() const { return 25.0; }
+  // The gripper width commanded while settling (< 0: open), e.g. a task that starts holding.
+  [[nodiscard]] virtual double hold_width() const { return -1.0; }
+  // After settling, before the policy's first step (e.g. switch off start-up welds).
+  virtual void Start(mjModel* /*m*/, mjData* /*d*/) {}
 
   // Shared randomisation helpers.
   static void ScaleBodyMass(mjModel* m, int body, double scale);

@@ -83,3 +83,18 @@ TEST(GraspTracker, ContactsBeforeEstablishmentDoNotCount) {
 
 }  // namespace
 }  // namespace omniumi::tasks
+
+namespace omniumi::tasks {
+namespace {
+
+TEST(CupOutcome, ClassifiesTheThreeOutcomesOnConstructedDrops) {
+  EXPECT_STREQ(ClassifyCupRelease(-0.30, 0.0, 0.05).outcome, "selective_release");
+  EXPECT_TRUE(ClassifyCupRelease(-0.30, -0.001, 0.05).success);
+  EXPECT_STREQ(ClassifyCupRelease(-0.01, 0.0, 0.05).outcome, "both_retained");  // sagged, held
+  EXPECT_STREQ(ClassifyCupRelease(-0.30, -0.30, 0.05).outcome, "both_dropped");
+  EXPECT_FALSE(ClassifyCupRelease(-0.30, -0.30, 0.05).success);
+  EXPECT_STREQ(ClassifyCupRelease(0.0, -0.30, 0.05).outcome, "both_dropped");
+}
+
+}  // namespace
+}  // namespace omniumi::tasks

@@ -88,3 +88,25 @@ TEST(BottleTask, WithGraspForcePlacesWithoutItSlipsAndSeedsRepeat) {
 
 }  // namespace
 }  // namespace omniumi::tasks
+
+namespace omniumi::tasks {
+namespace {
+
+TEST(CupTask, WithTactileTheInnerCupDropsAndTheOuterStays) {
+  auto task = MakeTask("nested_cup_release");
+  auto with = MakeReferencePolicy("ref-tactile");
+  const EpisodeResult r = task->Run(*with, 2);
+  EXPECT_TRUE(r.success) << r.outcome << ": " << r.reason;
+  EXPECT_EQ(r.outcome, "selective_release");
+  EXPECT_GT(r.metrics.at("opening_at_inner_drop_m"), 0.0);
+  EXPECT_EQ(r.metrics.at("mujoco_warnings"), 0.0);
+  // Without tactile the episode ends in one of the three outcomes too.
+  auto without = MakeReferencePolicy("ref-no-tactile");
+  const EpisodeResult b = task->Run(*without, 2);
+  EXPECT_TRUE(b.outcome == "selective_release" || b.outcome == "both_retained" ||
+              b.outcome == "both_dropped")
+      << b.outcome;
+}
+
+}  // namespace
+}  // namespace omniumi::tasks
