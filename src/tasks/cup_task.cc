@@ -70,6 +70,14 @@ void CupTask::Start(mjModel* m, mjData* d) {
   started_ = true;
 }
 
+std::pair<double, double> CupTask::Drops(const mjData* d) const {
+  const Eigen::Vector3d tcp = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * tcp_);
+  const auto below = [&](int body, const Eigen::Vector3d& rel0) {
+    return (Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * body) - tcp).z() - rel0.z();
+  };
+  return {below(inner_, inner_rel0_), below(outer_, outer_rel0_)};
+}
+
 void CupTask::Monitor(double t, const mjModel* m, const mjData* d) {
   if (!started_) return;
   double f = 0.0;
@@ -82,12 +90,8 @@ void CupTask::Monitor(double t, const mjModel* m, const mjData* d) {
     }
   }
   pad_force_ = f;
-  const Eigen::Vector3d tcp = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * tcp_);
   const double drop = params_.Get("drop_distance_m");
-  const double dz_in =
-      (Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * inner_) - tcp).z() - inner_rel0_.z();
-  const double dz_out =
-      (Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * outer_) - tcp).z() - outer_rel0_.z();
+  const auto [dz_in, dz_out] = Drops(d);
   const double width =
       0.076 - d->qpos[m->jnt_qposadr[finger_l_]] - d->qpos[m->jnt_qposadr[finger_r_]];
   if (width0_ < 0) width0_ = width;
@@ -107,12 +111,8 @@ bool CupTask::Done(double t) const {
 }
 
 void CupTask::Finish(const mjModel*, const mjData* d, EpisodeResult* r) {
-  const Eigen::Vector3d tcp = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * tcp_);
   const double drop = params_.Get("drop_distance_m");
-  const double dz_in =
-      (Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * inner_) - tcp).z() - inner_rel0_.z();
-  const double dz_out =
-      (Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * outer_) - tcp).z() - outer_rel0_.z();
+  const auto [dz_in, dz_out] = Drops(d);
   const CupOutcome c = ClassifyCupRelease(dz_in, dz_out, drop);
   const bool inner_dropped = dz_in < -drop, outer_dropped = dz_out < -drop;
   r->metrics["inner_dropped"] = inner_dropped ? 1.0 : 0.0;

@@ -3,6 +3,8 @@
 // upside-down cups; the policy must loosen the grip until the inner cup drops while the outer
 // one stays held. Outcomes: selective_release (success), both_retained, both_dropped.
 
+#include <utility>
+
 #include "tasks/task.h"
 
 namespace omniumi::tasks {
@@ -24,6 +26,8 @@ class CupTask final : public Task {
   [[nodiscard]] double hold_width() const override { return 0.051; }
 
  private:
+  // How far each cup (inner, outer) hangs below its place at the start, along z (m).
+  [[nodiscard]] std::pair<double, double> Drops(const mjData* d) const;
   int outer_ = -1, inner_ = -1, tcp_ = -1, pad_l_ = -1, pad_r_ = -1, finger_l_ = -1, finger_r_ = -1;
   double width0_ = -1, inner_drop_opening_ = -1, outer_drop_opening_ = -1;
   double k_outer_ = 0, k_inner_ = 0, friction_ = 0, mass_outer_ = 0, mass_inner_ = 0;

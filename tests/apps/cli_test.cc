@@ -1,6 +1,7 @@
 // The CLI's contract with users: every bad input gives one line naming the file or flag and the
 // problem, exit code 2, no crash and no partial output file.
 #include "apps/cli.h"
+#include "apps/cli_harness.h"
 
 #include <gtest/gtest.h>
 
@@ -17,23 +18,8 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kRoot = OMNIUMI_SOURCE_DIR;
 
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-Result RunCliCaptured(
-    std::vector<std::string> args) {  // NOLINT(performance-unnecessary-value-param)
-  args.insert(args.begin(), "omniumi");
-  std::vector<const char*> argv;
-  for (const auto& a : args) argv.push_back(a.c_str());
-  ::testing::internal::CaptureStdout();
-  ::testing::internal::CaptureStderr();
-  const int code = RunCli(static_cast<int>(argv.size()), argv.data());
-  Result r{code, ::testing::internal::GetCapturedStdout(),
-           ::testing::internal::GetCapturedStderr()};
-  return r;
-}
+using Result = testing::CliResult;
+using testing::RunCliCaptured;
 
 class Cli : public ::testing::Test {
  protected:
@@ -51,10 +37,7 @@ class Cli : public ::testing::Test {
   }
   // One line on stderr, exit code 2, mentioning `needle`, and nothing written to log.csv.
   void ExpectUserError(const Result& r, const std::string& needle) {
-    EXPECT_EQ(r.code, 2) << r.err;
-    ASSERT_FALSE(r.err.empty());
-    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not one line: " << r.err;
-    EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+    testing::ExpectOneLineUserError(r, needle);
     for (const auto& e : fs::directory_iterator(dir_)) {
       EXPECT_EQ(e.path().filename().string().rfind("log.csv", 0), std::string::npos)
           << "left " << e.path();

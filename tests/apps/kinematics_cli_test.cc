@@ -4,7 +4,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "apps/cli.h"
+#include "apps/cli_harness.h"
 #include "common/urdf_fk.h"
 
 namespace omniumi::app {
@@ -12,20 +12,12 @@ namespace {
 
 const std::string kFixtures = std::string(OMNIUMI_SOURCE_DIR) + "/tests/fixtures/urdf/";
 
-struct Out {
-  int code;
-  std::string out, err;
-};
+using Out = testing::CliResult;
 
 Out Kin(const std::vector<std::string>& extra) {
-  std::vector<std::string> args = {"omniumi", "kinematics"};
+  std::vector<std::string> args = {"kinematics"};
   args.insert(args.end(), extra.begin(), extra.end());
-  std::vector<const char*> argv;
-  for (const auto& a : args) argv.push_back(a.c_str());
-  ::testing::internal::CaptureStdout();
-  ::testing::internal::CaptureStderr();
-  const int code = RunCli(static_cast<int>(argv.size()), argv.data());
-  return {code, ::testing::internal::GetCapturedStdout(), ::testing::internal::GetCapturedStderr()};
+  return testing::RunCliCaptured(args);
 }
 
 struct Case {

@@ -13,27 +13,16 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "apps/cli.h"
+#include "apps/cli_harness.h"
 
 namespace omniumi::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code;
-  std::string out, err;
-};
+using Result = testing::CliResult;
 
-Result Cli(std::vector<std::string> args) {  // NOLINT(performance-unnecessary-value-param)
-  args.insert(args.begin(), "omniumi");
-  std::vector<const char*> argv;
-  for (const auto& a : args) argv.push_back(a.c_str());
-  ::testing::internal::CaptureStdout();
-  ::testing::internal::CaptureStderr();
-  const int code = RunCli(static_cast<int>(argv.size()), argv.data());
-  return {code, ::testing::internal::GetCapturedStdout(), ::testing::internal::GetCapturedStderr()};
-}
+Result Cli(const std::vector<std::string>& args) { return testing::RunCliCaptured(args); }
 
 class RenderCli : public ::testing::Test {
  protected:
@@ -45,9 +34,7 @@ class RenderCli : public ::testing::Test {
   std::string Path(const std::string& name) const { return (dir_ / name).string(); }
   // Exit 2, one line naming `needle`, and the directory left empty.
   void ExpectUserError(const Result& r, const std::string& needle) {
-    EXPECT_EQ(r.code, 2) << r.err;
-    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not one line: " << r.err;
-    EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+    testing::ExpectOneLineUserError(r, needle);
     EXPECT_TRUE(fs::is_empty(dir_)) << "output left behind";
   }
   fs::path dir_;

@@ -9,32 +9,19 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apps/cli.h"
+#include "apps/cli_harness.h"
 
 namespace omniumi::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code;
-  std::string out, err;
-};
+using Result = testing::CliResult;
 
-Result Cli(std::vector<std::string> args) {  // NOLINT(performance-unnecessary-value-param)
-  args.insert(args.begin(), "omniumi");
-  std::vector<const char*> argv;
-  for (const auto& a : args) argv.push_back(a.c_str());
-  ::testing::internal::CaptureStdout();
-  ::testing::internal::CaptureStderr();
-  const int code = RunCli(static_cast<int>(argv.size()), argv.data());
-  return {code, ::testing::internal::GetCapturedStdout(), ::testing::internal::GetCapturedStderr()};
-}
+Result Cli(const std::vector<std::string>& args) { return testing::RunCliCaptured(args); }
 
 void ExpectUserError(const Result& r, const std::string& needle) {
-  EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not one line: " << r.err;
-  EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+  testing::ExpectOneLineUserError(r, needle);
 }
 
 TEST(TaskCli, WritesTheEpisodeJson) {
