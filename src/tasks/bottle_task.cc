@@ -43,9 +43,6 @@ void BottleTask::Randomize(core::Rng& rng, mjModel* m, mjData* d) {
 }
 
 void BottleTask::Begin(const mjModel* m, mjData*) {
-  pad_l_ = sim::RequireId(m, mjOBJ_GEOM, "pad_left_geom", scene());
-  pad_r_ = sim::RequireId(m, mjOBJ_GEOM, "pad_right_geom", scene());
-  tcp_ = sim::RequireId(m, mjOBJ_SITE, "tcp", scene());
   tray_ = sim::RequireId(m, mjOBJ_BODY, "tray", scene());
   s_ = State{};
   grasp_ = GraspTracker();
@@ -60,8 +57,8 @@ void BottleTask::Monitor(double t, const mjModel* m, const mjData* d) {
     const bool b2 = m->geom_bodyid[c.geom2] == bottle_;
     if (!b1 && !b2) continue;
     const int other = b1 ? c.geom2 : c.geom1;
-    if (other == pad_l_ || other == pad_r_) {
-      (other == pad_l_ ? left : right) = true;
+    if (other == pad_left_ || other == pad_right_) {
+      (other == pad_left_ ? left : right) = true;
       mjtNum f[6];
       mj_contactForce(m, d, i, f);
       pad_force += f[0];
@@ -71,9 +68,9 @@ void BottleTask::Monitor(double t, const mjModel* m, const mjData* d) {
   }
   const bool pad_contact = left || right;
   const Eigen::Vector3d p = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * bottle_);
-  const Eigen::Vector3d tcp = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * tcp_);
+  const Eigen::Vector3d tcp = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * tcp_site_);
   Eigen::Matrix3d R;
-  for (int i = 0; i < 9; ++i) R(i / 3, i % 3) = d->site_xmat[9 * tcp_ + i];
+  for (int i = 0; i < 9; ++i) R(i / 3, i % 3) = d->site_xmat[9 * tcp_site_ + i];
   const Eigen::Vector3d rel = R.transpose() * (p - tcp);
   const double lift = p.z() - half_height_ - 0.001;
   s_.max_lift = std::max(s_.max_lift, lift);

@@ -28,7 +28,7 @@ class BottleTask final : public Task {
     double max_lift = 0.0, force_sum = 0.0, rest_since = -1.0, last_speed = 0.0;
     long force_n = 0;
   };
-  int bottle_ = -1, body_geom_ = -1, cap_geom_ = -1, pad_l_ = -1, pad_r_ = -1, tcp_ = -1;
+  int bottle_ = -1, body_geom_ = -1, cap_geom_ = -1;
   int tray_ = -1;
   double half_height_ = 0.105, radius_ = 0.0325, mass_ = 0.57, friction_ = 0.75;
   State s_;

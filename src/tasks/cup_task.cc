@@ -51,9 +51,6 @@ void CupTask::Randomize(core::Rng& rng, mjModel* m, mjData*) {
 }
 
 void CupTask::Begin(const mjModel* m, mjData*) {
-  tcp_ = sim::RequireId(m, mjOBJ_SITE, "tcp", scene());
-  pad_l_ = sim::RequireId(m, mjOBJ_GEOM, "pad_left_geom", scene());
-  pad_r_ = sim::RequireId(m, mjOBJ_GEOM, "pad_right_geom", scene());
   finger_l_ = sim::RequireId(m, mjOBJ_JOINT, "finger_left", scene());
   finger_r_ = sim::RequireId(m, mjOBJ_JOINT, "finger_right", scene());
   width0_ = inner_drop_opening_ = outer_drop_opening_ = -1.0;
@@ -64,14 +61,14 @@ void CupTask::Begin(const mjModel* m, mjData*) {
 void CupTask::Start(mjModel* m, mjData* d) {
   for (const char* w : {"hold_outer", "hold_inner"})
     m->eq_active[sim::RequireId(m, mjOBJ_EQUALITY, w, scene())] = 0;
-  const Eigen::Vector3d tcp = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * tcp_);
+  const Eigen::Vector3d tcp = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * tcp_site_);
   outer_rel0_ = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * outer_) - tcp;
   inner_rel0_ = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * inner_) - tcp;
   started_ = true;
 }
 
 std::pair<double, double> CupTask::Drops(const mjData* d) const {
-  const Eigen::Vector3d tcp = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * tcp_);
+  const Eigen::Vector3d tcp = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * tcp_site_);
   const auto below = [&](int body, const Eigen::Vector3d& rel0) {
     return (Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * body) - tcp).z() - rel0.z();
   };
@@ -83,7 +80,7 @@ void CupTask::Monitor(double t, const mjModel* m, const mjData* d) {
   double f = 0.0;
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& c = d->contact[i];
-    if (c.geom1 == pad_l_ || c.geom2 == pad_l_) {
+    if (c.geom1 == pad_left_ || c.geom2 == pad_left_) {
       mjtNum w[6];
       mj_contactForce(m, d, i, w);
       f += w[0];

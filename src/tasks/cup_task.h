@@ -28,7 +28,7 @@ class CupTask final : public Task {
  private:
   // How far each cup (inner, outer) hangs below its place at the start, along z (m).
   [[nodiscard]] std::pair<double, double> Drops(const mjData* d) const;
-  int outer_ = -1, inner_ = -1, tcp_ = -1, pad_l_ = -1, pad_r_ = -1, finger_l_ = -1, finger_r_ = -1;
+  int outer_ = -1, inner_ = -1, finger_l_ = -1, finger_r_ = -1;
   double width0_ = -1, inner_drop_opening_ = -1, outer_drop_opening_ = -1;
   double k_outer_ = 0, k_inner_ = 0, friction_ = 0, mass_outer_ = 0, mass_inner_ = 0;
   double inner_drop_t_ = -1, outer_drop_t_ = -1, inner_drop_force_ = -1, pad_force_ = 0;

@@ -7,6 +7,7 @@
 
 #include "core/status.h"
 #include "sim/cameras.h"
+#include "sim/model.h"
 #include "sim/mujoco_hal.h"
 #include "sim/scene.h"
 #include "sim/sensor_models.h"
@@ -119,6 +120,9 @@ EpisodeResult Task::Run(Policy& policy, std::uint64_t seed, const RunOptions& op
   std::copy(qpos.begin(), qpos.end(), d->qpos);
   std::copy(qvel.begin(), qvel.end(), d->qvel);
   mj_forward(m, d);
+  tcp_site_ = sim::RequireId(m, mjOBJ_SITE, "tcp", cfg.mjcf_path);
+  pad_left_ = sim::RequireId(m, mjOBJ_GEOM, "pad_left_geom", cfg.mjcf_path);
+  pad_right_ = sim::RequireId(m, mjOBJ_GEOM, "pad_right_geom", cfg.mjcf_path);
   Begin(m, d);
 
   // Sensing: the default profile with the noise levels randomised +-20 %; the device's bias

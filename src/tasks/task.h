@@ -123,6 +123,8 @@ class Task {
   static void ScaleLights(core::Rng& rng, mjModel* m, double spread);
 
   Params params_;
+  // The gripper's TCP site and pad geoms (resolved before Begin).
+  int tcp_site_ = -1, pad_left_ = -1, pad_right_ = -1;
   double settle_seconds_ = 0.5;
   double policy_hz_ = 10.0;
   control::StiffnessSchedule::Spec schedule_;

@@ -128,12 +128,26 @@ constexpr const char* kDepthScene = R"(
   </worldbody>
 </mujoco>)";
 
+// The depth scene, its data after mj_forward and an OSMesa renderer over it.
+struct DepthRig {
+  DepthRig()
+      : m(Load()),
+        d(MakeData(m.get())),
+        renderer((mj_forward(m.get(), d.get()), m.get()), GlBackend::kOsmesa, RenderSettings{}) {}
+  static ModelPtr Load() {
+    InstallMujocoHandlers();
+    return LoadModelFromString(kDepthScene, "depth.xml");
+  }
+  ModelPtr m;
+  DataPtr d;
+  Renderer renderer;
+};
+
 TEST(DepthCamera, MatchesMjRayWithinOneCentimetreAtOneMetre) {
-  InstallMujocoHandlers();
-  const auto m = LoadModelFromString(kDepthScene, "depth.xml");
-  auto d = MakeData(m.get());
-  mj_forward(m.get(), d.get());
-  Renderer renderer(m.get(), GlBackend::kOsmesa, RenderSettings{});
+  DepthRig rig;
+  const ModelPtr& m = rig.m;
+  const DataPtr& d = rig.d;
+  Renderer& renderer = rig.renderer;
   DepthProfile p;
   p.intrinsics = {320, 240, 168.6, 159.5, 119.5};
   p.noise.enabled = false;
@@ -173,11 +187,9 @@ TEST(DepthCamera, MatchesMjRayWithinOneCentimetreAtOneMetre) {
 }
 
 TEST(DepthCamera, NoiseGrowsWithDistanceAndIsSeeded) {
-  InstallMujocoHandlers();
-  const auto m = LoadModelFromString(kDepthScene, "depth.xml");
-  auto d = MakeData(m.get());
-  mj_forward(m.get(), d.get());
-  Renderer renderer(m.get(), GlBackend::kOsmesa, RenderSettings{});
+  DepthRig rig;
+  const DataPtr& d = rig.d;
+  Renderer& renderer = rig.renderer;
   DepthProfile p;
   p.intrinsics = {160, 120, 84.3, 79.5, 59.5};
   const auto grab = [&](std::uint64_t seed) {
