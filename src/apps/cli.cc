@@ -384,10 +384,10 @@ int RunCli(int argc, const char* const* argv) {
   app.require_subcommand(1);
   app.footer("Run 'omniumi SUBCOMMAND --help' for the options of each subcommand.");
 
-  auto* list = app.add_subcommand("list", "List the scenes (and later tasks and policies)");
+  auto* list = app.add_subcommand("list", "List the scenes, the tasks with their --param keys, and the policies");
 
   RunArgs ra;
-  auto* run = app.add_subcommand("run", "Run a scene headless and report real-time factor");
+  auto* run = app.add_subcommand("run", "Run a scene headless (--scene, --seconds) or one task episode (--task, --policy)");
   TaskRunArgs ta;
   run->add_option("--scene", ra.scene,
                   "Scene name (see 'omniumi list') or path to a .yaml/.xml (with --seconds)");
@@ -398,7 +398,7 @@ int RunCli(int argc, const char* const* argv) {
   run->add_option("--param", ta.params, "Task parameter override key=value (repeatable)");
   run->add_option("--json", ta.json, "Write the episode's result as JSON (with --task)");
   run->add_flag("--trace", ta.trace, "With --task: one stderr line per control period");
-  run->add_option("--seed", ra.seed, "Random seed (hand motion, later randomisation)")
+  run->add_option("--seed", ra.seed, "Random seed (hand motion; a task's domain randomisation)")
       ->default_val(0);
   run->add_option("--log", ra.log, "Write a CSV of time, qpos (and flange position) per step");
   run->add_option("--controller", ra.controller,
@@ -406,7 +406,7 @@ int RunCli(int argc, const char* const* argv) {
                   "law), cartesian (franka-style), admittance; default: the scene's")
       ->check(CLI::IsMember({"joint", "hybrid", "cartesian", "admittance"}));
   run->add_option("--video", ra.video,
-                  "Record an episode video (.mp4 or .avi), rendered offscreen");
+                  "Record an episode video (.mp4 or .avi), rendered offscreen (tasks: third-person, 30 fps)");
   run->add_option("--video-camera", ra.video_camera, "Camera of the video: third or fisheye")
       ->check(CLI::IsMember({"third", "fisheye"}))
       ->default_val("third");
