@@ -38,7 +38,7 @@ omniumi_library(omniumi_tasks
   DEPS omniumi_sim)
 
 omniumi_library(omniumi_app
-  SOURCES apps/cli.cc apps/render_cmds.cc apps/task_cmds.cc
+  SOURCES apps/cli.cc apps/files.cc apps/render_cmds.cc apps/task_cmds.cc
   DEPS omniumi_sim omniumi_tasks
   PRIVATE_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json omniumi::opencv_imgcodecs)
 target_compile_definitions(omniumi_app PRIVATE OMNIUMI_VERSION="${PROJECT_VERSION}")

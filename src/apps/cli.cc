@@ -18,6 +18,7 @@
 #include "control/kinematics.h"
 #include "control/robot_model.h"
 
+#include "apps/files.h"
 #include "apps/render_cmds.h"
 #include "apps/task_cmds.h"
 #include "core/status.h"
@@ -44,11 +45,7 @@ std::string VersionString() {
 class AtomicFile {
  public:
   explicit AtomicFile(const std::string& path) : path_(path) {
-    const fs::path parent = fs::absolute(fs::path(path)).parent_path();
-    std::error_code ec;
-    if (!fs::is_directory(parent, ec)) {
-      throw core::UserError("--log: directory " + parent.string() + " does not exist");
-    }
+    RequireParentDirectory("--log", path);
     tmp_ = path + ".tmp." + std::to_string(::getpid());
     out_.open(tmp_);
     if (!out_) throw core::UserError("--log: cannot write " + path);
@@ -163,17 +160,6 @@ struct CalibrateFtArgs {
   std::string out, profile;
 };
 
-// Writes `text` to DIR/name through a temporary file renamed into place.
-void WriteFileAtomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream os(tmp);
-    os << text;
-    if (!os) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, path);
-}
-
 nlohmann::json Vec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 int CmdCalibrateFt(const CalibrateFtArgs& a) {
@@ -216,8 +202,8 @@ int CmdCalibrateFt(const CalibrateFtArgs& a) {
     csv << '\n';
   }
   const fs::path dir(a.out);
-  WriteFileAtomically(dir / "samples.csv", csv.str());
-  WriteFileAtomically(dir / "summary.json", j.dump(2) + "\n");
+  WriteFileAtomically("--out", dir / "samples.csv", csv.str());
+  WriteFileAtomically("--out", dir / "summary.json", j.dump(2) + "\n");
   const std::string script = sim::DataDir() + "/scripts/plot_ft_calibration.py";
   const std::string cmd = "/usr/bin/python3 '" + script + "' '" + a.out + "'";
   const int plot_rc = std::system(cmd.c_str());
@@ -249,10 +235,7 @@ struct FitTactileArgs {
 };
 
 int CmdFitTactile(const FitTactileArgs& a) {
-  const fs::path parent = fs::absolute(fs::path(a.out)).parent_path();
-  std::error_code ec;
-  if (!fs::is_directory(parent, ec))
-    throw core::UserError("--out: directory " + parent.string() + " does not exist");
+  RequireParentDirectory("--out", a.out);
   const auto r = sim::FitTactileEmbedding(a.seconds, a.dims, a.seed);
   r.pca.Save(a.out);
   std::printf(
@@ -384,10 +367,12 @@ int RunCli(int argc, const char* const* argv) {
   app.require_subcommand(1);
   app.footer("Run 'omniumi SUBCOMMAND --help' for the options of each subcommand.");
 
-  auto* list = app.add_subcommand("list", "List the scenes, the tasks with their --param keys, and the policies");
+  auto* list = app.add_subcommand(
+      "list", "List the scenes, the tasks with their --param keys, and the policies");
 
   RunArgs ra;
-  auto* run = app.add_subcommand("run", "Run a scene headless (--scene, --seconds) or one task episode (--task, --policy)");
+  auto* run = app.add_subcommand(
+      "run", "Run a scene headless (--scene, --seconds) or one task episode (--task, --policy)");
   TaskRunArgs ta;
   run->add_option("--scene", ra.scene,
                   "Scene name (see 'omniumi list') or path to a .yaml/.xml (with --seconds)");
@@ -405,8 +390,9 @@ int RunCli(int argc, const char* const* argv) {
                   "Arm execution path: joint (joint impedance), hybrid (the paper's virtual-target "
                   "law), cartesian (franka-style), admittance; default: the scene's")
       ->check(CLI::IsMember({"joint", "hybrid", "cartesian", "admittance"}));
-  run->add_option("--video", ra.video,
-                  "Record an episode video (.mp4 or .avi), rendered offscreen (tasks: third-person, 30 fps)");
+  run->add_option(
+      "--video", ra.video,
+      "Record an episode video (.mp4 or .avi), rendered offscreen (tasks: third-person, 30 fps)");
   run->add_option("--video-camera", ra.video_camera, "Camera of the video: third or fisheye")
       ->check(CLI::IsMember({"third", "fisheye"}))
       ->default_val("third");

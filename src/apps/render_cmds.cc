@@ -1,11 +1,9 @@
 #include "apps/render_cmds.h"
 
-#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -14,6 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "apps/files.h"
 #include "core/status.h"
 #include "sensors/tactile_image.h"
 #include "sim/cameras.h"
@@ -28,29 +27,11 @@ namespace {
 namespace fs = std::filesystem;
 using core::UserError;
 
-void RequireOutDir(const std::string& flag, const std::string& path) {
-  const fs::path parent = fs::absolute(fs::path(path)).parent_path();
-  std::error_code ec;
-  if (!fs::is_directory(parent, ec))
-    throw UserError(flag + ": directory " + parent.string() + " does not exist");
-}
-
-// PNG through a temporary sibling renamed into place.
 void WritePng(const std::string& path, const cv::Mat& image) {
   std::vector<unsigned char> bytes;
   if (!cv::imencode(".png", image, bytes)) throw std::runtime_error("PNG encoding failed");
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream os(tmp, std::ios::binary);
-    os.write(reinterpret_cast<const char*>(bytes.data()),
-             static_cast<std::streamsize>(bytes.size()));
-    if (!os) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw UserError("--out: cannot write " + path);
-    }
-  }
-  fs::rename(tmp, path);
+  WriteFileAtomically("--out", path,
+                      std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 sim::SensorProfile Profile(const std::string& path) {
@@ -89,7 +70,7 @@ std::string PreviewPath(const std::string& out) {
 
 int CmdRender(const RenderArgs& a) {
   if (fs::path(a.out).extension() != ".png") throw UserError("--out: expected a .png file name");
-  RequireOutDir("--out", a.out);
+  RequireParentDirectory("--out", a.out);
   const sim::GlBackend backend = sim::ParseGlBackend(a.gl);
   const sim::RenderSettings settings = sim::RenderSettings::Preset(a.quality);
   sim::SensorProfile profile = Profile(a.profile);
@@ -173,7 +154,7 @@ int CmdRender(const RenderArgs& a) {
 }
 
 int CmdPerfRender(const PerfRenderArgs& a) {
-  if (!a.json.empty()) RequireOutDir("--json", a.json);
+  if (!a.json.empty()) RequireParentDirectory("--json", a.json);
   const sim::GlBackend backend = sim::ParseGlBackend(a.gl);
   const sim::RenderSettings settings = sim::RenderSettings::Preset(a.quality);
   sim::SensorProfile profile = Profile(a.profile);
@@ -241,15 +222,7 @@ int CmdPerfRender(const PerfRenderArgs& a) {
   j["raw_pinhole"] = {{"fps", raw_fps}};
   j["fisheye_cost_ratio"] = raw_fps / fish_fps;
   const std::string text = j.dump(2) + "\n";
-  if (!a.json.empty()) {
-    const std::string tmp = a.json + ".tmp." + std::to_string(::getpid());
-    {
-      std::ofstream os(tmp);
-      os << text;
-      if (!os) throw UserError("--json: cannot write " + a.json);
-    }
-    fs::rename(tmp, a.json);
-  }
+  if (!a.json.empty()) WriteFileAtomically("--json", a.json, text);
   std::printf(
       "render %d x %d (%s, %s): fisheye %.1f fps, depth %.1f fps (%d x %d), tactile %.1f fps, raw "
       "pinhole %.1f fps; fisheye costs %.2fx a raw render\n",

@@ -1,21 +1,18 @@
 #include "apps/task_cmds.h"
 
-#include <unistd.h>
 
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "apps/files.h"
 #include "core/status.h"
 #include "tasks/ref_policies.h"
 #include "tasks/registry.h"
 
 namespace omniumi::app {
 
-namespace fs = std::filesystem;
 using core::UserError;
 
 std::string DescribeTasks() {
@@ -44,12 +41,7 @@ std::string DescribeTasks() {
 
 int CmdRunTask(const TaskRunArgs& a) {
   if (a.policy.empty()) throw UserError("--task needs --policy (see 'omniumi list')");
-  if (!a.json.empty()) {
-    const fs::path parent = fs::absolute(fs::path(a.json)).parent_path();
-    std::error_code ec;
-    if (!fs::is_directory(parent, ec))
-      throw UserError("--json: directory " + parent.string() + " does not exist");
-  }
+  if (!a.json.empty()) RequireParentDirectory("--json", a.json);
   auto task = tasks::MakeTask(a.task);
   for (const auto& kv : a.params) task->params().SetFromString(kv);
   auto policy = tasks::MakeReferencePolicy(a.policy);
@@ -83,13 +75,7 @@ int CmdRunTask(const TaskRunArgs& a) {
     nlohmann::json params;
     for (const auto& p : task->params().docs()) params[p.key] = p.value;
     j["params"] = params;
-    const std::string tmp = a.json + ".tmp." + std::to_string(::getpid());
-    {
-      std::ofstream os(tmp);
-      os << j.dump(2) << "\n";
-      if (!os) throw UserError("--json: cannot write " + a.json);
-    }
-    fs::rename(tmp, a.json);
+    WriteFileAtomically("--json", a.json, j.dump(2) + "\n");
   }
   return 0;
 }

@@ -1,0 +1,36 @@
+#include "apps/files.h"
+
+#include <unistd.h>
+
+#include <fstream>
+
+#include "core/status.h"
+
+namespace omniumi::app {
+
+namespace fs = std::filesystem;
+
+void RequireParentDirectory(const std::string& flag, const std::string& path) {
+  const fs::path parent = fs::absolute(fs::path(path)).parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(parent, ec))
+    throw core::UserError(flag + ": directory " + parent.string() + " does not exist");
+}
+
+void WriteFileAtomically(const std::string& flag, const fs::path& path, std::string_view bytes) {
+  const fs::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
+  bool ok = false;
+  {
+    std::ofstream os(tmp, std::ios::binary);
+    os.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    ok = static_cast<bool>(os);
+  }
+  std::error_code ec;
+  if (ok) fs::rename(tmp, path, ec);
+  if (!ok || ec) {
+    fs::remove(tmp, ec);
+    throw core::UserError(flag + ": cannot write " + path.string());
+  }
+}
+
+}  // namespace omniumi::app

@@ -1,0 +1,19 @@
+#pragma once
+// Output files of the CLI: checked before a run starts, written through a temporary sibling
+// renamed into place, so that a failed run leaves no partial output.
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace omniumi::app {
+
+// core::UserError "<flag>: directory D does not exist" when path's parent directory is missing.
+void RequireParentDirectory(const std::string& flag, const std::string& path);
+
+// Writes bytes to path via path.tmp.<pid> and a rename; on failure removes the temporary and
+// throws core::UserError "<flag>: cannot write <path>".
+void WriteFileAtomically(const std::string& flag, const std::filesystem::path& path,
+                         std::string_view bytes);
+
+}  // namespace omniumi::app
