@@ -20,13 +20,16 @@ endfunction()
 # omniumi_test(<name> SOURCES ... DEPS ... LABEL unit|integration): a GoogleTest executable whose
 # cases are registered with ctest one by one.
 function(omniumi_test name)
-  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;DEPS" ${ARGN})
+  # NO_LEAK_CHECK: the sanitizer build runs this executable without LeakSanitizer (for tests
+  # whose third-party driver threads its exit-time scan cannot survive).
+  cmake_parse_arguments(ARG "NO_LEAK_CHECK" "LABEL" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gmock GTest::gtest_main)
   omniumi_warnings(${name})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-  gtest_discover_tests(${name}
-    PROPERTIES LABELS ${ARG_LABEL}
-               ENVIRONMENT "OMNIUMI_DATA_DIR=${PROJECT_SOURCE_DIR}"
-    DISCOVERY_TIMEOUT 60)
+  set(props LABELS ${ARG_LABEL} ENVIRONMENT "OMNIUMI_DATA_DIR=${PROJECT_SOURCE_DIR}")
+  if(ARG_NO_LEAK_CHECK AND OMNIUMI_SANITIZE)
+    list(APPEND props ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=set:detect_leaks=0:abort_on_error=1")
+  endif()
+  gtest_discover_tests(${name} PROPERTIES ${props} DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -32,6 +32,8 @@ using eglMakeCurrentFn = EGLBoolean (*)(EGLDisplay, EGLSurface, EGLSurface, EGLC
 using eglDestroyContextFn = EGLBoolean (*)(EGLDisplay, EGLContext);
 using eglGetErrorFn = EGLint (*)();
 using eglQueryStringFn = const char* (*)(EGLDisplay, EGLint);
+using eglTerminateFn = EGLBoolean (*)(EGLDisplay);
+using eglReleaseThreadFn = EGLBoolean (*)();
 // GL, resolved through the backend.
 using glGetStringFn = const GLubyte* (*)(GLenum);
 
@@ -49,11 +51,14 @@ struct Api {
   eglDestroyContextFn egl_destroy = nullptr;
   eglGetErrorFn egl_error = nullptr;
   eglQueryStringFn egl_query = nullptr;
+  eglTerminateFn egl_terminate = nullptr;
+  eglReleaseThreadFn egl_release_thread = nullptr;
   glGetStringFn gl_get_string = nullptr;
 };
 
 std::mutex g_mutex;
-int g_process_backend = -1;  // the backend this process bound (see the header)
+int g_process_backend = -1;   // the backend this process bound (see the header)
+int g_live_egl_contexts = 0;  // the EGL display is terminated when the last context goes
 Api g_api;
 
 std::string LibraryFor(GlBackend b) {
@@ -108,6 +113,8 @@ const Api& LoadApi(GlBackend b) {
     api.egl_destroy = Sym<eglDestroyContextFn>(h, "eglDestroyContext", what);
     api.egl_error = Sym<eglGetErrorFn>(h, "eglGetError", what);
     api.egl_query = Sym<eglQueryStringFn>(h, "eglQueryString", what);
+    api.egl_terminate = Sym<eglTerminateFn>(h, "eglTerminate", what);
+    api.egl_release_thread = Sym<eglReleaseThreadFn>(h, "eglReleaseThread", what);
     api.gl_get_string = reinterpret_cast<glGetStringFn>(api.egl_proc("glGetString"));
   }
   g_api = api;
@@ -157,6 +164,11 @@ GlContext::GlContext(GlBackend backend) : backend_(backend), owner_(std::this_th
       throw UserError(what + ": no surfaceless EGL display (eglInitialize error " +
                       Hex(api.egl_error()) + ")");
     display_ = dpy;
+    // Failing after eglInitialize: leave the display as found (terminated unless in use).
+    const auto fail = [&](const std::string& msg) {
+      if (g_live_egl_contexts == 0) api.egl_terminate(dpy);
+      throw UserError(what + ": " + msg);
+    };
     const EGLint attribs[] = {EGL_SURFACE_TYPE,
                               EGL_PBUFFER_BIT,
                               EGL_RENDERABLE_TYPE,
@@ -177,19 +189,17 @@ GlContext::GlContext(GlBackend backend) : backend_(backend), owner_(std::this_th
     EGLConfig config = nullptr;
     EGLint count = 0;
     if (!api.egl_choose_config(dpy, attribs, &config, 1, &count) || count < 1)
-      throw UserError(what + ": no RGBA8/depth24 OpenGL config (error " + Hex(api.egl_error()) +
-                      ")");
-    if (!api.egl_bind_api(EGL_OPENGL_API))
-      throw UserError(what + ": desktop OpenGL is not available through EGL");
+      fail("no RGBA8/depth24 OpenGL config (error " + Hex(api.egl_error()) + ")");
+    if (!api.egl_bind_api(EGL_OPENGL_API)) fail("desktop OpenGL is not available through EGL");
     EGLContext ctx = api.egl_create(dpy, config, EGL_NO_CONTEXT, nullptr);
-    if (ctx == EGL_NO_CONTEXT)
-      throw UserError(what + ": eglCreateContext failed (error " + Hex(api.egl_error()) + ")");
-    context_ = ctx;
+    if (ctx == EGL_NO_CONTEXT) fail("eglCreateContext failed (error " + Hex(api.egl_error()) + ")");
     if (!api.egl_make_current(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx)) {
+      const std::string err = Hex(api.egl_error());
       api.egl_destroy(dpy, ctx);
-      throw UserError(what + ": eglMakeCurrent without a surface failed (error " +
-                      Hex(api.egl_error()) + ")");
+      fail("eglMakeCurrent without a surface failed (error " + err + ")");
     }
+    context_ = ctx;
+    ++g_live_egl_contexts;
   }
   if (api.gl_get_string != nullptr) {
     const auto* version = api.gl_get_string(GL_VERSION);
@@ -209,6 +219,10 @@ GlContext::~GlContext() {
   } else {
     g_api.egl_make_current(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     g_api.egl_destroy(display_, static_cast<EGLContext>(context_));
+    g_api.egl_release_thread();
+    // A GPU driver keeps worker threads per initialised display; terminating it when no context
+    // is left lets them finish before the process exits (sanitizers scan live threads at exit).
+    if (--g_live_egl_contexts == 0) g_api.egl_terminate(display_);
   }
 }
 

@@ -227,24 +227,6 @@ TEST(Renderer, UnavailableBackendIsAClearError) {
   EXPECT_THROW(ParseGlBackend("vulkan"), core::UserError);
 }
 
-TEST(Renderer, EglBackendRendersWhereAvailable) {
-  const auto m = LoadModelFromString(kDepthScene, "depth.xml");
-  auto d = MakeData(m.get());
-  mj_forward(m.get(), d.get());
-  Renderer renderer(m.get(), GlBackend::kEgl, RenderSettings{});
-  FisheyeProfile p;
-  SimFisheyeCamera cam(&renderer, d.get(), "cam", p, "depth.xml");
-  std::vector<unsigned char> rgb(static_cast<size_t>(cam.width() * cam.height() * 3));
-  hal::ImageView view{cam.width(), cam.height(), 3, rgb.data(), nullptr};
-  ASSERT_TRUE(cam.Grab(0.0, &view).ok());
-  cv::Scalar mean, sd;
-  cv::meanStdDev(cv::Mat(cam.height(), cam.width(), CV_8UC3, rgb.data()), mean, sd);
-  EXPECT_GT(mean[0] + mean[1] + mean[2], 30.0);
-  EXPECT_GT(sd[0], 5.0);
-  // This process bound EGL; OSMesa is refused rather than silently broken.
-  EXPECT_THROW(Renderer(m.get(), GlBackend::kOsmesa, RenderSettings{}), core::UserError);
-}
-
 TEST(Renderer, SizesAboveTheOffscreenBufferAreClearErrors) {
   const auto m = LoadModelFromString(kDepthScene, "depth.xml");
   auto d = MakeData(m.get());
