@@ -36,11 +36,12 @@ void InkBoard::DrawStroke(const Eigen::Vector2d& a, const Eigen::Vector2d& b, do
 }
 
 void InkBoard::Wipe(const Eigen::Vector2d& center, double yaw, double hx, double hy, double force,
-                    double ds) {
+                    double ds, const Eigen::Vector2d& cop) {
   if (!(force > 0.0 && ds > 0.0 && hx > 0.0 && hy > 0.0)) return;
-  const double p = force / (4.0 * hx * hy);
-  if (p <= spec_.p_min) return;
-  const double wear = (p - spec_.p_min) * ds;
+  // p(u, v) = p0 (1 + gu u + gv v): the first moments of the linear field put its centre at cop.
+  const double p0 = force / (4.0 * hx * hy);
+  const double gu = 3.0 * cop.x() / (hx * hx), gv = 3.0 * cop.y() / (hy * hy);
+  if (p0 * (1.0 + std::abs(gu) * hx + std::abs(gv) * hy) <= spec_.p_min) return;
   const double c = std::cos(yaw), s = std::sin(yaw);
   const double rx = std::abs(c) * hx + std::abs(s) * hy, ry = std::abs(s) * hx + std::abs(c) * hy;
   const int x0 = std::max(0, static_cast<int>(std::floor((center.x() - rx) / spec_.cell)));
@@ -55,7 +56,9 @@ void InkBoard::Wipe(const Eigen::Vector2d& center, double yaw, double hx, double
           Eigen::Vector2d((ix + 0.5) * spec_.cell, (iy + 0.5) * spec_.cell) - center;
       const double u = c * d.x() + s * d.y(), v = -s * d.x() + c * d.y();
       if (std::abs(u) > hx || std::abs(v) > hy) continue;
-      cl.wear += wear;
+      const double p = p0 * (1.0 + gu * u + gv * v);
+      if (p <= spec_.p_min) continue;
+      cl.wear += (p - spec_.p_min) * ds;
       if (cl.wear >= spec_.wear_to_erase) {
         cl.ink = false;
         --inked_;

@@ -25,9 +25,10 @@ class InkBoard {
   // Inks the cells within half_width of the segment a-b (board frame).
   void DrawStroke(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double half_width);
   // The pad, a rectangle of half sizes (hx, hy) at `center` turned by `yaw`, pressing with
-  // `force` (N, spread over its area) while sliding `ds` (m) this step.
+  // `force` (N) while sliding `ds` (m) this step. The pressure is the linear field over the pad
+  // with that total and its centre at `cop` (pad frame; zero = uniform), clipped at zero.
   void Wipe(const Eigen::Vector2d& center, double yaw, double hx, double hy, double force,
-            double ds);
+            double ds, const Eigen::Vector2d& cop = Eigen::Vector2d::Zero());
 
   [[nodiscard]] int inked_cells() const { return inked_; }
   [[nodiscard]] int initial_cells() const { return initial_; }

@@ -83,6 +83,22 @@ TEST(InkBoard, ARotatedPadCoversARotatedFootprint) {
   EXPECT_NEAR(static_cast<double>(left) / b.initial_cells(), 0.6, 0.05);
 }
 
+TEST(InkBoard, PressureFollowsTheCentreOfPressure) {
+  // 4 N over the 40 x 20 mm pad is 5 kPa on average; with the centre of pressure 6 mm toward
+  // the pad's +y edge the linear field is 5 kPa (1 + 3 * 0.006 v / 0.01^2): at v = -10 mm it is
+  // -4 kPa (clipped: no wear), at +10 mm 14 kPa.
+  InkBoard b(Small());
+  b.DrawStroke({0.05, 0.043}, {0.15, 0.043}, 0.003);  // under the pad's light (-y) side
+  b.DrawStroke({0.05, 0.057}, {0.15, 0.057}, 0.003);  // under its heavy (+y) side
+  for (double x = 0.0; x < 0.22; x += 0.001)
+    b.Wipe({x, 0.05}, 0.0, 0.02, 0.01, 4.0, 0.001, {0.0, 0.006});
+  EXPECT_TRUE(b.inked(50, 21));
+  EXPECT_TRUE(b.inked(50, 22));  // v = -5 mm: 0.5 kPa, still below p_min
+  EXPECT_FALSE(b.inked(50, 27));
+  EXPECT_FALSE(b.inked(50, 28));
+  EXPECT_DOUBLE_EQ(b.residual_fraction(), 0.5);
+}
+
 TEST(InkBoard, BadSpecIsAUserError) {
   InkBoard::Spec s = Small();
   s.cell = 0.0;
