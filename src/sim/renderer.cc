@@ -64,6 +64,15 @@ void Renderer::CheckFits(int width, int height, const std::string& what) const {
 
 void Renderer::Begin() { gl_->MakeCurrent(); }
 
+void Renderer::UploadTexture(int texid, const unsigned char* rgb) {
+  mjModel* m = model_.get();
+  if (texid < 0 || texid >= m->ntex) throw std::logic_error("UploadTexture: no such texture");
+  const auto n = static_cast<size_t>(3 * m->tex_width[texid] * m->tex_height[texid]);
+  std::copy(rgb, rgb + n, m->tex_rgb + m->tex_adr[texid]);
+  Begin();
+  mjr_uploadTexture(m, &con_, texid);
+}
+
 void Renderer::UpdateScene(mjData* d, bool headlight) {
   Begin();
   mjv_updateScene(model_.get(), d, &opt_, nullptr, &cam_, mjCAT_ALL, &scn_);

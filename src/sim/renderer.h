@@ -59,6 +59,9 @@ class Renderer {
   // Draws through a MuJoCo camera (fixed camera id, or -1 for the model's free camera) into the
   // w x h rectangle at the buffer's origin; geometry from d.
   void DrawMujocoCamera(mjData* d, int camera_id, int width, int height);
+  // Replaces texture `texid`'s RGB pixels (tex_width x tex_height x 3, as in the model) in the
+  // renderer's model copy and on the GPU, e.g. a task's changing surface state.
+  void UploadTexture(int texid, const unsigned char* rgb);
   // Reads the w x h rectangle at the origin; rows bottom-up (OpenGL). Either pointer may be null.
   void Read(int width, int height, unsigned char* rgb, float* depth);
 

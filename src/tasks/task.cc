@@ -160,6 +160,7 @@ EpisodeResult Task::Run(Policy& policy, std::uint64_t seed, const RunOptions& op
     video = std::make_unique<sim::VideoRecorder>(options.video, 30.0, 640, 480);
     frame.resize(640 * 480 * 3);
     twin.loop().Add("task.video", sim::Stage::kRead, 30.0, [&](double t, double) {
+      Visualize(&rig->renderer());
       hal::ImageView v{640, 480, 3, frame.data(), nullptr};
       const core::Status st = third->Grab(t, &v);
       if (st.ok()) video->Write(frame.data());
@@ -212,6 +213,7 @@ EpisodeResult Task::Run(Policy& policy, std::uint64_t seed, const RunOptions& op
     const double t = d->time - t0;
     if (Done(t) || t >= time_limit()) break;
     obs.t = t;
+    if (rig) Visualize(&rig->renderer());
     sensing.Assemble(d->time, &obs.frame);
     obs.tcp = T_start.inverse() * *twin.TcpPose();
     obs.gripper_width = twin.gripper_state().width;

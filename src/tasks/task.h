@@ -23,6 +23,7 @@
 #include "sensors/observation.h"
 #include "sim/camera_rig.h"
 #include "sim/gl_context.h"
+#include "sim/renderer.h"
 #include "sim/sensing.h"
 #include "sim/twin.h"
 #include "tasks/action.h"
@@ -117,6 +118,9 @@ class Task {
   [[nodiscard]] virtual double hold_width() const { return -1.0; }
   // After settling, before the policy's first step (e.g. switch off start-up welds).
   virtual void Start(mjModel* /*m*/, mjData* /*d*/) {}
+  // Before images are taken (each control period and video frame): show task state that is not
+  // geometry, e.g. ink on a board as a texture.
+  virtual void Visualize(sim::Renderer* /*renderer*/) {}
 
   // Shared randomisation helpers.
   static void ScaleBodyMass(mjModel* m, int body, double scale);
