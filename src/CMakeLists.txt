@@ -33,7 +33,8 @@ omniumi_library(omniumi_sim
 target_compile_definitions(omniumi_sim PUBLIC OMNIUMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 omniumi_library(omniumi_tasks
-  SOURCES tasks/action.cc tasks/task.cc tasks/metrics.cc tasks/ink.cc tasks/bottle_task.cc tasks/cup_task.cc tasks/ref_policies.cc
+  SOURCES tasks/action.cc tasks/task.cc tasks/metrics.cc tasks/ink.cc tasks/bottle_task.cc tasks/cup_task.cc tasks/whiteboard_task.cc
+          tasks/ref_policies.cc
           tasks/registry.cc
   DEPS omniumi_sim)
 

@@ -230,6 +230,250 @@ class CupPolicy final : public Policy {
   double prev_load_ = 0.0;
 };
 
+// ---------------------------------------------------------------------------------------------
+// Whiteboard erasing. Both variants turn the gripper 45 deg (fingers across the eraser), find
+// the eraser standing on the table in the wrist depth image, grasp it by its sides (grasp force
+// from motor current regulated to 15 N: enough that pressing 10 N does not push it up the
+// pads), note the seat (TCP height over the table at the grasp = over the felt), look at the
+// board and fit its plane from depth (the tilt too), and wipe the drawing area in two rows of
+// three passes, pad aligned with the fitted plane, then put the eraser back. They differ
+// only in how they press:
+//   ref-wrench     predicts a normal force (the action's f): 10 N into the board, ramped in
+//                  over 1 s at touch-down and corrected every period by the F/T sensor's
+//                  normal force (tared in the air above the board, eraser held);
+//   ref-no-wrench  has no force channel (f = 0): the TCP goes where its demonstrations put it,
+//                  3.3 mm below the fitted surface (where ref-wrench's TCP sits pressing
+//                  10 N): positions are all that demonstrations without the F/T sensor keep
+//                  of pressing, and the stiff position target that reproduces them presses
+//                  less than the force-scheduled virtual target did.
+class WhiteboardPolicy final : public Policy {
+ public:
+  explicit WhiteboardPolicy(bool use_wrench) : wrench_(use_wrench), move_(kSpeed, kDt) {}
+  [[nodiscard]] std::string name() const override {
+    return wrench_ ? "ref-wrench" : "ref-no-wrench";
+  }
+  [[nodiscard]] bool wants_depth() const override { return true; }
+  void Reset(std::uint64_t) override {
+    phase_ = Phase::kTurn;
+    width_ = kOpen;
+    timer_ = 0;
+    stable_ = 0;
+    turn_ = 0.0;
+    contact_ = false;
+    f_cmd_ = 0.0;
+    pass_ = 0;
+    path_.clear();
+  }
+
+  ActionChunk Act(const TaskObservation& o) override {
+    const Eigen::Isometry3d tcp = o.T_base_start * o.tcp;
+    const double f_int = o.frame.gripper.grasp_force;
+    if (phase_ == Phase::kTurn && timer_ == 0) {
+      move_.Start(tcp.translation());
+      R0_ = o.T_base_start.linear();
+      // 45 deg about the vertical: the fingers close along world x, the pad's long side on y.
+      R_turned_ = Eigen::AngleAxisd(-kQuarterPi, Eigen::Vector3d::UnitZ()) * R0_;
+      R_cmd_ = R0_;
+    }
+    ++timer_;
+    switch (phase_) {
+      case Phase::kTurn:
+        turn_ = std::min(1.0, turn_ + 0.05);
+        R_cmd_ = Eigen::Quaterniond(R0_).slerp(turn_, Eigen::Quaterniond(R_turned_)).matrix();
+        move_.Toward(kEraserView);
+        if (turn_ >= 1.0 && move_.Toward(kEraserView) && Near(tcp, kEraserView) && timer_ > 25)
+          Next(Phase::kLocateEraser);
+        break;
+      case Phase::kLocateEraser: {
+        if (o.depth == nullptr || o.depth->count == 0 || o.depth->stamp < o.t - 0.2) break;
+        const auto obj = sensors::LocateSupportedObject(o.depth->depth.data(), o.depth_intrinsics,
+                                                        tcp * o.T_tcp_depth, {0, 0, -1}, 0.04,
+                                                        0.005, kFingerRange);
+        if (!obj.found) return {};  // no eraser: give up
+        table_z_ = -obj.support;
+        eraser_ = Eigen::Vector3d(obj.top_center.x(), obj.top_center.y(), -obj.top);
+        Next(Phase::kAboveEraser);
+        break;
+      }
+      case Phase::kAboveEraser:
+        if (move_.Toward(Grasp(0.10)) && Near(tcp, Grasp(0.10))) Next(Phase::kDescend);
+        break;
+      case Phase::kDescend:
+        if (move_.Toward(Grasp(0.0)) && Near(tcp, Grasp(0.0))) Next(Phase::kClose);
+        break;
+      case Phase::kClose:
+        if (f_int < 1.0 && !contact_) {
+          width_ -= 0.004;
+        } else {
+          contact_ = true;
+          Regulate(f_int);
+          if (std::abs(f_int - kGrip) < 1.5) ++stable_;
+          if (stable_ >= 5) {
+            seat_ = tcp.translation().z() - table_z_;
+            Next(Phase::kLift);
+          }
+        }
+        width_ = std::max(width_, 0.0);
+        break;
+      case Phase::kLift:
+        Regulate(f_int);
+        if (move_.Toward(Grasp(0.10)) && Near(tcp, Grasp(0.10))) Next(Phase::kBoardView);
+        break;
+      case Phase::kBoardView:
+        Regulate(f_int);
+        if (move_.Toward(kBoardView) && Near(tcp, kBoardView) && timer_ > 5) Next(Phase::kFitBoard);
+        break;
+      case Phase::kFitBoard: {
+        Regulate(f_int);
+        if (o.depth == nullptr || o.depth->stamp < o.t - 0.2) break;
+        const auto plane =
+            sensors::FitPlane(o.depth->depth.data(), o.depth_intrinsics, tcp * o.T_tcp_depth,
+                              {0, 0, -1}, kBoardCenter, {0.15, 0.1}, 0.003, kFingerRange);
+        if (!plane.found) return {};  // no board: give up
+        plane_ = plane;
+        // Pad flat on the fitted plane: the approach axis along -normal.
+        R_cmd_ = Eigen::Quaterniond::FromTwoVectors(R_turned_.col(2), -plane.normal).matrix() *
+                 R_turned_;
+        // The wipe: two rows of three passes each (out, back, out), joined on the board at
+        // the clean margin.
+        for (int row = 0; row < 2; ++row) {
+          const double a = row == 0 ? kWipeX0 : kWipeX1, b = row == 0 ? kWipeX1 : kWipeX0;
+          for (double x : {a, b, a, b}) path_.emplace_back(x, kRows[row]);
+        }
+        Next(Phase::kAboveBoard);
+        break;
+      }
+      case Phase::kAboveBoard: {
+        Regulate(f_int);
+        const Eigen::Vector3d p = OnBoard(path_[0], 0.03);
+        if (move_.Toward(p) && Near(tcp, p) && timer_ > 5) {
+          baseline_ = o.frame.wrench.head<3>();  // in the air: eraser weight and bias
+          Next(Phase::kTouch);
+        }
+        break;
+      }
+      case Phase::kTouch: {
+        Regulate(f_int);
+        const Eigen::Vector3d p = OnBoard(path_[0], 0.0);
+        if (wrench_) f_cmd_ = std::min(kPress, f_cmd_ + kPress * kDt);
+        if (move_.Toward(p) && timer_ > 10) Next(Phase::kWipe);
+        break;
+      }
+      case Phase::kWipe: {
+        Regulate(f_int);
+        if (wrench_) {
+          // The board's push on the pad, along the plane normal in the TCP frame.
+          const Eigen::Vector3d df = o.frame.wrench.head<3>() - baseline_;
+          const double normal = df.dot(tcp.linear().transpose() * plane_.normal);
+          f_cmd_ = std::clamp(f_cmd_ + kForceGain * (kPress - normal), 0.0, 25.0);
+        }
+        const Eigen::Vector3d p = OnBoard(path_[static_cast<size_t>(pass_)], 0.0);
+        if (move_.Toward(p)) {
+          if (++pass_ >= static_cast<int>(path_.size())) Next(Phase::kLiftOff);
+        }
+        break;
+      }
+      case Phase::kLiftOff: {
+        Regulate(f_int);
+        f_cmd_ = 0.0;
+        const Eigen::Vector3d p = OnBoard(path_.back(), 0.08);
+        if (move_.Toward(p) && Near(tcp, p)) Next(Phase::kCarryBack);
+        break;
+      }
+      case Phase::kCarryBack:
+        Regulate(f_int);
+        R_cmd_ = R_turned_;
+        if (move_.Toward(Grasp(0.10)) && Near(tcp, Grasp(0.10))) Next(Phase::kSetDown);
+        break;
+      case Phase::kSetDown:
+        Regulate(f_int);
+        if (move_.Toward(Grasp(0.002)) && Near(tcp, Grasp(0.002))) Next(Phase::kRelease);
+        break;
+      case Phase::kRelease:
+        width_ = kOpen;
+        if (timer_ > 10) Next(Phase::kRetreat);
+        break;
+      case Phase::kRetreat:
+        move_.Toward(Grasp(0.12));
+        break;
+    }
+    Action a = ActionAt(o, move_.command(), width_);
+    a.r6d = core::ToRot6d(R0_.transpose() * R_cmd_);
+    // The predicted external force on the tool: the board pushing back along its normal (base
+    // frame -> start TCP frame; control/virtual_target.h).
+    a.f = R0_.transpose() * (f_cmd_ * plane_.normal);
+    return {a};
+  }
+
+ private:
+  enum class Phase {
+    kTurn,
+    kLocateEraser,
+    kAboveEraser,
+    kDescend,
+    kClose,
+    kLift,
+    kBoardView,
+    kFitBoard,
+    kAboveBoard,
+    kTouch,
+    kWipe,
+    kLiftOff,
+    kCarryBack,
+    kSetDown,
+    kRelease,
+    kRetreat
+  };
+  static constexpr double kQuarterPi = 0.7853981633974483;
+  static constexpr double kGrip = 15.0;      // N, grasp force on the eraser
+  static constexpr double kPress = 10.0;     // N, ref-wrench's normal force
+  static constexpr double kForceGain = 0.4;  // N of f per N of error, per period
+  // m: the TCP below the fitted surface while wiping in the demonstrations (ref-wrench, seeds
+  // 0-9: median 3.3 mm, range 2.5-3.8; felt compression and the eraser's give in the grasp).
+  static constexpr double kDemoPress = 0.0033;
+  static constexpr double kSeatBelowTop = 0.019;  // m, TCP below the eraser's top at the grasp
+  // The workcell layout (as in the demonstrations): where to look for the eraser and the board,
+  // and the drawing area's wipe rows (base frame).
+  inline static const Eigen::Vector3d kEraserView{0.45, 0.25, 0.33};
+  inline static const Eigen::Vector3d kBoardView{0.47, -0.08, 0.33};
+  inline static const Eigen::Vector2d kBoardCenter{0.5, -0.08};
+  static constexpr double kWipeX0 = 0.35, kWipeX1 = 0.65;
+  static constexpr double kRows[2] = {-0.125, -0.035};
+
+  // TCP over the eraser's place: h above the grasp height (top less the seat).
+  Eigen::Vector3d Grasp(double h) const {
+    return {eraser_.x(), eraser_.y(), eraser_.z() - kSeatBelowTop + h};
+  }
+  // TCP with the felt h above the fitted board at (x, y); ref-no-wrench presses kDemoPress in.
+  Eigen::Vector3d OnBoard(const Eigen::Vector2d& xy, double h) const {
+    const double press = wrench_ ? 0.0 : kDemoPress;
+    return {xy.x(), xy.y(), plane_.HeightAt(xy.x(), xy.y()) + seat_ + h - press};
+  }
+  bool Near(const Eigen::Isometry3d& tcp, const Eigen::Vector3d& p) const {
+    return (tcp.translation() - p).norm() < 0.006 || timer_ > 40;
+  }
+  void Next(Phase p) {
+    phase_ = p;
+    timer_ = 0;
+    stable_ = 0;
+  }
+  // Integral regulation of the grasp force through the width (as the bottle policy).
+  void Regulate(double f_int) {
+    if (contact_) width_ = std::max(0.0, width_ - 1e-4 * (kGrip - f_int));
+  }
+
+  bool wrench_;
+  WaypointFollower move_;
+  Phase phase_ = Phase::kTurn;
+  Eigen::Matrix3d R0_ = Eigen::Matrix3d::Identity(), R_turned_ = R0_, R_cmd_ = R0_;
+  double width_ = kOpen, turn_ = 0.0, table_z_ = 0.0, seat_ = 0.0, f_cmd_ = 0.0;
+  Eigen::Vector3d eraser_ = Eigen::Vector3d::Zero(), baseline_ = Eigen::Vector3d::Zero();
+  sensors::PlaneFit plane_;
+  std::vector<Eigen::Vector2d> path_;
+  bool contact_ = false;
+  int timer_ = 0, stable_ = 0, pass_ = 0;
+};
+
 }  // namespace
 
 const std::vector<PolicyInfo>& ReferencePolicies() {
@@ -238,6 +482,10 @@ const std::vector<PolicyInfo>& ReferencePolicies() {
        "depth-located grasp, grasp force from motor current regulated to 10 N"},
       {"ref-no-grasp-force", "bottle_pick_place",
        "same motion, width only: closes to the demonstrated grasp width"},
+      {"ref-wrench", "whiteboard_erase",
+       "depth-fitted board, 10 N normal force predicted and corrected by the F/T sensor"},
+      {"ref-no-wrench", "whiteboard_erase",
+       "same motion, positions only: the TCP 3.3 mm into the fitted board, as demonstrated"},
       {"ref-tactile", "nested_cup_release",
        "loosens until the pads' marker fields step as the inner cup leaves, then holds"},
       {"ref-no-tactile", "nested_cup_release",
@@ -249,6 +497,8 @@ const std::vector<PolicyInfo>& ReferencePolicies() {
 std::unique_ptr<Policy> MakeReferencePolicy(const std::string& name) {
   if (name == "ref-grasp-force") return std::make_unique<BottlePolicy>(true);
   if (name == "ref-no-grasp-force") return std::make_unique<BottlePolicy>(false);
+  if (name == "ref-wrench") return std::make_unique<WhiteboardPolicy>(true);
+  if (name == "ref-no-wrench") return std::make_unique<WhiteboardPolicy>(false);
   if (name == "ref-tactile") return std::make_unique<CupPolicy>(true);
   if (name == "ref-no-tactile") return std::make_unique<CupPolicy>(false);
   std::string known;

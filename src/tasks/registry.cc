@@ -3,12 +3,14 @@
 #include "core/status.h"
 #include "tasks/bottle_task.h"
 #include "tasks/cup_task.h"
+#include "tasks/whiteboard_task.h"
 
 namespace omniumi::tasks {
 
 const std::vector<TaskInfo>& ListTasks() {
   static const std::vector<TaskInfo> list = {
       {"bottle_pick_place", "full water bottle into the tray without slipping (grasp force)"},
+      {"whiteboard_erase", "pick the eraser up, wipe the drawings off, put it back (wrench)"},
       {"nested_cup_release", "drop the inner of two nested cups, keep the outer (tactile)"},
   };
   return list;
@@ -17,6 +19,7 @@ const std::vector<TaskInfo>& ListTasks() {
 std::unique_ptr<Task> MakeTask(const std::string& name) {
   if (name == "bottle_pick_place") return std::make_unique<BottleTask>();
   if (name == "nested_cup_release") return std::make_unique<CupTask>();
+  if (name == "whiteboard_erase") return std::make_unique<WhiteboardTask>();
   std::string known;
   for (const auto& t : ListTasks()) known += (known.empty() ? "" : ", ") + t.name;
   throw core::UserError("--task: unknown task '" + name + "' (known: " + known + ")");

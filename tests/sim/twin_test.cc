@@ -77,16 +77,17 @@ class EveryScene : public ::testing::TestWithParam<std::string> {};
 TEST_P(EveryScene, LoadsAndStaysStableFor10sWithoutWarnings) {
   Twin twin(ResolveScene(GetParam()), Twin::Options::WithSeed(1));
   // Task objects at rest stay where they stand (no creep, no rocking).
-  const int bottle = mj_name2id(twin.model(), mjOBJ_BODY, "bottle");
-  const Eigen::Vector3d p0 =
-      bottle >= 0
-          ? Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(twin.data()->xpos + 3 * bottle))
-          : Eigen::Vector3d::Zero();
+  std::vector<std::pair<int, Eigen::Vector3d>> resting;
+  for (const char* name : {"bottle", "eraser"}) {
+    const int b = mj_name2id(twin.model(), mjOBJ_BODY, name);
+    if (b >= 0)
+      resting.emplace_back(b, Eigen::Map<const Eigen::Vector3d>(twin.data()->xpos + 3 * b));
+  }
   twin.Run(10.0);
   EXPECT_EQ(twin.warning_count(), 0) << twin.warning_summary();
-  if (bottle >= 0) {
-    const Eigen::Vector3d p1 = Eigen::Map<const Eigen::Vector3d>(twin.data()->xpos + 3 * bottle);
-    EXPECT_LT((p1 - p0).norm(), 0.002) << "the bottle moved";
+  for (const auto& [b, p0] : resting) {
+    const Eigen::Vector3d p1 = Eigen::Map<const Eigen::Vector3d>(twin.data()->xpos + 3 * b);
+    EXPECT_LT((p1 - p0).norm(), 0.002) << mj_id2name(twin.model(), mjOBJ_BODY, b) << " moved";
   }
   for (int i = 0; i < twin.model()->nq; ++i) ASSERT_TRUE(std::isfinite(twin.data()->qpos[i]));
 }

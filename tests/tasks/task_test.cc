@@ -1,5 +1,5 @@
 // Tasks end to end: parameters, the action checks, a policy that emits NaN, determinism, and the
-// bottle task's reference policies (with grasp force: placed; without: slipped).
+// reference policies of each task (with the modality: success; without: the paper's failure).
 #include "tasks/task.h"
 
 #include <gtest/gtest.h>
@@ -86,12 +86,6 @@ TEST(BottleTask, WithGraspForcePlacesWithoutItSlipsAndSeedsRepeat) {
   EXPECT_EQ(a2.metrics, a.metrics);
 }
 
-}  // namespace
-}  // namespace omniumi::tasks
-
-namespace omniumi::tasks {
-namespace {
-
 TEST(CupTask, WithTactileTheInnerCupDropsAndTheOuterStays) {
   auto task = MakeTask("nested_cup_release");
   auto with = MakeReferencePolicy("ref-tactile");
@@ -106,6 +100,25 @@ TEST(CupTask, WithTactileTheInnerCupDropsAndTheOuterStays) {
   EXPECT_TRUE(b.outcome == "selective_release" || b.outcome == "both_retained" ||
               b.outcome == "both_dropped")
       << b.outcome;
+}
+
+TEST(WhiteboardTask, WithTheWrenchTheDrawingsGoWithoutThemTheyStay) {
+  auto task = MakeTask("whiteboard_erase");
+  auto with = MakeReferencePolicy("ref-wrench");
+  const EpisodeResult r = task->Run(*with, 2);
+  EXPECT_TRUE(r.success) << r.outcome << ": " << r.reason;
+  EXPECT_EQ(r.outcome, "erased");
+  EXPECT_LE(r.metrics.at("residual_fraction"), 0.05);
+  EXPECT_GT(r.metrics.at("mean_normal_force_N"), 7.0);
+  EXPECT_GT(r.metrics.at("ink_cells"), 100.0);
+  EXPECT_EQ(r.metrics.at("eraser_returned"), 1.0);
+  EXPECT_EQ(r.metrics.at("mujoco_warnings"), 0.0);
+  // Positions only: the same wipe presses too lightly to clean the board.
+  auto without = MakeReferencePolicy("ref-no-wrench");
+  const EpisodeResult b = task->Run(*without, 2);
+  EXPECT_FALSE(b.success) << b.reason;
+  EXPECT_GT(b.metrics.at("residual_fraction"), 0.5);
+  EXPECT_LT(b.metrics.at("mean_normal_force_N"), 5.0);
 }
 
 }  // namespace
