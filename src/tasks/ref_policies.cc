@@ -8,13 +8,14 @@
 
 namespace omniumi::tasks {
 
-bool WaypointFollower::Toward(const Eigen::Vector3d& goal) {
+bool WaypointFollower::Toward(const Eigen::Vector3d& goal, double scale) {
   const Eigen::Vector3d e = goal - cmd_;
-  if (e.norm() <= step_) {
+  const double step = step_ * scale;
+  if (e.norm() <= step) {
     cmd_ = goal;
     return true;
   }
-  cmd_ += step_ * e.normalized();
+  cmd_ += step * e.normalized();
   return false;
 }
 
@@ -239,10 +240,10 @@ class CupPolicy final : public Policy {
 // three passes, pad aligned with the fitted plane, then put the eraser back. They differ
 // only in how they press:
 //   ref-wrench     predicts a normal force (the action's f): 10 N into the board, ramped in
-//                  over 1 s at touch-down and corrected every period by the F/T sensor's
+//                  over 0.5 s above it and corrected every period by the F/T sensor's
 //                  normal force (tared in the air above the board, eraser held);
 //   ref-no-wrench  has no force channel (f = 0): the TCP goes where its demonstrations put it,
-//                  3.3 mm below the fitted surface (where ref-wrench's TCP sits pressing
+//                  1.3 mm below the fitted surface (where ref-wrench's TCP sits pressing
 //                  10 N): positions are all that demonstrations without the F/T sensor keep
 //                  of pressing, and the stiff position target that reproduces them presses
 //                  less than the force-scheduled virtual target did.
@@ -354,9 +355,10 @@ class WhiteboardPolicy final : public Policy {
       }
       case Phase::kTouch: {
         Regulate(f_int);
+        // The last 3 cm at 0.3 x speed; ref-wrench's force is in before the felt lands.
         const Eigen::Vector3d p = OnBoard(path_[0], 0.0);
-        if (wrench_) f_cmd_ = std::min(kPress, f_cmd_ + kPress * kDt);
-        if (move_.Toward(p) && timer_ > 10) Next(Phase::kWipe);
+        if (wrench_) f_cmd_ = std::min(kPress, f_cmd_ + 2.0 * kPress * kDt);
+        if (move_.Toward(p, 0.3) && timer_ > 12) Next(Phase::kWipe);
         break;
       }
       case Phase::kWipe: {
@@ -367,8 +369,15 @@ class WhiteboardPolicy final : public Policy {
           const double normal = df.dot(tcp.linear().transpose() * plane_.normal);
           f_cmd_ = std::clamp(f_cmd_ + kForceGain * (kPress - normal), 0.0, 25.0);
         }
-        const Eigen::Vector3d p = OnBoard(path_[static_cast<size_t>(pass_)], 0.0);
-        if (move_.Toward(p)) {
+        // Slow into and out of each reversal (over kRamp): a full-speed reversal flips the
+        // arm's tracking lag at once and the pad unloads.
+        const Eigen::Vector2d& goal = path_[static_cast<size_t>(pass_)];
+        const Eigen::Vector2d& prev = path_[static_cast<size_t>(std::max(0, pass_ - 1))];
+        const Eigen::Vector2d at = move_.command().head<2>();
+        const double scale =
+            std::clamp(std::min((goal - at).norm(), (at - prev).norm()) / kRamp, 0.25, 1.0);
+        const Eigen::Vector3d p = OnBoard(goal, 0.0);
+        if (move_.Toward(p, scale)) {
           if (++pass_ >= static_cast<int>(path_.size())) Next(Phase::kLiftOff);
         }
         break;
@@ -429,8 +438,8 @@ class WhiteboardPolicy final : public Policy {
   static constexpr double kPress = 10.0;     // N, ref-wrench's normal force
   static constexpr double kForceGain = 0.4;  // N of f per N of error, per period
   // m: the TCP below the fitted surface while wiping in the demonstrations (ref-wrench, seeds
-  // 0-9: median 3.3 mm, range 2.5-3.8; felt compression and the eraser's give in the grasp).
-  static constexpr double kDemoPress = 0.0033;
+  // 2-9: median 1.3 mm, range 0.8-2.0; felt compression and the eraser's give in the grasp).
+  static constexpr double kDemoPress = 0.0013;
   static constexpr double kSeatBelowTop = 0.019;  // m, TCP below the eraser's top at the grasp
   // The workcell layout (as in the demonstrations): where to look for the eraser and the board,
   // and the drawing area's wipe rows (base frame).
@@ -438,6 +447,7 @@ class WhiteboardPolicy final : public Policy {
   inline static const Eigen::Vector3d kBoardView{0.47, -0.08, 0.33};
   inline static const Eigen::Vector2d kBoardCenter{0.5, -0.08};
   static constexpr double kWipeX0 = 0.35, kWipeX1 = 0.65;
+  static constexpr double kRamp = 0.04;  // m of slow-down before and speed-up after a reversal
   static constexpr double kRows[2] = {-0.125, -0.035};
 
   // TCP over the eraser's place: h above the grasp height (top less the seat).
@@ -485,7 +495,7 @@ const std::vector<PolicyInfo>& ReferencePolicies() {
       {"ref-wrench", "whiteboard_erase",
        "depth-fitted board, 10 N normal force predicted and corrected by the F/T sensor"},
       {"ref-no-wrench", "whiteboard_erase",
-       "same motion, positions only: the TCP 3.3 mm into the fitted board, as demonstrated"},
+       "same motion, positions only: the TCP 1.3 mm into the fitted board, as demonstrated"},
       {"ref-tactile", "nested_cup_release",
        "loosens until the pads' marker fields step as the inner cup leaves, then holds"},
       {"ref-no-tactile", "nested_cup_release",

@@ -24,8 +24,8 @@ class WaypointFollower {
  public:
   explicit WaypointFollower(double speed_m_s, double dt) : step_(speed_m_s * dt) {}
   void Start(const Eigen::Vector3d& p) { cmd_ = p; }
-  // Advances the command toward `goal`; true when the command has arrived.
-  bool Toward(const Eigen::Vector3d& goal);
+  // Advances the command toward `goal` (at `scale` x the speed); true when it has arrived.
+  bool Toward(const Eigen::Vector3d& goal, double scale = 1.0);
   [[nodiscard]] const Eigen::Vector3d& command() const { return cmd_; }
 
  private:
