@@ -56,6 +56,26 @@ ModelPtr LoadModelFromString(const std::string& xml, const std::string& name) {
   return ModelPtr(m);
 }
 
+std::shared_ptr<const mjModel> ModelCache::Get(const std::string& path) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto& slot = models_[path];
+  if (!slot) {
+    try {
+      slot = std::shared_ptr<const mjModel>(LoadModel(path).release(), ModelDeleter());
+    } catch (...) {
+      models_.erase(path);
+      throw;
+    }
+  }
+  return slot;
+}
+
+ModelPtr CopyModel(const mjModel& m) {
+  mjModel* copy = mj_copyModel(nullptr, &m);
+  if (!copy) throw MujocoError("mj_copyModel failed (out of memory?)");
+  return ModelPtr(copy);
+}
+
 DataPtr MakeData(const mjModel* m) {
   mjData* d = mj_makeData(m);
   if (!d) throw MujocoError("mj_makeData failed (out of memory?)");

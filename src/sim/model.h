@@ -2,7 +2,9 @@
 // RAII owners for mjModel/mjData and checked name lookups. A model is constant and may be shared
 // by threads; each thread steps its own mjData.
 
+#include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include <mujoco/mujoco.h>
@@ -26,6 +28,19 @@ ModelPtr LoadModel(const std::string& path);
 ModelPtr LoadModelFromString(const std::string& xml, const std::string& name = "inline.xml");
 
 DataPtr MakeData(const mjModel* m);
+
+// Compiled models shared by the threads of a process (the benchmark runner): each file is
+// compiled once, on first use; a user copies it (CopyModel) before changing it.
+class ModelCache {
+ public:
+  // Throws as LoadModel does.
+  std::shared_ptr<const mjModel> Get(const std::string& path);
+
+ private:
+  std::mutex mutex_;
+  std::map<std::string, std::shared_ptr<const mjModel>> models_;
+};
+ModelPtr CopyModel(const mjModel& m);
 
 // Id of a named object or a core::UserError naming the model, the kind and the name.
 int RequireId(const mjModel* m, mjtObj type, const std::string& name,

@@ -14,7 +14,8 @@ using core::UserError;
 
 Twin::Twin(const SceneConfig& config, const Options& options) : config_(config) {
   InstallMujocoHandlers();
-  model_ = LoadModel(config.mjcf_path);
+  model_ = options.models ? CopyModel(*options.models->Get(config.mjcf_path))
+                          : LoadModel(config.mjcf_path);
   data_ = MakeData(model_.get());
   const std::string where = config.yaml_path.empty() ? config.mjcf_path : config.yaml_path;
   ScopedMujocoContext ctx(config.mjcf_path);

@@ -27,7 +27,8 @@ class Twin {
  public:
   struct Options {
     std::uint64_t seed = 0;
-    std::string controller;  // overrides the scene's arm.controller when not empty
+    std::string controller;        // overrides the scene's arm.controller when not empty
+    ModelCache* models = nullptr;  // copy the compiled model from here instead of parsing the file
     static Options WithSeed(std::uint64_t s) {
       Options o;
       o.seed = s;
