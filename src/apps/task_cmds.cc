@@ -1,6 +1,5 @@
 #include "apps/task_cmds.h"
 
-
 #include <cstdio>
 #include <sstream>
 
@@ -24,7 +23,7 @@ std::string DescribeTasks() {
     os << line;
     const auto task = tasks::MakeTask(t.name);
     for (const auto& p : task->params().docs()) {
-      std::snprintf(line, sizeof line, "      %-20s %-8g %s\n", p.key.c_str(), p.value,
+      std::snprintf(line, sizeof line, "      %-24s %-8g %s\n", p.key.c_str(), p.value,
                     p.doc.c_str());
       os << line;
     }
@@ -35,6 +34,12 @@ std::string DescribeTasks() {
     std::snprintf(line, sizeof line, "  %-20s %-18s %s\n", p.name.c_str(), p.task.c_str(),
                   p.doc.c_str());
     os << line;
+    const auto policy = tasks::MakeReferencePolicy(p.name);
+    for (const auto& d : policy->params().docs()) {
+      std::snprintf(line, sizeof line, "      %-24s %-8g %s\n", d.key.c_str(), d.value,
+                    d.doc.c_str());
+      os << line;
+    }
   }
   return os.str();
 }
@@ -43,13 +48,13 @@ int CmdRunTask(const TaskRunArgs& a) {
   if (a.policy.empty()) throw UserError("--task needs --policy (see 'omniumi list')");
   if (!a.json.empty()) RequireParentDirectory("--json", a.json);
   auto task = tasks::MakeTask(a.task);
-  for (const auto& kv : a.params) task->params().SetFromString(kv);
   auto policy = tasks::MakeReferencePolicy(a.policy);
   for (const auto& p : tasks::ReferencePolicies()) {
     if (p.name == a.policy && p.task != a.task)
       throw UserError("--policy " + a.policy + " is a reference policy of task " + p.task +
                       ", not " + a.task);
   }
+  for (const auto& kv : a.params) tasks::ApplyParam(*task, *policy, kv);
   tasks::RunOptions opt;
   opt.gl = sim::ParseGlBackend(a.gl);
   opt.video = a.video;
@@ -75,6 +80,9 @@ int CmdRunTask(const TaskRunArgs& a) {
     nlohmann::json params;
     for (const auto& p : task->params().docs()) params[p.key] = p.value;
     j["params"] = params;
+    nlohmann::json policy_params = nlohmann::json::object();
+    for (const auto& p : policy->params().docs()) policy_params[p.key] = p.value;
+    j["policy_params"] = policy_params;
     WriteFileAtomically("--json", a.json, j.dump(2) + "\n");
   }
   return 0;

@@ -1,9 +1,8 @@
 #pragma once
 // Force-sensitive pick-and-place of a full, unopened water bottle (paper Sec. 4.3, internal
 // grasp force): grasp from above, lift, place upright in the tray. Success: placed in the tray
-// without slipping. Slip: the bottle's displacement relative to the TCP while it is in the air
-// Slip: the bottle's motion along the TCP approach axis while both pads hold it, beyond
-// `slip_threshold_m`, or its falling out of the grasp.
+// without slipping. Slip: the bottle's motion along the TCP approach axis while both pads hold it,
+// beyond `slip_threshold_m`, or its falling out of the grasp.
 
 #include "tasks/metrics.h"
 #include "tasks/task.h"
@@ -14,6 +13,10 @@ class BottleTask final : public Task {
  public:
   BottleTask();
   [[nodiscard]] std::string name() const override { return "bottle_pick_place"; }
+  [[nodiscard]] std::vector<TableColumn> table_columns() const override {
+    return {{"pad force in the air, mean (N)", "mean_pad_force_N", 1.0, 1, false},
+            {"slip, mean (mm)", "slip_m", 1e3, 1, false}};
+  }
 
  protected:
   [[nodiscard]] std::string scene() const override { return "bottle_pick_place"; }

@@ -13,6 +13,9 @@ class CupTask final : public Task {
  public:
   CupTask();
   [[nodiscard]] std::string name() const override { return "nested_cup_release"; }
+  [[nodiscard]] std::vector<TableColumn> table_columns() const override {
+    return {{"pad force at the end, mean (N)", "pad_force_end_N", 1.0, 2, false}};
+  }
 
  protected:
   [[nodiscard]] std::string scene() const override { return "nested_cup_release"; }

@@ -50,12 +50,18 @@ constexpr double kFingerRange =
 //                       (a rigid bottle gives the width no other trace of the force).
 class BottlePolicy final : public Policy {
  public:
-  explicit BottlePolicy(bool use_force) : use_force_(use_force), move_(kSpeed, kDt) {}
+  explicit BottlePolicy(bool use_force)
+      : Policy(use_force ? std::vector<ParamDoc>{{"grasp_force_N", 10.0, 0.5, 40.0,
+                                                  "grasp force it regulates to (N)"}}
+                         : std::vector<ParamDoc>{}),
+        use_force_(use_force),
+        move_(kSpeed, kDt) {}
   [[nodiscard]] std::string name() const override {
     return use_force_ ? "ref-grasp-force" : "ref-no-grasp-force";
   }
   [[nodiscard]] bool wants_depth() const override { return true; }
   void Reset(std::uint64_t) override {
+    force_ = use_force_ ? params_.Get("grasp_force_N") : 0.0;
     phase_ = Phase::kLocate;
     width_ = kOpen;
     timer_ = 0;
@@ -94,7 +100,7 @@ class BottlePolicy final : public Policy {
           } else {
             contact_ = true;
             Regulate(f_int);
-            if (std::abs(f_int - kForce) < 1.0) ++stable_;
+            if (std::abs(f_int - force_) < 1.0) ++stable_;
             if (stable_ >= 5) Next(Phase::kLift);
           }
         } else {
@@ -139,7 +145,6 @@ class BottlePolicy final : public Policy {
 
  private:
   enum class Phase { kLocate, kAbove, kDescend, kClose, kLift, kCarry, kLower, kRelease, kRetreat };
-  static constexpr double kForce = 10.0;          // N
   static constexpr double kDemoSqueeze = 0.0004;  // m
   // Tray centre in the robot base frame (the workcell layout of the demonstrations).
   static constexpr double kTrayX = 0.45, kTrayY = 0.30;
@@ -156,7 +161,7 @@ class BottlePolicy final : public Policy {
   }
   // Integral regulation of the grasp-force estimate through the width command (the gripper's
   // position loop is ~3200 N/m at the pads: 1e-4 m/N per step moves F by a third of the error).
-  void Regulate(double f_int) { width_ -= 1e-4 * (kForce - f_int); }
+  void Regulate(double f_int) { width_ -= 1e-4 * (force_ - f_int); }
   void Hold(double f_int) {
     if (use_force_) Regulate(f_int);
   }
@@ -164,6 +169,7 @@ class BottlePolicy final : public Policy {
   bool use_force_;
   WaypointFollower move_;
   Phase phase_ = Phase::kLocate;
+  double force_ = 0.0;  // N, grasp_force_N
   double width_ = kOpen, last_width_ = kOpen, table_z_ = 0.0;
   Eigen::Vector2d bottle_xy_ = Eigen::Vector2d::Zero();
   bool contact_ = false;
@@ -249,12 +255,15 @@ class CupPolicy final : public Policy {
 //                  less than the force-scheduled virtual target did.
 class WhiteboardPolicy final : public Policy {
  public:
-  explicit WhiteboardPolicy(bool use_wrench) : wrench_(use_wrench), move_(kSpeed, kDt) {}
+  explicit WhiteboardPolicy(bool use_wrench)
+      : Policy(Docs(use_wrench)), wrench_(use_wrench), move_(kSpeed, kDt) {}
   [[nodiscard]] std::string name() const override {
     return wrench_ ? "ref-wrench" : "ref-no-wrench";
   }
   [[nodiscard]] bool wants_depth() const override { return true; }
   void Reset(std::uint64_t) override {
+    grip_ = params_.Get("grasp_force_N");
+    press_ = wrench_ ? params_.Get("press_force_N") : 0.0;
     phase_ = Phase::kTurn;
     width_ = kOpen;
     timer_ = 0;
@@ -308,7 +317,7 @@ class WhiteboardPolicy final : public Policy {
         } else {
           contact_ = true;
           Regulate(f_int);
-          if (std::abs(f_int - kGrip) < 1.5) ++stable_;
+          if (std::abs(f_int - grip_) < 1.5) ++stable_;
           if (stable_ >= 5) {
             seat_ = tcp.translation().z() - table_z_;
             Next(Phase::kLift);
@@ -357,7 +366,7 @@ class WhiteboardPolicy final : public Policy {
         Regulate(f_int);
         // The last 3 cm at 0.3 x speed; ref-wrench's force is in before the felt lands.
         const Eigen::Vector3d p = OnBoard(path_[0], 0.0);
-        if (wrench_) f_cmd_ = std::min(kPress, f_cmd_ + 2.0 * kPress * kDt);
+        if (wrench_) f_cmd_ = std::min(press_, f_cmd_ + 2.0 * press_ * kDt);
         if (move_.Toward(p, 0.3) && timer_ > 12) Next(Phase::kWipe);
         break;
       }
@@ -367,7 +376,7 @@ class WhiteboardPolicy final : public Policy {
           // The board's push on the pad, along the plane normal in the TCP frame.
           const Eigen::Vector3d df = o.frame.wrench.head<3>() - baseline_;
           const double normal = df.dot(tcp.linear().transpose() * plane_.normal);
-          f_cmd_ = std::clamp(f_cmd_ + kForceGain * (kPress - normal), 0.0, 25.0);
+          f_cmd_ = std::clamp(f_cmd_ + kForceGain * (press_ - normal), 0.0, 25.0);
         }
         // Slow into and out of each reversal (over kRamp): a full-speed reversal flips the
         // arm's tracking lag at once and the pad unloads.
@@ -434,8 +443,12 @@ class WhiteboardPolicy final : public Policy {
     kRetreat
   };
   static constexpr double kQuarterPi = 0.7853981633974483;
-  static constexpr double kGrip = 15.0;      // N, grasp force on the eraser
-  static constexpr double kPress = 10.0;     // N, ref-wrench's normal force
+  static std::vector<ParamDoc> Docs(bool use_wrench) {
+    std::vector<ParamDoc> d = {{"grasp_force_N", 15.0, 0.5, 40.0, "grasp force on the eraser (N)"}};
+    if (use_wrench)
+      d.push_back({"press_force_N", 10.0, 0.0, 30.0, "normal force it wipes with (N)"});
+    return d;
+  }
   static constexpr double kForceGain = 0.4;  // N of f per N of error, per period
   // m: the TCP below the fitted surface while wiping in the demonstrations (ref-wrench, seeds
   // 2-9: median 1.3 mm, range 0.8-2.0; felt compression and the eraser's give in the grasp).
@@ -469,13 +482,14 @@ class WhiteboardPolicy final : public Policy {
   }
   // Integral regulation of the grasp force through the width (as the bottle policy).
   void Regulate(double f_int) {
-    if (contact_) width_ = std::max(0.0, width_ - 1e-4 * (kGrip - f_int));
+    if (contact_) width_ = std::max(0.0, width_ - 1e-4 * (grip_ - f_int));
   }
 
   bool wrench_;
   WaypointFollower move_;
   Phase phase_ = Phase::kTurn;
   Eigen::Matrix3d R0_ = Eigen::Matrix3d::Identity(), R_turned_ = R0_, R_cmd_ = R0_;
+  double grip_ = 0.0, press_ = 0.0;  // N, grasp_force_N and press_force_N
   double width_ = kOpen, turn_ = 0.0, table_z_ = 0.0, seat_ = 0.0, f_cmd_ = 0.0;
   Eigen::Vector3d eraser_ = Eigen::Vector3d::Zero(), baseline_ = Eigen::Vector3d::Zero();
   sensors::PlaneFit plane_;

@@ -25,4 +25,21 @@ std::unique_ptr<Task> MakeTask(const std::string& name) {
   throw core::UserError("--task: unknown task '" + name + "' (known: " + known + ")");
 }
 
+void ApplyParam(Task& task, Policy& policy, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw core::UserError("--param " + assignment + ": expected key=value");
+  const std::string key = assignment.substr(0, eq);
+  if (task.params().Has(key)) return task.params().SetFromString(assignment);
+  if (policy.params().Has(key)) return policy.params().SetFromString(assignment);
+  const auto keys = [](const Params& p) {
+    std::string s;
+    for (const auto& d : p.docs()) s += (s.empty() ? "" : ", ") + d.key;
+    return s.empty() ? std::string("none") : s;
+  };
+  throw core::UserError("--param " + key + ": unknown key (task " + task.name() +
+                        " has: " + keys(task.params()) + "; policy " + policy.name() +
+                        " has: " + keys(policy.params()) + ")");
+}
+
 }  // namespace omniumi::tasks

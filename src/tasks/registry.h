@@ -16,4 +16,8 @@ const std::vector<TaskInfo>& ListTasks();
 // core::UserError for an unknown name (listing the known ones).
 std::unique_ptr<Task> MakeTask(const std::string& name);
 
+// "key=value" for an episode: the task's parameter of that name, else the policy's;
+// core::UserError naming both key lists when neither has it.
+void ApplyParam(Task& task, Policy& policy, const std::string& assignment);
+
 }  // namespace omniumi::tasks

@@ -50,6 +50,12 @@ void Params::SetFromString(const std::string& assignment) {
   Set(key, v);
 }
 
+bool Params::Has(const std::string& key) const {
+  for (const auto& d : docs_)
+    if (d.key == key) return true;
+  return false;
+}
+
 double Params::Get(const std::string& key) const {
   for (const auto& d : docs_)
     if (d.key == key) return d.value;
@@ -109,7 +115,9 @@ EpisodeResult Task::Run(Policy& policy, std::uint64_t seed, const RunOptions& op
   const sim::SceneConfig cfg = sim::ResolveScene(scene());
   if (!cfg.arm || !cfg.gripper)
     throw std::logic_error(name() + ": task scenes need an arm and a gripper");
-  sim::Twin twin(cfg, sim::Twin::Options::WithSeed(seed));
+  sim::Twin::Options twin_options = sim::Twin::Options::WithSeed(seed);
+  twin_options.models = options.models;
+  sim::Twin twin(cfg, twin_options);
   mjModel* m = twin.mutable_model();
   mjData* d = twin.data();
   core::Rng rng(seed, 0, "randomize." + name());

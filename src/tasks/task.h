@@ -44,17 +44,6 @@ struct TaskObservation {
   Eigen::Isometry3d T_tcp_depth = Eigen::Isometry3d::Identity();  // calibrated camera mount
 };
 
-class Policy {
- public:
-  virtual ~Policy() = default;
-  [[nodiscard]] virtual std::string name() const = 0;
-  virtual void Reset(std::uint64_t seed) = 0;
-  // One chunk, executed one action per control period. Empty = the policy gave up (failure).
-  virtual ActionChunk Act(const TaskObservation& obs) = 0;
-  [[nodiscard]] virtual bool wants_depth() const { return false; }
-  [[nodiscard]] virtual bool wants_fisheye() const { return false; }
-};
-
 struct ParamDoc {
   std::string key;
   double value, lo, hi;
@@ -70,10 +59,31 @@ class Params {
   // "key=value" as on the command line.
   void SetFromString(const std::string& assignment);
   [[nodiscard]] double Get(const std::string& key) const;
+  [[nodiscard]] bool Has(const std::string& key) const;
   [[nodiscard]] const std::vector<ParamDoc>& docs() const { return docs_; }
 
  private:
   std::vector<ParamDoc> docs_;
+};
+
+// A policy may declare parameters of its own (e.g. a reference policy's force targets): `--param`
+// sets a task's key first, else the policy's (ApplyParam in tasks/registry.h).
+class Policy {
+ public:
+  Policy() : params_({}) {}
+  explicit Policy(std::vector<ParamDoc> params) : params_(std::move(params)) {}
+  virtual ~Policy() = default;
+  [[nodiscard]] virtual std::string name() const = 0;
+  virtual void Reset(std::uint64_t seed) = 0;
+  // One chunk, executed one action per control period. Empty = the policy gave up (failure).
+  virtual ActionChunk Act(const TaskObservation& obs) = 0;
+  [[nodiscard]] virtual bool wants_depth() const { return false; }
+  [[nodiscard]] virtual bool wants_fisheye() const { return false; }
+  [[nodiscard]] Params& params() { return params_; }
+  [[nodiscard]] const Params& params() const { return params_; }
+
+ protected:
+  Params params_;
 };
 
 struct EpisodeResult {
@@ -89,6 +99,16 @@ struct RunOptions {
   sim::GlBackend gl = sim::GlBackend::kOsmesa;
   std::string video;   // "" = none; else .mp4/.avi of the third-person view at 30 fps
   bool trace = false;  // one stderr line per control period: time, TCP, action, gripper, wrench
+  sim::ModelCache* models = nullptr;  // shared compiled scene models (the benchmark's workers)
+};
+
+// A column of the task's table in the paper's layout (benchmark summaries): the mean of a
+// metric over the episodes, x scale, or as a rate with its interval when the metric is 0/1.
+struct TableColumn {
+  std::string header, metric;
+  double scale = 1.0;
+  int precision = 1;
+  bool rate = false;
 };
 
 class Task {
@@ -96,6 +116,11 @@ class Task {
   virtual ~Task() = default;
   [[nodiscard]] virtual std::string name() const = 0;
   [[nodiscard]] Params& params() { return params_; }
+  // Metric columns of the task's table (after success and outcome rates).
+  [[nodiscard]] virtual std::vector<TableColumn> table_columns() const { return {}; }
+  [[nodiscard]] std::string scene_name() const { return scene(); }
+  // Longest an episode runs after settling (s of simulated time).
+  [[nodiscard]] double max_seconds() const { return time_limit(); }
   // One episode; deterministic for (seed, params, policy).
   EpisodeResult Run(Policy& policy, std::uint64_t seed, const RunOptions& options = {});
 

@@ -18,6 +18,13 @@ class WhiteboardTask final : public Task {
  public:
   WhiteboardTask();
   [[nodiscard]] std::string name() const override { return "whiteboard_erase"; }
+  [[nodiscard]] std::vector<TableColumn> table_columns() const override {
+    return {{"Success@5 %", "success_at_5pct", 1.0, 0, true},
+            {"Success@50 %", "success_at_50pct", 1.0, 0, true},
+            {"residual red area, mean (%)", "residual_fraction", 100.0, 1, false},
+            {"normal force while wiping, mean (N)", "mean_normal_force_N", 1.0, 1, false},
+            {"min (N)", "min_normal_force_N", 1.0, 1, false}};
+  }
   // Board half sizes (m) and the drawing area in board coordinates (origin at the corner).
   static constexpr double kBoardHx = 0.2, kBoardHy = 0.15;
   [[nodiscard]] const InkBoard& ink() const { return ink_; }
