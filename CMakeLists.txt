@@ -33,6 +33,14 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(mujoco 2.2 REQUIRED)
 find_package(Threads REQUIRED)
+# MPI (Debian's OpenMPI) spreads `omniumi bench` over processes under mpirun; on when found.
+find_package(MPI COMPONENTS CXX QUIET)
+option(OMNIUMI_WITH_MPI "Build omniumi bench with MPI (mpirun -n K)" ${MPI_CXX_FOUND})
+if(OMNIUMI_WITH_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "OMNIUMI_WITH_MPI=ON but no MPI found: run scripts/install-deps "
+                      "(libopenmpi-dev) or configure with -DOMNIUMI_WITH_MPI=OFF")
+endif()
+message(STATUS "omniumi: MPI ${OMNIUMI_WITH_MPI}")
 set(OMNIUMI_OPENCV_MODULES core imgproc imgcodecs calib3d videoio)
 include(cmake/OmniumiOpenCV.cmake)
 

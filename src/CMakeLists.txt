@@ -38,9 +38,19 @@ omniumi_library(omniumi_tasks
           tasks/registry.cc
   DEPS omniumi_sim)
 
+# The benchmark runner: suites, the worker pool, summaries and the gate; MPI when built with it.
+omniumi_library(omniumi_bench
+  SOURCES bench/suite.cc bench/stats.cc bench/runner.cc bench/report.cc bench/cluster.cc
+  DEPS omniumi_tasks nlohmann_json::nlohmann_json
+  PRIVATE_DEPS yaml-cpp)
+if(OMNIUMI_WITH_MPI)
+  target_link_libraries(omniumi_bench PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(omniumi_bench PRIVATE OMNIUMI_WITH_MPI=1)
+endif()
+
 omniumi_library(omniumi_app
-  SOURCES apps/cli.cc apps/files.cc apps/render_cmds.cc apps/task_cmds.cc
-  DEPS omniumi_sim omniumi_tasks
+  SOURCES apps/cli.cc apps/files.cc apps/render_cmds.cc apps/task_cmds.cc apps/bench_cmds.cc
+  DEPS omniumi_sim omniumi_tasks omniumi_bench
   PRIVATE_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json omniumi::opencv_imgcodecs)
 target_compile_definitions(omniumi_app PRIVATE OMNIUMI_VERSION="${PROJECT_VERSION}")
 

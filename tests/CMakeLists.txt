@@ -33,8 +33,12 @@ omniumi_test(tasks_unit_test SOURCES tasks/metrics_test.cc tasks/ink_test.cc DEP
              LABEL unit)
 omniumi_test(tasks_test SOURCES tasks/task_test.cc DEPS omniumi_tasks LABEL integration)
 
+omniumi_test(bench_unit_test SOURCES bench/stats_test.cc bench/report_test.cc
+             DEPS omniumi_bench LABEL unit)
+omniumi_test(bench_test SOURCES bench/suite_test.cc DEPS omniumi_bench LABEL integration)
+
 omniumi_test(cli_test SOURCES apps/cli_test.cc apps/kinematics_cli_test.cc apps/render_cli_test.cc
-                      apps/task_cli_test.cc
+                      apps/task_cli_test.cc apps/bench_cli_test.cc
              DEPS omniumi_app omniumi_urdfdom nlohmann_json::nlohmann_json
                   omniumi::opencv_imgcodecs omniumi::opencv_videoio LABEL integration)
 target_include_directories(cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -58,6 +62,23 @@ add_test(NAME arch.mujoco_free.detects_sim
           "-DLINKS=$<TARGET_PROPERTY:omniumi_sim,LINK_LIBRARIES>"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/arch/check_mujoco_free.cmake)
 set_tests_properties(arch.mujoco_free.detects_sim PROPERTIES LABELS integration WILL_FAIL TRUE)
+
+# The benchmark runner across processes: killed and resumed; under mpirun.
+add_test(NAME bench.resume_after_kill
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/bench_resume_test.sh $<TARGET_FILE:omniumi>
+          ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/suites/cups_small.yaml ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(bench.resume_after_kill PROPERTIES LABELS integration
+  ENVIRONMENT "OMNIUMI_DATA_DIR=${PROJECT_SOURCE_DIR}" PASS_REGULAR_EXPRESSION "resume: ok")
+if(OMNIUMI_WITH_MPI)
+  add_test(NAME bench.mpirun_2_ranks
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/bench_mpi_test.sh ${MPIEXEC_EXECUTABLE}
+            $<TARGET_FILE:omniumi> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/suites/cups_small.yaml
+            ${CMAKE_CURRENT_BINARY_DIR})
+  # OpenMPI's start-up allocations outlive MPI_Finalize: no leak check on this one.
+  set_tests_properties(bench.mpirun_2_ranks PROPERTIES LABELS integration
+    ENVIRONMENT "OMNIUMI_DATA_DIR=${PROJECT_SOURCE_DIR};ASAN_OPTIONS=detect_leaks=0:abort_on_error=1"
+    PASS_REGULAR_EXPRESSION "mpi: ok")
+endif()
 
 # The CLI binary itself: help, version, and exit code 2 on a bad flag.
 add_test(NAME cli.binary.version COMMAND omniumi --version)

@@ -18,6 +18,7 @@
 #include "control/kinematics.h"
 #include "control/robot_model.h"
 
+#include "apps/bench_cmds.h"
 #include "apps/files.h"
 #include "apps/render_cmds.h"
 #include "apps/task_cmds.h"
@@ -450,6 +451,61 @@ int RunCli(int argc, const char* const* argv) {
   perf_render->add_option("--quality", pr.quality, "fast or quality")->default_val("fast");
   perf_render->add_option("--profile", pr.profile, "Sensor profile YAML");
 
+  PerfStepArgs ps;
+  auto* perf_step = perf->add_subcommand(
+      "step",
+      "Raw mj_step steps/s vs the twin's (sensors + controllers) per task scene, and episodes/s "
+      "of a suite at 1 and 2 threads");
+  perf_step->add_option("--json", ps.json, "Write the results as JSON");
+  perf_step->add_option("--seconds", ps.seconds, "Simulated seconds stepped per measurement")
+      ->default_val(2.0)
+      ->check(CLI::Range(0.01, 1000.0));
+  perf_step->add_option("--suite", ps.suite, "Suite timed at 1 and 2 threads")->default_val("ci");
+  perf_step
+      ->add_option("--episodes", ps.episodes, "Episodes per row of that suite (default: its own)")
+      ->check(CLI::Range(1, 100000));
+  perf_step->add_flag("--no-suite", ps.no_suite, "Only the stepping rates");
+
+  BenchArgs ba;
+  auto* bench = app.add_subcommand(
+      "bench",
+      "Run a benchmark suite (tasks x policies x seeds) on all cores: episodes.jsonl, "
+      "summary.json, tables, JUnit XML, a regression gate; MPI under mpirun");
+  bench
+      ->add_option("--suite", ba.suite,
+                   "Suite name (benchmarks/suites/NAME.yaml: paper, ci, ...) or a .yaml file")
+      ->required();
+  bench->add_option("--episodes", ba.episodes, "Episodes per row (default: the suite's)")
+      ->check(CLI::Range(1, 1000000));
+  bench->add_option("--threads", ba.threads, "Worker threads (default: one per core)")
+      ->check(CLI::Range(1, 1024));
+  bench->add_option("--out", ba.out, "Results directory (default results/bench-SUITE-UTCTIME)");
+  auto* seed_opt = bench->add_option("--seed", ba.seed, "Suite seed (episode k runs seed+k)");
+  bench->add_option("--param", ba.params,
+                    "key=value for every row whose task or policy has the key (repeatable)");
+  bench->add_option("--only", ba.only, "Only the rows whose task/policy[label] contains TEXT");
+  bench->add_flag("--resume", ba.resume,
+                  "Finish the run in --out: skip the episodes episodes.jsonl already has");
+  bench->add_option("--baseline", ba.baseline,
+                    "Fail (exit 1) when a success rate is significantly below this baseline's");
+  bench->add_flag("--update-baseline", ba.update_baseline,
+                  "Write this run's success counts to the --baseline file instead");
+  bench->add_option("--alpha", ba.alpha, "Level of the gate's one-sided Fisher exact test")
+      ->default_val(0.05);
+  bench->add_option("--shard", ba.shard,
+                    "Run only shard i of n (i/n: episodes whose suite index is i mod n); "
+                    "combine with 'omniumi merge'");
+  bench->add_option("--gl", ba.gl, "OpenGL backend of the cameras: osmesa or egl")
+      ->default_val("osmesa");
+
+  MergeArgs ma;
+  auto* merge = app.add_subcommand(
+      "merge", "Merge the --out directories of 'bench --shard i/n' runs into one run");
+  merge->add_option("dirs", ma.dirs, "Shard result directories")->required();
+  merge->add_option("--out", ma.out, "Directory of the merged run")->required();
+  merge->add_option("--baseline", ma.baseline, "Gate the merged run against this baseline");
+  merge->add_option("--alpha", ma.alpha, "Level of the gate's test")->default_val(0.05);
+
   KinematicsArgs ka;
   auto* kin = app.add_subcommand(
       "kinematics", "Tip pose, geometric Jacobian and gravity torques of a URDF chain");
@@ -501,7 +557,8 @@ int RunCli(int argc, const char* const* argv) {
     std::string msg = e.what();
     if (argc > 1 && argv[1][0] != '-' && app.get_subcommands().empty()) {
       msg = std::string("unknown subcommand '") + argv[1] +
-            "' (expected: list, run, render, perf, kinematics, calibrate-ft, fit-tactile)";
+            "' (expected: list, run, bench, merge, render, perf, kinematics, calibrate-ft, "
+            "fit-tactile)";
     }
     for (char& c : msg) {
       if (c == '\n') c = ' ';
@@ -532,6 +589,12 @@ int RunCli(int argc, const char* const* argv) {
     if (*fit) return CmdFitTactile(fa);
     if (*render) return CmdRender(rn);
     if (*perf_render) return CmdPerfRender(pr);
+    if (*perf_step) return CmdPerfStep(ps);
+    if (*bench) {
+      ba.has_seed = seed_opt->count() > 0;
+      return CmdBench(ba);
+    }
+    if (*merge) return CmdMerge(ma);
   } catch (const core::UserError& e) {
     std::fprintf(stderr, "omniumi: error: %s\n", e.what());
     return 2;

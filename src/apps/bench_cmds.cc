@@ -1,0 +1,569 @@
+#include "apps/bench_cmds.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/files.h"
+#include "bench/cluster.h"
+#include "bench/report.h"
+#include "bench/runner.h"
+#include "bench/suite.h"
+#include "core/status.h"
+#include "sim/model.h"
+#include "sim/scene.h"
+#include "sim/sensing.h"
+#include "sim/sensor_models.h"
+#include "sim/twin.h"
+#include "tasks/registry.h"
+
+namespace omniumi::app {
+
+namespace fs = std::filesystem;
+using core::UserError;
+using nlohmann::json;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string UtcStamp() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y%m%dT%H%M%SZ", &tm);
+  return buf;
+}
+
+std::string Duration(double s) {
+  char buf[32];
+  if (s >= 3600)
+    std::snprintf(buf, sizeof buf, "%dh%02dm", static_cast<int>(s / 3600),
+                  static_cast<int>(s / 60) % 60);
+  else if (s >= 60)
+    std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s / 60), static_cast<int>(s) % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%.0fs", s);
+  return buf;
+}
+
+// "i/n" with 0 <= i < n.
+std::pair<int, int> ParseShard(const std::string& s) {
+  if (s.empty()) return {0, 1};
+  int i = -1, n = 0;
+  char extra = 0;
+  if (std::sscanf(s.c_str(), "%d/%d%c", &i, &n, &extra) != 2 || n < 1 || i < 0 || i >= n)
+    throw UserError("--shard " + s + ": expected i/n with 0 <= i < n (e.g. 0/4)");
+  return {i, n};
+}
+
+// Progress on stderr: a bar with ETA on a terminal, one line per episode otherwise.
+class Progress {
+ public:
+  Progress(int total, int already) : total_(total), done_(already), start_done_(already) {
+    tty_ = ::isatty(STDERR_FILENO) == 1;
+  }
+  void Episode(const json& rec) {
+    ++done_;
+    if (rec.at("success").get<bool>()) ++ok_;
+    const double el = std::chrono::duration<double>(Clock::now() - t0_).count();
+    const int ran = done_ - start_done_;
+    const double eta = ran > 0 ? el / ran * (total_ - done_) : 0.0;
+    if (tty_) {
+      const int w = 30, fill = total_ > 0 ? w * done_ / total_ : w;
+      std::fprintf(stderr, "\r[%s%s] %d/%d episodes, %d successful, %s elapsed, ETA %s   ",
+                   std::string(static_cast<std::size_t>(fill), '#').c_str(),
+                   std::string(static_cast<std::size_t>(w - fill), '-').c_str(), done_, total_, ok_,
+                   Duration(el).c_str(), Duration(eta).c_str());
+      if (done_ == total_) std::fprintf(stderr, "\n");
+    } else {
+      std::fprintf(stderr, "bench: [%d/%d] %s #%d (seed %llu): %s%s%s, %.1f s (ETA %s)\n", done_,
+                   total_, rec.at("row").get<std::string>().c_str(), rec.at("index").get<int>(),
+                   static_cast<unsigned long long>(rec.at("seed").get<std::uint64_t>()),
+                   rec.at("outcome").get<std::string>().c_str(),
+                   rec.at("outcome") == "error" ? ": " : "",
+                   rec.at("outcome") == "error" ? rec.at("reason").get<std::string>().c_str() : "",
+                   rec.at("wall_seconds").get<double>(), Duration(eta).c_str());
+    }
+    std::fflush(stderr);
+  }
+
+ private:
+  int total_, done_, start_done_, ok_ = 0;
+  bool tty_ = false;
+  Clock::time_point t0_ = Clock::now();
+};
+
+// Appends one record per line; each line goes in one write() and is synced, so that a crash
+// loses at most the episode in flight.
+class EpisodeLog {
+ public:
+  explicit EpisodeLog(const fs::path& path) : path_(path) {
+    fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw UserError("--out: cannot write " + path.string());
+  }
+  ~EpisodeLog() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  EpisodeLog(const EpisodeLog&) = delete;
+  EpisodeLog& operator=(const EpisodeLog&) = delete;
+  void Append(const json& rec) {
+    const std::string line = rec.dump() + "\n";
+    if (::write(fd_, line.data(), line.size()) != static_cast<ssize_t>(line.size()))
+      throw UserError("--out: cannot append to " + path_.string() + " (disk full?)");
+    ::fdatasync(fd_);
+  }
+
+ private:
+  fs::path path_;
+  int fd_ = -1;
+};
+
+// The records of DIR/episodes.jsonl. An unfinished last line (a crash mid-write) is dropped and,
+// with `repair`, cut from the file; any other bad line is an error naming it.
+std::vector<json> ReadEpisodes(const fs::path& path, bool repair) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UserError(path.string() + ": cannot read");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  std::vector<json> out;
+  std::size_t pos = 0, line_no = 0;
+  while (pos < text.size()) {
+    const std::size_t nl = text.find('\n', pos);
+    if (nl == std::string::npos) {
+      std::fprintf(stderr, "bench: %s: dropping an unfinished last line (%zu bytes)\n",
+                   path.c_str(), text.size() - pos);
+      if (repair) fs::resize_file(path, pos);
+      break;
+    }
+    ++line_no;
+    const std::string line = text.substr(pos, nl - pos);
+    pos = nl + 1;
+    if (line.empty()) continue;
+    json j = json::parse(line, nullptr, false);
+    if (j.is_discarded() || !j.is_object() || !j.contains("ordinal") || !j.contains("row") ||
+        !j.contains("success") || !j.contains("outcome") || !j.contains("metrics"))
+      throw UserError(path.string() + ": line " + std::to_string(line_no) +
+                      " is not an episode record");
+    out.push_back(std::move(j));
+  }
+  return out;
+}
+
+json ReadJsonFile(const fs::path& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) throw UserError(what + ": cannot read " + path.string());
+  json j = json::parse(in, nullptr, false);
+  if (j.is_discarded()) throw UserError(what + ": " + path.string() + " is not valid JSON");
+  return j;
+}
+
+// Keeps one record per ordinal (the first); records of one ordinal must agree.
+std::vector<json> Dedupe(const std::vector<json>& recs, const std::string& where) {
+  std::map<int, json> by;
+  for (const auto& r : recs) {
+    const int o = r.at("ordinal").get<int>();
+    auto [it, fresh] = by.emplace(o, r);
+    if (!fresh) {
+      json a = it->second, b = r;
+      a.erase("wall_seconds");
+      b.erase("wall_seconds");
+      if (a != b)
+        throw UserError(where + ": two different results for " + r.at("row").get<std::string>() +
+                        " episode " + std::to_string(r.at("index").get<int>()));
+    }
+  }
+  std::vector<json> out;
+  for (auto& [_, r] : by) out.push_back(std::move(r));
+  return out;
+}
+
+struct Outputs {
+  json summary;
+  bench::GateResult gate;
+  bool gated = false;
+};
+
+// summary.json, summary.md, junit.xml (and the gate) from all records of the run.
+Outputs WriteOutputs(const fs::path& dir, const bench::Suite& suite, const std::vector<json>& recs,
+                     const std::string& baseline, bool update_baseline, double alpha,
+                     double wall_s) {
+  Outputs o;
+  o.summary = bench::Summarize(suite, recs);
+  WriteFileAtomically("--out", dir / "summary.json", o.summary.dump(2) + "\n");
+  WriteFileAtomically("--out", dir / "summary.md", bench::MarkdownTables(o.summary));
+  if (!baseline.empty() && !update_baseline) {
+    o.gate = bench::CheckBaseline(o.summary, ReadJsonFile(baseline, "--baseline"), baseline, alpha);
+    o.gated = true;
+  }
+  WriteFileAtomically("--out", dir / "junit.xml",
+                      bench::JUnitXml(o.summary, o.gated ? &o.gate : nullptr, wall_s));
+  if (update_baseline) {
+    if (!o.summary.at("complete").get<bool>())
+      throw UserError("--update-baseline: the run is incomplete; finish it first");
+    WriteFileAtomically("--baseline", baseline,
+                        bench::MakeBaseline(o.summary, alpha).dump(2) + "\n");
+  }
+  return o;
+}
+
+// Prints the tables and the gate's verdict; the exit code.
+int Report(const fs::path& dir, const Outputs& o, const std::string& baseline, bool updated) {
+  std::printf("%s", bench::MarkdownTables(o.summary).c_str());
+  int code = 0;
+  for (const auto& r : o.summary.at("rows")) {
+    if (r.at("success_rate").get<double>() < r.at("min_success").get<double>()) {
+      std::printf("below threshold: %s success %.0f %% < %.0f %%\n",
+                  r.at("key").get<std::string>().c_str(), 100 * r.at("success_rate").get<double>(),
+                  100 * r.at("min_success").get<double>());
+      code = 1;
+    }
+  }
+  if (o.gated) {
+    for (const auto& n : o.gate.notes) std::printf("gate: %s\n", n.c_str());
+    for (const auto& r : o.gate.regressions)
+      std::printf(
+          "REGRESSION: %s: %d/%d successes vs the baseline's %d/%d (one-sided Fisher exact "
+          "p = %.3g < alpha %.3g)\n",
+          r.key.c_str(), r.k, r.n, r.k0, r.n0, r.p, o.gate.alpha);
+    std::printf("gate against %s: %s\n", baseline.c_str(), o.gate.passed() ? "passed" : "FAILED");
+    if (!o.gate.passed()) code = 1;
+  }
+  if (updated) std::printf("baseline written: %s\n", baseline.c_str());
+  std::printf("results: %s (episodes.jsonl, summary.json, summary.md, junit.xml)\n", dir.c_str());
+  return code;
+}
+
+}  // namespace
+
+int CmdBench(const BenchArgs& a) {
+  auto cluster = bench::JoinCluster();
+  const bool root = cluster->rank() == 0;
+  if (a.update_baseline && a.baseline.empty())
+    throw UserError("--update-baseline needs --baseline FILE (the file to write)");
+  if (a.alpha <= 0.0 || a.alpha >= 0.5) throw UserError("--alpha must be in (0, 0.5)");
+  bench::Suite suite = bench::LoadSuite(a.suite);
+  bench::SuiteOverrides ov;
+  ov.episodes = a.episodes;
+  ov.has_seed = a.has_seed;
+  ov.seed = a.seed;
+  ov.params = a.params;
+  ov.only = a.only;
+  bench::ApplyOverrides(&suite, ov);
+  const auto [shard_i, shard_n] = ParseShard(a.shard);
+  const sim::GlBackend gl = sim::ParseGlBackend(a.gl);
+  const int threads = a.threads > 0
+                          ? a.threads
+                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  std::vector<bench::EpisodeJob> jobs;
+  for (const auto& j : bench::AllJobs(suite))
+    if (j.ordinal % shard_n == shard_i) jobs.push_back(j);
+
+  const fs::path dir = a.out.empty()
+                           ? fs::path("results") / ("bench-" + suite.name + "-" + UtcStamp())
+                           : fs::path(a.out);
+  const fs::path log_path = dir / "episodes.jsonl";
+  const json run_info = {{"suite", suite.ToJson()},
+                         {"shard", a.shard.empty() ? json(nullptr) : json({shard_i, shard_n})}};
+  // Rank 0 prepares the directory and finds what is done; the others hear the outcome.
+  std::vector<json> previous;
+  std::string message;  // "" or an error
+  if (root) {
+    try {
+      if (!a.baseline.empty() && !a.update_baseline)  // a bad baseline fails before the run
+        bench::CheckBaseline({{"rows", json::array()}}, ReadJsonFile(a.baseline, "--baseline"),
+                             a.baseline, a.alpha);
+      std::error_code ec;
+      if (fs::exists(log_path, ec)) {
+        if (!a.resume)
+          throw UserError("--out " + dir.string() +
+                          " already holds a run (episodes.jsonl): add --resume to finish it, or "
+                          "choose another --out");
+        const json before = ReadJsonFile(dir / "run.json", "--resume");
+        if (before != run_info)
+          throw UserError("--resume: " + dir.string() +
+                          "/run.json is another suite, seed, episode count or shard than this "
+                          "command; rerun it with the same options");
+        previous = Dedupe(ReadEpisodes(log_path, true), log_path.string());
+      } else {
+        fs::create_directories(dir, ec);
+        if (ec || !fs::is_directory(dir)) throw UserError("--out: cannot create " + dir.string());
+        WriteFileAtomically("--out", dir / "run.json", run_info.dump(2) + "\n");
+      }
+    } catch (const UserError& e) {
+      message = e.what();
+    }
+  }
+  std::string shared = root ? json({{"error", message}, {"previous", previous}}).dump() : "";
+  cluster->Broadcast(&shared);
+  const json hello = json::parse(shared);
+  if (!hello.at("error").get<std::string>().empty())
+    throw UserError(hello.at("error").get<std::string>());
+  std::set<int> done;
+  for (const auto& r : hello.at("previous")) done.insert(r.at("ordinal").get<int>());
+  std::vector<bench::EpisodeJob> todo;
+  for (const auto& j : jobs)
+    if (!done.count(j.ordinal)) todo.push_back(j);
+  todo = bench::LongestFirst(suite, todo);
+  std::vector<bench::EpisodeJob> mine;
+  for (std::size_t i = 0; i < todo.size(); ++i)
+    if (static_cast<int>(i % static_cast<std::size_t>(cluster->size())) == cluster->rank())
+      mine.push_back(todo[i]);
+
+  std::vector<json> records = previous;
+  std::unique_ptr<EpisodeLog> log;
+  std::unique_ptr<Progress> progress;
+  int finished_ranks = 0;
+  const auto t0 = Clock::now();
+  double sim_s = 0.0;
+  if (root) {
+    log = std::make_unique<EpisodeLog>(log_path);
+    progress = std::make_unique<Progress>(static_cast<int>(jobs.size()),
+                                          static_cast<int>(jobs.size() - todo.size()));
+    std::fprintf(
+        stderr,
+        "bench: suite %s, %zu episodes (%zu done before) on %d thread%s x %d rank%s -> %s\n",
+        suite.name.c_str(), jobs.size(), jobs.size() - todo.size(), threads,
+        threads == 1 ? "" : "s", cluster->size(), cluster->size() == 1 ? "" : "s", dir.c_str());
+  }
+  const auto take = [&](json rec) {
+    sim_s += rec.at("sim_seconds").get<double>();
+    log->Append(rec);
+    progress->Episode(rec);
+    records.push_back(std::move(rec));
+  };
+  const auto pump = [&] {
+    if (!root) return;
+    for (auto& s : cluster->Poll(&finished_ranks)) take(json::parse(s));
+  };
+  bench::RunJobs(
+      suite, mine, threads, gl,
+      [&](json rec) {
+        if (root)
+          take(std::move(rec));
+        else
+          cluster->Send(rec.dump());
+      },
+      pump);
+  if (!root) {
+    cluster->Done();
+    return cluster->AgreeExitCode(0);
+  }
+  while (finished_ranks < cluster->size() - 1) {
+    pump();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  const int ran = static_cast<int>(todo.size());
+  const json timing = {{"wall_seconds", wall},
+                       {"episodes_run", ran},
+                       {"episodes_per_s", wall > 0 ? ran / wall : 0.0},
+                       {"sim_seconds_per_wall_second", wall > 0 ? sim_s / wall : 0.0},
+                       {"threads", threads},
+                       {"ranks", cluster->size()}};
+  int code = 1;
+  try {
+    WriteFileAtomically("--out", dir / "timing.json", timing.dump(2) + "\n");
+    const Outputs o =
+        WriteOutputs(dir, suite, records, a.baseline, a.update_baseline, a.alpha, wall);
+    code = Report(dir, o, a.baseline, a.update_baseline);
+    std::printf("%d episodes in %s (%.2f episodes/s, %.1f s simulated per wall second)\n", ran,
+                Duration(wall).c_str(), timing["episodes_per_s"].get<double>(),
+                timing["sim_seconds_per_wall_second"].get<double>());
+  } catch (const UserError&) {
+    cluster->AgreeExitCode(2);
+    throw;
+  }
+  return cluster->AgreeExitCode(code);
+}
+
+int CmdMerge(const MergeArgs& a) {
+  if (a.dirs.empty()) throw UserError("merge: give the shard directories to merge");
+  json suite_json;
+  std::vector<json> recs;
+  std::set<int> shards_seen;
+  int shard_n = 0;
+  for (const auto& d : a.dirs) {
+    const json info = ReadJsonFile(fs::path(d) / "run.json", "merge " + d);
+    if (!info.contains("suite")) throw UserError("merge " + d + ": run.json has no suite");
+    if (suite_json.is_null())
+      suite_json = info.at("suite");
+    else if (info.at("suite") != suite_json)
+      throw UserError("merge " + d + ": another suite, seed or episode count than " + a.dirs[0]);
+    if (info.at("shard").is_array()) {
+      shards_seen.insert(info.at("shard")[0].get<int>());
+      shard_n = info.at("shard")[1].get<int>();
+    }
+    const auto part = ReadEpisodes(fs::path(d) / "episodes.jsonl", false);
+    recs.insert(recs.end(), part.begin(), part.end());
+  }
+  recs = Dedupe(recs, "merge");
+  // The suite as the shards ran it (rows, seed), to summarise.
+  bench::Suite suite;
+  suite.name = suite_json.at("name").get<std::string>();
+  suite.seed = suite_json.at("seed").get<std::uint64_t>();
+  for (const auto& r : suite_json.at("rows")) {
+    bench::SuiteRow row;
+    row.task = r.at("task").get<std::string>();
+    row.policy = r.at("policy").get<std::string>();
+    row.label = r.at("label").get<std::string>();
+    row.params = r.at("params").get<std::vector<std::string>>();
+    row.episodes = r.at("episodes").get<int>();
+    row.min_success = r.at("min_success").get<double>();
+    suite.rows.push_back(row);
+  }
+  const auto all = bench::AllJobs(suite);
+  if (static_cast<int>(recs.size()) < static_cast<int>(all.size())) {
+    std::string missing;
+    std::set<int> have;
+    for (const auto& r : recs) have.insert(r.at("ordinal").get<int>());
+    int shown = 0;
+    for (const auto& j : all) {
+      if (have.count(j.ordinal) || shown >= 3) continue;
+      missing += (missing.empty() ? "" : ", ") + suite.rows[static_cast<std::size_t>(j.row)].key() +
+                 " #" + std::to_string(j.index);
+      ++shown;
+    }
+    throw UserError("merge: " + std::to_string(all.size() - recs.size()) + " of " +
+                    std::to_string(all.size()) + " episodes are missing (" + missing +
+                    (shard_n ? "...; shards seen: " + std::to_string(shards_seen.size()) + " of " +
+                                   std::to_string(shard_n)
+                             : "") +
+                    "): run or --resume the missing shards first");
+  }
+  const fs::path dir = a.out;
+  std::error_code ec;
+  if (fs::exists(dir / "episodes.jsonl", ec))
+    throw UserError("--out " + dir.string() + " already holds a run; choose another --out");
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) throw UserError("--out: cannot create " + dir.string());
+  std::string lines;
+  for (const auto& r : recs) lines += r.dump() + "\n";
+  WriteFileAtomically("--out", dir / "run.json",
+                      json({{"suite", suite_json}, {"shard", nullptr}}).dump(2) + "\n");
+  WriteFileAtomically("--out", dir / "episodes.jsonl", lines);
+  double wall = 0.0;
+  for (const auto& r : recs) wall += r.at("wall_seconds").get<double>();
+  const Outputs o = WriteOutputs(dir, suite, recs, a.baseline, false, a.alpha, wall);
+  std::printf("merged %zu episodes from %zu directories\n", recs.size(), a.dirs.size());
+  return Report(dir, o, a.baseline, false);
+}
+
+namespace {
+
+// Steps/s of the bare model from the scene's start state. The arm has no controller here, so
+// the state goes back to the start every 0.1 s of simulated time (an uncontrolled arm would
+// fall onto the table and step slower).
+double RawStepsPerSecond(const sim::SceneConfig& cfg, double seconds) {
+  const sim::ModelPtr m = sim::LoadModel(cfg.mjcf_path);
+  const sim::DataPtr d = sim::MakeData(m.get());
+  const int key = cfg.keyframe.empty() ? -1 : mj_name2id(m.get(), mjOBJ_KEY, cfg.keyframe.c_str());
+  const auto reset = [&] {
+    if (key >= 0)
+      mj_resetDataKeyframe(m.get(), d.get(), key);
+    else
+      mj_resetData(m.get(), d.get());
+  };
+  const long steps = std::max(1L, static_cast<long>(seconds / m->opt.timestep));
+  const long period = std::max(1L, static_cast<long>(0.1 / m->opt.timestep));
+  reset();
+  const auto t0 = Clock::now();
+  for (long i = 0; i < steps; ++i) {
+    if (i % period == 0) reset();
+    mj_step(m.get(), d.get());
+  }
+  return static_cast<double>(steps) / std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Steps/s of the twin of the scene with its controllers and the sensing stack (as a task runs
+// it, without cameras), holding the start pose.
+double TwinStepsPerSecond(const sim::SceneConfig& cfg, double seconds) {
+  sim::Twin twin(cfg, sim::Twin::Options::WithSeed(0));
+  sim::SensingStack::Spec ss;
+  ss.profile = sim::LoadSensorProfile(sim::DefaultSensorProfilePath());
+  if (cfg.gripper) ss.gripper = cfg.gripper->params;
+  sim::SensingStack sensing(twin.model(), twin.data(), &twin.loop(), ss, cfg.mjcf_path);
+  if (cfg.gripper) twin.SetGripperWidth(cfg.gripper->params.width_open);
+  twin.Run(0.05);  // first ticks (allocation of the loop's tasks) untimed
+  const long ticks0 = twin.loop().ticks();
+  const auto t0 = Clock::now();
+  twin.Run(seconds);
+  return static_cast<double>(twin.loop().ticks() - ticks0) /
+         std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+int CmdPerfStep(const PerfStepArgs& a) {
+  if (!a.json.empty()) RequireParentDirectory("--json", a.json);
+  json scenes = json::array();
+  bool ok = true;
+  std::printf("%-22s %14s %14s %9s\n", "scene", "raw steps/s", "twin steps/s", "overhead");
+  for (const auto& t : tasks::ListTasks()) {
+    const std::string name = tasks::MakeTask(t.name)->scene_name();
+    const sim::SceneConfig cfg = sim::ResolveScene(name);
+    // Interleaved, best of three each: the machine's load shifts between measurements.
+    double raw = 0.0, tw = 0.0;
+    for (int rep = 0; rep < 3; ++rep) {
+      raw = std::max(raw, RawStepsPerSecond(cfg, a.seconds));
+      tw = std::max(tw, TwinStepsPerSecond(cfg, a.seconds));
+    }
+    const double ratio = raw / tw;
+    ok = ok && ratio <= 1.5;
+    std::printf("%-22s %14.0f %14.0f %8.2fx\n", name.c_str(), raw, tw, ratio);
+    scenes.push_back({{"scene", name},
+                      {"raw_steps_per_s", raw},
+                      {"twin_steps_per_s", tw},
+                      {"overhead_ratio", ratio}});
+  }
+  json out = {{"scenes", scenes}};
+  if (!a.no_suite) {
+    bench::Suite suite = bench::LoadSuite(a.suite);
+    bench::SuiteOverrides ov;
+    ov.episodes = a.episodes;
+    bench::ApplyOverrides(&suite, ov);
+    const auto jobs = bench::LongestFirst(suite, bench::AllJobs(suite));
+    json eps = json::object(), simrate = json::object();
+    for (int threads : {1, 2}) {
+      std::fprintf(stderr, "perf step: suite %s, %zu episodes on %d thread%s...\n",
+                   suite.name.c_str(), jobs.size(), threads, threads == 1 ? "" : "s");
+      double sim_s = 0.0;
+      const auto t0 = Clock::now();
+      bench::RunJobs(suite, jobs, threads, sim::GlBackend::kOsmesa,
+                     [&](json rec) { sim_s += rec.at("sim_seconds").get<double>(); });
+      const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+      eps[std::to_string(threads)] = static_cast<double>(jobs.size()) / wall;
+      simrate[std::to_string(threads)] = sim_s / wall;
+      std::printf("suite %s at %d thread%s: %.3f episodes/s, %.1f s simulated per wall second\n",
+                  suite.name.c_str(), threads, threads == 1 ? "" : "s",
+                  eps[std::to_string(threads)].get<double>(), sim_s / wall);
+    }
+    const double scaling = eps["2"].get<double>() / eps["1"].get<double>();
+    std::printf("thread scaling (2 vs 1): %.2fx\n", scaling);
+    out["suite"] = suite.name;
+    out["episodes"] = jobs.size();
+    out["episodes_per_s"] = eps;
+    out["sim_seconds_per_wall_second"] = simrate;
+    out["thread_scaling"] = scaling;
+    out["hardware_threads"] = std::thread::hardware_concurrency();
+  }
+  if (!a.json.empty()) WriteFileAtomically("--json", a.json, out.dump(2) + "\n");
+  std::printf("twin overhead %s 1.5x raw stepping on every task scene\n", ok ? "within" : "ABOVE");
+  return 0;
+}
+
+}  // namespace omniumi::app

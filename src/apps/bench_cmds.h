@@ -1,0 +1,38 @@
+#pragma once
+// `omniumi bench` (suites over seeds on all cores, crash-safe results, the regression gate, MPI
+// and shards), `omniumi merge` (shards into one run) and `omniumi perf step` (twin vs raw MuJoCo
+// stepping, episodes/s at 1 and 2 threads).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace omniumi::app {
+
+struct BenchArgs {
+  std::string suite, out, baseline, shard, only, gl = "osmesa";
+  int episodes = 0, threads = 0;  // threads 0: one per core
+  bool has_seed = false;
+  std::uint64_t seed = 0;
+  std::vector<std::string> params;
+  bool resume = false, update_baseline = false;
+  double alpha = 0.05;
+};
+int CmdBench(const BenchArgs& a);
+
+struct MergeArgs {
+  std::vector<std::string> dirs;
+  std::string out, baseline;
+  double alpha = 0.05;
+};
+int CmdMerge(const MergeArgs& a);
+
+struct PerfStepArgs {
+  std::string json, suite = "ci";
+  double seconds = 2.0;  // simulated seconds stepped per scene and repetition
+  int episodes = 0;      // > 0: episodes per row of the suite for episodes/s
+  bool no_suite = false;
+};
+int CmdPerfStep(const PerfStepArgs& a);
+
+}  // namespace omniumi::app

@@ -1,0 +1,271 @@
+#include "bench/report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "bench/stats.h"
+#include "core/status.h"
+#include "tasks/registry.h"
+
+namespace omniumi::bench {
+
+using core::UserError;
+
+nlohmann::json Summarize(const Suite& suite, std::vector<nlohmann::json> episodes) {
+  std::map<std::string, std::vector<const nlohmann::json*>> by_row;
+  std::sort(episodes.begin(), episodes.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
+    return a.at("ordinal").get<int>() < b.at("ordinal").get<int>();
+  });
+  for (const auto& e : episodes) by_row[e.at("row").get<std::string>()].push_back(&e);
+  nlohmann::json rows = nlohmann::json::array();
+  int done = 0;
+  for (const auto& row : suite.rows) {
+    const auto& eps = by_row[row.key()];
+    int k = 0;
+    double sim = 0.0;
+    std::map<std::string, int> outcomes;
+    std::map<std::string, std::pair<double, int>> sums;
+    for (const auto* e : eps) {
+      if (e->at("success").get<bool>()) ++k;
+      ++outcomes[e->at("outcome").get<std::string>()];
+      sim += e->at("sim_seconds").get<double>();
+      for (const auto& [name, v] : e->at("metrics").items()) {
+        if (!v.is_number()) continue;
+        auto& s = sums[name];
+        s.first += v.get<double>();
+        ++s.second;
+      }
+    }
+    const int n = static_cast<int>(eps.size());
+    done += n;
+    nlohmann::json metrics = nlohmann::json::object(), counts = nlohmann::json::object();
+    for (const auto& [name, s] : sums) {
+      metrics[name] = s.first / s.second;
+      counts[name] = s.second;
+    }
+    const auto ci = Wilson(k, n);
+    rows.push_back({{"key", row.key()},
+                    {"task", row.task},
+                    {"policy", row.policy},
+                    {"label", row.label},
+                    {"params", row.params},
+                    {"episodes", n},
+                    {"planned", row.episodes},
+                    {"successes", k},
+                    {"success_rate", n > 0 ? static_cast<double>(k) / n : 0.0},
+                    {"ci95", {ci.first, ci.second}},
+                    {"min_success", row.min_success},
+                    {"outcomes", outcomes},
+                    {"metrics", metrics},
+                    {"metric_episodes", counts},
+                    {"sim_seconds", sim}});
+  }
+  return {{"format", "omniumi.bench.summary/1"},
+          {"suite", suite.name},
+          {"seed", suite.seed},
+          {"episodes", done},
+          {"planned", suite.total_episodes()},
+          {"complete", done == suite.total_episodes()},
+          {"rows", rows}};
+}
+
+namespace {
+
+std::string Rate(int k, int n) {
+  if (n == 0) return "-";
+  const auto ci = Wilson(k, n);
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%.0f %% [%.0f, %.0f] (%d/%d)", 100.0 * k / n, 100.0 * ci.first,
+                100.0 * ci.second, k, n);
+  return buf;
+}
+
+}  // namespace
+
+std::string MarkdownTables(const nlohmann::json& summary) {
+  std::ostringstream os;
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<const nlohmann::json*>> by_task;
+  for (const auto& r : summary.at("rows")) {
+    const auto t = r.at("task").get<std::string>();
+    if (!by_task.count(t)) order.push_back(t);
+    by_task[t].push_back(&r);
+  }
+  for (const auto& t : order) {
+    const auto& rows = by_task[t];
+    std::set<std::string> outcome_names;
+    for (const auto* r : rows)
+      for (const auto& [o, _] : r->at("outcomes").items()) outcome_names.insert(o);
+    const auto columns = tasks::MakeTask(t)->table_columns();
+    os << "### " << t << "\n\n| policy | success |";
+    for (const auto& o : outcome_names) os << ' ' << o << " |";
+    for (const auto& c : columns) os << ' ' << c.header << " |";
+    os << "\n| --- | --- |";
+    for (std::size_t i = 0; i < outcome_names.size() + columns.size(); ++i) os << " --- |";
+    os << '\n';
+    for (const auto* r : rows) {
+      const int n = r->at("episodes").get<int>();
+      std::string name = r->at("policy").get<std::string>();
+      if (!r->at("label").get<std::string>().empty())
+        name += " [" + r->at("label").get<std::string>() + "]";
+      os << "| " << name << " | " << Rate(r->at("successes").get<int>(), n) << " |";
+      for (const auto& o : outcome_names)
+        os << ' ' << Rate(r->at("outcomes").value(o, 0), n) << " |";
+      for (const auto& c : columns) {
+        const auto& m = r->at("metrics");
+        if (!m.contains(c.metric)) {
+          os << " - |";
+          continue;
+        }
+        const double mean = m.at(c.metric).get<double>();
+        if (c.rate) {
+          const int cnt = r->at("metric_episodes").at(c.metric).get<int>();
+          os << ' ' << Rate(static_cast<int>(std::lround(mean * cnt)), cnt) << " |";
+        } else {
+          char buf[64];
+          std::snprintf(buf, sizeof buf, "%.*f", c.precision, mean * c.scale);
+          os << ' ' << buf << " |";
+        }
+      }
+      os << '\n';
+    }
+    os << '\n';
+  }
+  return os.str();
+}
+
+GateResult CheckBaseline(const nlohmann::json& summary, const nlohmann::json& baseline,
+                         const std::string& baseline_name, double alpha) {
+  GateResult g;
+  g.alpha = alpha;
+  if (!baseline.is_object() || !baseline.contains("rows") || !baseline.at("rows").is_array())
+    throw UserError(baseline_name + ": not a baseline (expected an object with a rows list; " +
+                    "write one with --update-baseline)");
+  std::map<std::string, std::pair<int, int>> base;
+  for (std::size_t i = 0; i < baseline.at("rows").size(); ++i) {
+    const auto& r = baseline.at("rows")[i];
+    const std::string at = baseline_name + ": rows[" + std::to_string(i) + "]";
+    if (!r.is_object() || !r.contains("key") || !r.at("key").is_string() ||
+        !r.contains("successes") || !r.at("successes").is_number_integer() ||
+        !r.contains("episodes") || !r.at("episodes").is_number_integer())
+      throw UserError(at + ": expected key (string), successes and episodes (integers)");
+    const int k0 = r.at("successes").get<int>(), n0 = r.at("episodes").get<int>();
+    if (n0 < 0 || k0 < 0 || k0 > n0) throw UserError(at + ": successes must be in [0, episodes]");
+    base[r.at("key").get<std::string>()] = {k0, n0};
+  }
+  for (const auto& r : summary.at("rows")) {
+    const auto key = r.at("key").get<std::string>();
+    const auto it = base.find(key);
+    if (it == base.end()) {
+      g.notes.push_back(key + ": no baseline row (not gated)");
+      continue;
+    }
+    Regression x;
+    x.key = key;
+    x.k = r.at("successes").get<int>();
+    x.n = r.at("episodes").get<int>();
+    x.k0 = it->second.first;
+    x.n0 = it->second.second;
+    x.p = FisherLowerP(x.k, x.n, x.k0, x.n0);
+    if (x.p < alpha) g.regressions.push_back(x);
+  }
+  return g;
+}
+
+nlohmann::json MakeBaseline(const nlohmann::json& summary, double alpha) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& r : summary.at("rows")) {
+    rows.push_back({{"key", r.at("key")},
+                    {"episodes", r.at("episodes")},
+                    {"successes", r.at("successes")},
+                    {"success_rate", r.at("success_rate")}});
+  }
+  return {{"format", "omniumi.bench.baseline/1"},
+          {"suite", summary.at("suite")},
+          {"seed", summary.at("seed")},
+          {"test", "one-sided Fisher exact test per row: fails when p < alpha"},
+          {"alpha", alpha},
+          {"rows", rows}};
+}
+
+namespace {
+std::string XmlEscape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
+    }
+  }
+  return o;
+}
+}  // namespace
+
+std::string JUnitXml(const nlohmann::json& summary, const GateResult* gate, double wall_seconds) {
+  std::map<std::string, const Regression*> flagged;
+  if (gate)
+    for (const auto& r : gate->regressions) flagged[r.key] = &r;
+  std::ostringstream cases;
+  int failures = 0, tests = 0;
+  for (const auto& r : summary.at("rows")) {
+    ++tests;
+    const auto key = r.at("key").get<std::string>();
+    const double rate = r.at("success_rate").get<double>();
+    const double min = r.at("min_success").get<double>();
+    const int k = r.at("successes").get<int>(), n = r.at("episodes").get<int>();
+    std::string name = r.at("policy").get<std::string>();
+    if (!r.at("label").get<std::string>().empty())
+      name += "[" + r.at("label").get<std::string>() + "]";
+    cases << "    <testcase classname=\"omniumi." << XmlEscape(r.at("task").get<std::string>())
+          << "\" name=\"" << XmlEscape(name) << "\">\n";
+    std::vector<std::string> why;
+    char buf[256];
+    if (rate < min) {
+      std::snprintf(buf, sizeof buf, "success %d/%d (%.0f %%) below the threshold %.0f %%", k, n,
+                    100.0 * rate, 100.0 * min);
+      why.push_back(buf);
+    }
+    if (const auto it = flagged.find(key); it != flagged.end()) {
+      const auto& g = *it->second;
+      std::snprintf(buf, sizeof buf,
+                    "success %d/%d significantly below the baseline's %d/%d (one-sided Fisher "
+                    "p = %.3g < %.3g)",
+                    g.k, g.n, g.k0, g.n0, g.p, gate->alpha);
+      why.push_back(buf);
+    }
+    if (!why.empty()) {
+      ++failures;
+      std::string msg;
+      for (const auto& w : why) msg += (msg.empty() ? "" : "; ") + w;
+      cases << "      <failure message=\"" << XmlEscape(msg) << "\"/>\n";
+    }
+    cases << "      <system-out>" << XmlEscape(Rate(k, n)) << "</system-out>\n";
+    cases << "    </testcase>\n";
+  }
+  std::ostringstream os;
+  const auto suite = XmlEscape(summary.at("suite").get<std::string>());
+  os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"omniumi bench\" tests=\""
+     << tests << "\" failures=\"" << failures << "\" time=\"" << wall_seconds << "\">\n"
+     << "  <testsuite name=\"omniumi.bench." << suite << "\" tests=\"" << tests << "\" failures=\""
+     << failures << "\" errors=\"0\" time=\"" << wall_seconds << "\">\n"
+     << cases.str() << "  </testsuite>\n</testsuites>\n";
+  return os.str();
+}
+
+}  // namespace omniumi::bench

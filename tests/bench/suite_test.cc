@@ -1,0 +1,116 @@
+// Suite files: the shipped suites load; bad files and overrides are one-line user errors that
+// name the file, the row and the problem; episode seeds follow the suite seed.
+#include "bench/suite.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <string>
+
+#include "core/status.h"
+
+namespace omniumi::bench {
+namespace {
+
+std::string Write(const std::string& name, const std::string& text) {
+  const std::string path =
+      ::testing::TempDir() + "/" + std::to_string(::getpid()) + "_" + name + ".yaml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+void ExpectError(const std::string& text, const std::string& needle) {
+  const std::string path = Write("bad", text);
+  try {
+    LoadSuite(path);
+    ADD_FAILURE() << "no error for:\n" << text;
+  } catch (const core::UserError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(needle), std::string::npos) << msg;
+    EXPECT_NE(msg.find(path), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  }
+}
+
+TEST(Suite, ShippedSuitesLoad) {
+  const Suite paper = LoadSuite("paper");
+  EXPECT_EQ(paper.name, "paper");
+  ASSERT_EQ(paper.rows.size(), 6u);
+  EXPECT_EQ(paper.total_episodes(), 300);
+  EXPECT_EQ(paper.rows[0].key(), "bottle_pick_place/ref-grasp-force");
+  const Suite ci = LoadSuite("ci");
+  EXPECT_EQ(ci.rows.size(), 6u);
+  EXPECT_LT(ci.total_episodes(), 60);
+  const auto names = ListSuites();
+  EXPECT_NE(std::find(names.begin(), names.end(), "ci"), names.end());
+}
+
+TEST(Suite, SeedsFollowTheSuiteSeed) {
+  const Suite ci = LoadSuite("ci");
+  const auto jobs = AllJobs(ci);
+  ASSERT_EQ(static_cast<int>(jobs.size()), ci.total_episodes());
+  EXPECT_EQ(jobs[0].seed, ci.seed);
+  EXPECT_EQ(jobs[1].seed, ci.seed + 1);
+  for (std::size_t i = 0; i < jobs.size(); ++i) EXPECT_EQ(jobs[i].ordinal, static_cast<int>(i));
+  // Row 2 starts again at the suite seed: common random numbers across policies.
+  EXPECT_EQ(jobs[static_cast<std::size_t>(ci.rows[0].episodes)].seed, ci.seed);
+}
+
+TEST(Suite, BadFilesNameTheProblem) {
+  ExpectError("name: x\nrows: []\n", "rows");
+  ExpectError(
+      "name: x\nepisodes: 2\nwobble: 1\nrows:\n  - {task: nested_cup_release, policy: "
+      "ref-tactile}\n",
+      "wobble");
+  ExpectError("episodes: 2\nrows:\n  - {task: juggle, policy: ref-tactile}\n", "juggle");
+  ExpectError("episodes: 2\nrows:\n  - {task: nested_cup_release, policy: ref-wrench}\n",
+              "ref-wrench");
+  ExpectError("episodes: 2\nrows:\n  - {task: nested_cup_release}\n", "policy");
+  ExpectError("rows:\n  - {task: nested_cup_release, policy: ref-tactile}\n", "episodes");
+  ExpectError(
+      "episodes: 2\nrows:\n  - {task: nested_cup_release, policy: ref-tactile, "
+      "params: {cup_mass_spread: 9}}\n",
+      "cup_mass_spread");
+  ExpectError(
+      "episodes: 2\nrows:\n  - {task: nested_cup_release, policy: ref-tactile}\n"
+      "  - {task: nested_cup_release, policy: ref-tactile}\n",
+      "twice");
+  ExpectError(
+      "episodes: 2\nrows:\n  - {task: nested_cup_release, policy: ref-tactile, "
+      "min_success: 2}\n",
+      "min_success");
+  ExpectError("episodes: [\n", "line");
+  EXPECT_THROW(LoadSuite("no_such_suite"), core::UserError);
+}
+
+TEST(Suite, OverridesApplyToTheRowsThatHaveTheKey) {
+  Suite s = LoadSuite("ci");
+  SuiteOverrides o;
+  o.params = {"grasp_force_N=5"};  // the bottle's and the eraser's grasp, not the cups'
+  o.episodes = 2;
+  ApplyOverrides(&s, o);
+  for (const auto& r : s.rows) {
+    EXPECT_EQ(r.episodes, 2);
+    const bool has =
+        std::find(r.params.begin(), r.params.end(), "grasp_force_N=5") != r.params.end();
+    EXPECT_EQ(has, r.policy == "ref-grasp-force" || r.task == "whiteboard_erase") << r.key();
+  }
+  Suite t = LoadSuite("ci");
+  SuiteOverrides bad;
+  bad.params = {"wobble=1"};
+  EXPECT_THROW(ApplyOverrides(&t, bad), core::UserError);
+  SuiteOverrides out_of_range;
+  out_of_range.params = {"grasp_force_N=500"};
+  EXPECT_THROW(ApplyOverrides(&t, out_of_range), core::UserError);
+  SuiteOverrides only;
+  only.only = "nested_cup";
+  ApplyOverrides(&t, only);
+  EXPECT_EQ(t.rows.size(), 2u);
+  SuiteOverrides none;
+  none.only = "nothing matches this";
+  EXPECT_THROW(ApplyOverrides(&t, none), core::UserError);
+}
+
+}  // namespace
+}  // namespace omniumi::bench
