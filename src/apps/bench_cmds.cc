@@ -465,45 +465,91 @@ int CmdMerge(const MergeArgs& a) {
 
 namespace {
 
-// Steps/s of the bare model from the scene's start state. The arm has no controller here, so
-// the state goes back to the start every 0.1 s of simulated time (an uncontrolled arm would
-// fall onto the table and step slower).
-double RawStepsPerSecond(const sim::SceneConfig& cfg, double seconds) {
-  const sim::ModelPtr m = sim::LoadModel(cfg.mjcf_path);
-  const sim::DataPtr d = sim::MakeData(m.get());
-  const int key = cfg.keyframe.empty() ? -1 : mj_name2id(m.get(), mjOBJ_KEY, cfg.keyframe.c_str());
-  const auto reset = [&] {
-    if (key >= 0)
-      mj_resetDataKeyframe(m.get(), d.get(), key);
-    else
-      mj_resetData(m.get(), d.get());
-  };
-  const long steps = std::max(1L, static_cast<long>(seconds / m->opt.timestep));
-  const long period = std::max(1L, static_cast<long>(0.1 / m->opt.timestep));
-  reset();
-  const auto t0 = Clock::now();
-  for (long i = 0; i < steps; ++i) {
-    if (i % period == 0) reset();
-    mj_step(m.get(), d.get());
+// The twin of the scene with its controllers and the sensing stack (as a task runs it, without
+// cameras), holding the start pose.
+struct TwinUnderTest {
+  explicit TwinUnderTest(const sim::SceneConfig& cfg)
+      : twin(cfg, sim::Twin::Options::WithSeed(0)),
+        sensing(twin.model(), twin.data(), &twin.loop(), Spec(cfg), cfg.mjcf_path) {
+    if (cfg.gripper) twin.SetGripperWidth(cfg.gripper->params.width_open);
   }
-  return static_cast<double>(steps) / std::chrono::duration<double>(Clock::now() - t0).count();
+  static sim::SensingStack::Spec Spec(const sim::SceneConfig& cfg) {
+    sim::SensingStack::Spec ss;
+    ss.profile = sim::LoadSensorProfile(sim::DefaultSensorProfilePath());
+    if (cfg.gripper) ss.gripper = cfg.gripper->params;
+    return ss;
+  }
+  sim::Twin twin;
+  sim::SensingStack sensing;
+};
+
+// A physics state of the twin's run (what mj_step reads), to step the bare model from.
+struct Snapshot {
+  std::vector<mjtNum> qpos, qvel, act, ctrl, warm, mocap_pos, mocap_quat;
+  mjtNum time = 0;
+};
+
+Snapshot Take(const mjModel* m, const mjData* d) {
+  const auto v = [](const mjtNum* p, int n) { return std::vector<mjtNum>(p, p + n); };
+  return {v(d->qpos, m->nq),
+          v(d->qvel, m->nv),
+          v(d->act, m->na),
+          v(d->ctrl, m->nu),
+          v(d->qacc_warmstart, m->nv),
+          v(d->mocap_pos, 3 * m->nmocap),
+          v(d->mocap_quat, 4 * m->nmocap),
+          d->time};
 }
 
-// Steps/s of the twin of the scene with its controllers and the sensing stack (as a task runs
-// it, without cameras), holding the start pose.
-double TwinStepsPerSecond(const sim::SceneConfig& cfg, double seconds) {
-  sim::Twin twin(cfg, sim::Twin::Options::WithSeed(0));
-  sim::SensingStack::Spec ss;
-  ss.profile = sim::LoadSensorProfile(sim::DefaultSensorProfilePath());
-  if (cfg.gripper) ss.gripper = cfg.gripper->params;
-  sim::SensingStack sensing(twin.model(), twin.data(), &twin.loop(), ss, cfg.mjcf_path);
-  if (cfg.gripper) twin.SetGripperWidth(cfg.gripper->params.width_open);
-  twin.Run(0.05);  // first ticks (allocation of the loop's tasks) untimed
-  const long ticks0 = twin.loop().ticks();
+void Restore(const Snapshot& s, mjData* d) {
+  std::copy(s.qpos.begin(), s.qpos.end(), d->qpos);
+  std::copy(s.qvel.begin(), s.qvel.end(), d->qvel);
+  std::copy(s.act.begin(), s.act.end(), d->act);
+  std::copy(s.ctrl.begin(), s.ctrl.end(), d->ctrl);
+  std::copy(s.warm.begin(), s.warm.end(), d->qacc_warmstart);
+  std::copy(s.mocap_pos.begin(), s.mocap_pos.end(), d->mocap_pos);
+  std::copy(s.mocap_quat.begin(), s.mocap_quat.end(), d->mocap_quat);
+  d->time = s.time;
+}
+
+struct StepRates {
+  double raw = 0.0, twin = 0.0;
+};
+
+// Twin ticks/s over `seconds`, and raw mj_step steps/s of the bare model through the same
+// states: from a snapshot of the twin's run every 0.1 s, 0.1 s of steps with its controls held.
+StepRates MeasureSteps(const sim::SceneConfig& cfg, double seconds) {
+  StepRates r;
+  std::vector<Snapshot> snaps;
+  {
+    TwinUnderTest t(cfg);
+    const long every = std::max(1L, std::lround(0.1 / t.twin.model()->opt.timestep));
+    long tick = 0;
+    t.twin.Run(seconds, [&] {
+      if (tick++ % every == 0) snaps.push_back(Take(t.twin.model(), t.twin.data()));
+    });
+  }
+  {
+    TwinUnderTest t(cfg);
+    t.twin.Run(0.05);  // the first ticks (warm-up) untimed
+    const long ticks0 = t.twin.loop().ticks();
+    const auto t0 = Clock::now();
+    t.twin.Run(seconds);
+    r.twin = static_cast<double>(t.twin.loop().ticks() - ticks0) /
+             std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+  const sim::ModelPtr m = sim::LoadModel(cfg.mjcf_path);
+  const sim::DataPtr d = sim::MakeData(m.get());
+  const long per = std::max(1L, std::lround(0.1 / m->opt.timestep));
+  long steps = 0;
   const auto t0 = Clock::now();
-  twin.Run(seconds);
-  return static_cast<double>(twin.loop().ticks() - ticks0) /
-         std::chrono::duration<double>(Clock::now() - t0).count();
+  for (const Snapshot& s : snaps) {
+    Restore(s, d.get());
+    for (long i = 0; i < per; ++i) mj_step(m.get(), d.get());
+    steps += per;
+  }
+  r.raw = static_cast<double>(steps) / std::chrono::duration<double>(Clock::now() - t0).count();
+  return r;
 }
 
 }  // namespace
@@ -519,8 +565,9 @@ int CmdPerfStep(const PerfStepArgs& a) {
     // Interleaved, best of three each: the machine's load shifts between measurements.
     double raw = 0.0, tw = 0.0;
     for (int rep = 0; rep < 3; ++rep) {
-      raw = std::max(raw, RawStepsPerSecond(cfg, a.seconds));
-      tw = std::max(tw, TwinStepsPerSecond(cfg, a.seconds));
+      const StepRates sr = MeasureSteps(cfg, a.seconds);
+      raw = std::max(raw, sr.raw);
+      tw = std::max(tw, sr.twin);
     }
     const double ratio = raw / tw;
     ok = ok && ratio <= 1.5;

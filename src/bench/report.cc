@@ -229,9 +229,10 @@ std::string JUnitXml(const nlohmann::json& summary, const GateResult* gate, doub
     const double rate = r.at("success_rate").get<double>();
     const double min = r.at("min_success").get<double>();
     const int k = r.at("successes").get<int>(), n = r.at("episodes").get<int>();
+    // (Appended piecewise: GCC 12 -O3 warns falsely (-Wrestrict) on "[" + label + "]".)
     std::string name = r.at("policy").get<std::string>();
-    if (!r.at("label").get<std::string>().empty())
-      name += "[" + r.at("label").get<std::string>() + "]";
+    if (const auto label = r.at("label").get<std::string>(); !label.empty())
+      name.append("[").append(label).append("]");
     cases << "    <testcase classname=\"omniumi." << XmlEscape(r.at("task").get<std::string>())
           << "\" name=\"" << XmlEscape(name) << "\">\n";
     std::vector<std::string> why;

@@ -1,5 +1,7 @@
 #include "bench/runner.h"
 
+#include <stdlib.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -69,6 +71,11 @@ std::vector<EpisodeJob> LongestFirst(const Suite& suite, std::vector<EpisodeJob>
 void RunJobs(const Suite& suite, const std::vector<EpisodeJob>& jobs, int threads,
              sim::GlBackend gl, const std::function<void(nlohmann::json)>& done,
              const std::function<void()>& pump) {
+  // Parallelism is per episode, one worker per core: Mesa's software rasteriser (llvmpipe) then
+  // renders on each worker's own thread (0) instead of sharing one pool of rasteriser threads
+  // across workers, which made 2 workers only 1.6x as fast as 1 (README "Benchmark runner").
+  // Must be set before the process's first GL context; a user's own setting wins.
+  ::setenv("LP_NUM_THREADS", "0", 0);
   sim::ModelCache models;
   std::atomic<std::size_t> next{0};
   std::mutex mutex;

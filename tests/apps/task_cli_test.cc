@@ -54,6 +54,13 @@ TEST(TaskCli, BadNamesAndParamsAreOneLineErrors) {
   ExpectUserError(Cli({"run", "--task", "bottle_pick_place", "--policy", "ref-grasp-force",
                        "--param", "mass_kg=lots"}),
                   "mass_kg");
+  // Policy parameters: a known key out of range, and an unknown key lists both kinds.
+  ExpectUserError(Cli({"run", "--task", "bottle_pick_place", "--policy", "ref-grasp-force",
+                       "--param", "grasp_force_N=500"}),
+                  "grasp_force_N");
+  ExpectUserError(Cli({"run", "--task", "bottle_pick_place", "--policy", "ref-grasp-force",
+                       "--param", "wobble=1"}),
+                  "policy ref-grasp-force has: grasp_force_N");
   ExpectUserError(Cli({"run", "--task", "bottle_pick_place", "--policy", "ref-grasp-force",
                        "--scene", "arm_home"}),
                   "--scene");
