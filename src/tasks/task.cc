@@ -105,33 +105,35 @@ Eigen::Isometry3d Interpolate(const Eigen::Isometry3d& a, const Eigen::Isometry3
 
 }  // namespace
 
-EpisodeResult Task::Run(Policy& policy, std::uint64_t seed, const RunOptions& options) {
-  const auto wall0 = std::chrono::steady_clock::now();
-  EpisodeResult result;
-  result.task = name();
-  result.policy = policy.name();
-  result.seed = seed;
+Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const RunOptions& options)
+    : task_(task), wall0_(std::chrono::steady_clock::now()) {
+  result_.task = task.name();
+  result_.policy = policy.name();
+  result_.seed = seed;
+  wants_depth_ = policy.wants_depth();
+  wants_fisheye_ = policy.wants_fisheye();
+  trace_ = options.trace;
 
-  const sim::SceneConfig cfg = sim::ResolveScene(scene());
+  const sim::SceneConfig cfg = sim::ResolveScene(task.scene());
   if (!cfg.arm || !cfg.gripper)
-    throw std::logic_error(name() + ": task scenes need an arm and a gripper");
+    throw std::logic_error(task.name() + ": task scenes need an arm and a gripper");
   sim::Twin::Options twin_options = sim::Twin::Options::WithSeed(seed);
   twin_options.models = options.models;
-  sim::Twin twin(cfg, twin_options);
-  mjModel* m = twin.mutable_model();
-  mjData* d = twin.data();
-  core::Rng rng(seed, 0, "randomize." + name());
-  Randomize(rng, m, d);
+  twin_ = std::make_unique<sim::Twin>(cfg, twin_options);
+  mjModel* m = twin_->mutable_model();
+  mjData* d = twin_->data();
+  core::Rng rng(seed, 0, "randomize." + task.name());
+  task.Randomize(rng, m, d);
   // Derived constants after mass changes; mj_setConst works at qpos0, so keep the state.
   const std::vector<mjtNum> qpos(d->qpos, d->qpos + m->nq), qvel(d->qvel, d->qvel + m->nv);
   mj_setConst(m, d);
   std::copy(qpos.begin(), qpos.end(), d->qpos);
   std::copy(qvel.begin(), qvel.end(), d->qvel);
   mj_forward(m, d);
-  tcp_site_ = sim::RequireId(m, mjOBJ_SITE, "tcp", cfg.mjcf_path);
-  pad_left_ = sim::RequireId(m, mjOBJ_GEOM, "pad_left_geom", cfg.mjcf_path);
-  pad_right_ = sim::RequireId(m, mjOBJ_GEOM, "pad_right_geom", cfg.mjcf_path);
-  Begin(m, d);
+  task.tcp_site_ = sim::RequireId(m, mjOBJ_SITE, "tcp", cfg.mjcf_path);
+  task.pad_left_ = sim::RequireId(m, mjOBJ_GEOM, "pad_left_geom", cfg.mjcf_path);
+  task.pad_right_ = sim::RequireId(m, mjOBJ_GEOM, "pad_right_geom", cfg.mjcf_path);
+  task.Begin(m, d);
 
   // Sensing: the default profile with the noise levels randomised +-20 %; the device's bias
   // comes from the seed (sensor_models.h) and is tared while settling.
@@ -146,63 +148,54 @@ EpisodeResult Task::Run(Policy& policy, std::uint64_t seed, const RunOptions& op
   ss.gripper = cfg.gripper->params;
   ss.payload = CalibratedArmPayload();
   ss.seed = seed;
-  ss.tare_seconds = 0.8 * settle_seconds_;
-  sim::SensingStack sensing(m, d, &twin.loop(), ss, cfg.mjcf_path);
+  ss.tare_seconds = 0.8 * task.settle_seconds_;
+  sensing_ = std::make_unique<sim::SensingStack>(m, d, &twin_->loop(), ss, cfg.mjcf_path);
 
-  std::unique_ptr<sim::CameraRig> rig;
-  if (policy.wants_depth() || policy.wants_fisheye() || !options.video.empty()) {
+  if (wants_depth_ || wants_fisheye_ || !options.video.empty()) {
     sim::CameraRig::Spec cs;
-    cs.fisheye = policy.wants_fisheye();
-    cs.depth = policy.wants_depth();
+    cs.fisheye = wants_fisheye_;
+    cs.depth = wants_depth_;
     cs.backend = options.gl;
     cs.fisheye_profile = profile.fisheye;
     cs.depth_profile = profile.depth;
     cs.seed = seed;
-    rig = std::make_unique<sim::CameraRig>(m, d, &twin.loop(), cs, cfg.mjcf_path);
+    rig_ = std::make_unique<sim::CameraRig>(m, d, &twin_->loop(), cs, cfg.mjcf_path);
   }
-  std::unique_ptr<sim::ThirdPersonCamera> third;
-  std::unique_ptr<sim::VideoRecorder> video;
-  std::vector<unsigned char> frame;
   if (!options.video.empty()) {
-    third = std::make_unique<sim::ThirdPersonCamera>(&rig->renderer(), d, 640, 480);
-    video = std::make_unique<sim::VideoRecorder>(options.video, 30.0, 640, 480);
-    frame.resize(640 * 480 * 3);
-    twin.loop().Add("task.video", sim::Stage::kRead, 30.0, [&](double t, double) {
-      Visualize(&rig->renderer());
-      hal::ImageView v{640, 480, 3, frame.data(), nullptr};
-      const core::Status st = third->Grab(t, &v);
-      if (st.ok()) video->Write(frame.data());
+    third_ = std::make_unique<sim::ThirdPersonCamera>(&rig_->renderer(), d, 640, 480);
+    video_ = std::make_unique<sim::VideoRecorder>(options.video, 30.0, 640, 480);
+    frame_.resize(640 * 480 * 3);
+    twin_->loop().Add("task.video", sim::Stage::kRead, 30.0, [this](double t, double) {
+      task_.Visualize(&rig_->renderer());
+      hal::ImageView v{640, 480, 3, frame_.data(), nullptr};
+      const core::Status st = third_->Grab(t, &v);
+      if (st.ok()) video_->Write(frame_.data());
       return st;
     });
   }
 
   // Targets: the policy's pose for the end of each control period, interpolated at 1 kHz.
-  const control::StiffnessSchedule schedule(schedule_);
-  bool active = false;
-  Eigen::Isometry3d from = Eigen::Isometry3d::Identity(), to = from;
-  Eigen::Vector3d k_from = Eigen::Vector3d::Constant(schedule_.k_max), k_to = k_from;
-  double seg_t0 = 0.0;
-  const double period = 1.0 / policy_hz_;
-  twin.loop().Add("task.target", sim::Stage::kRead, 1000.0, [&](double t, double) {
-    if (!active) return core::Status::Ok();
-    const double s = std::clamp((t - seg_t0) / period, 0.0, 1.0);
-    return twin.SetArmTarget(Interpolate(from, to, s), k_from + s * (k_to - k_from));
+  schedule_ = std::make_unique<control::StiffnessSchedule>(task.schedule_);
+  k_from_ = k_to_ = Eigen::Vector3d::Constant(task.schedule_.k_max);
+  period_ = 1.0 / task.policy_hz_;
+  twin_->loop().Add("task.target", sim::Stage::kRead, 1000.0, [this](double t, double) {
+    if (!active_) return core::Status::Ok();
+    const double s = std::clamp((t - seg_t0_) / period_, 0.0, 1.0);
+    return twin_->SetArmTarget(Interpolate(from_, to_, s), k_from_ + s * (k_to_ - k_from_));
   });
 
-  double gripper_command = hold_width() >= 0.0 ? hold_width() : cfg.gripper->params.width_open;
-  twin.SetGripperWidth(gripper_command);
-  twin.Run(settle_seconds_);
-  Start(m, d);
-  const Eigen::Isometry3d T_start = *twin.TcpPose();
-  from = to = T_start;
-  active = true;
-  const double t0 = d->time;
-  policy.Reset(seed);
+  gripper_command_ = task.hold_width() >= 0.0 ? task.hold_width() : cfg.gripper->params.width_open;
+  twin_->SetGripperWidth(gripper_command_);
+  twin_->Run(task.settle_seconds_);
+  task.Start(m, d);
+  T_start_ = *twin_->TcpPose();
+  from_ = to_ = T_start_;
+  active_ = true;
+  t0_ = d->time;
 
   // Depth camera mount in the TCP frame (a fixed calibration on the real device).
-  TaskObservation obs;
-  obs.T_base_start = T_start;
-  if (rig && policy.wants_depth()) {
+  obs_.T_base_start = T_start_;
+  if (rig_ && wants_depth_) {
     const int cam = mj_name2id(m, mjOBJ_CAMERA, "depth_mount");
     const int tcp = mj_name2id(m, mjOBJ_SITE, "tcp");
     Eigen::Isometry3d T_cam = Eigen::Isometry3d::Identity();
@@ -211,71 +204,98 @@ EpisodeResult Task::Run(Policy& policy, std::uint64_t seed, const RunOptions& op
     sim::OpenCvCameraPose(d, cam, &R, &p);
     T_cam.linear() = R;
     T_cam.translation() = p;
-    obs.T_tcp_depth = sim::SitePose(d, tcp).inverse() * T_cam;
-    obs.depth_intrinsics = profile.depth.intrinsics;
+    obs_.T_tcp_depth = sim::SitePose(d, tcp).inverse() * T_cam;
+    obs_.depth_intrinsics = profile.depth.intrinsics;
   }
+}
 
-  std::string policy_error;
-  const auto monitor = [&] { Monitor(d->time - t0, m, d); };
-  while (policy_error.empty()) {
-    const double t = d->time - t0;
-    if (Done(t) || t >= time_limit()) break;
-    obs.t = t;
-    if (rig) Visualize(&rig->renderer());
-    sensing.Assemble(d->time, &obs.frame);
-    obs.tcp = T_start.inverse() * *twin.TcpPose();
-    obs.gripper_width = twin.gripper_state().width;
-    obs.gripper_command = gripper_command;
-    obs.fisheye = rig && policy.wants_fisheye() ? &rig->fisheye() : nullptr;
-    obs.depth = rig && policy.wants_depth() ? &rig->depth() : nullptr;
-    const ActionChunk chunk = policy.Act(obs);
-    if (options.trace) {
-      const Eigen::Vector3d p = (T_start * obs.tcp).translation();
-      const Eigen::Vector3d c =
-          chunk.empty() ? Eigen::Vector3d::Zero() : (T_start * chunk[0].d).eval();
-      std::fprintf(stderr,
-                   "t %6.2f tcp %.4f %.4f %.4f cmd %.4f %.4f %.4f w %.4f w_g %.4f F_int %6.2f "
-                   "wrench %6.2f %6.2f %6.2f tactile %7.2f %7.2f um\n",
-                   t, p.x(), p.y(), p.z(), c.x(), c.y(), c.z(), obs.gripper_width,
-                   chunk.empty() ? 0.0 : chunk[0].w_g, obs.frame.gripper.grasp_force,
-                   obs.frame.wrench[0], obs.frame.wrench[1], obs.frame.wrench[2],
-                   1e6 * obs.frame.tactile_left.norm(), 1e6 * obs.frame.tactile_right.norm());
-    }
-    if (chunk.empty()) policy_error = "the policy returned no actions";
-    for (const Action& a : chunk) {
-      if (const std::string why = CheckAction(a); !why.empty()) {
-        policy_error = "invalid action: " + why;
-        break;
-      }
-      Eigen::Isometry3d rel = Eigen::Isometry3d::Identity();
-      rel.linear() = core::FromRot6d(a.r6d);
-      rel.translation() = a.d;
-      const control::VirtualTarget vt =
-          control::ComputeVirtualTarget(schedule, T_start * rel, T_start.linear() * a.f);
-      from = Interpolate(from, to, std::clamp((d->time - seg_t0) / period, 0.0, 1.0));
-      k_from = k_to;
-      to = vt.pose;
-      k_to = vt.stiffness;
-      seg_t0 = d->time;
-      twin.SetGripperWidth(a.w_g);
-      gripper_command = a.w_g;
-      twin.Run(period, monitor);
-      if (Done(d->time - t0) || d->time - t0 >= time_limit()) break;
-    }
-  }
-  Finish(m, d, &result);
+Episode::~Episode() = default;
+
+double Episode::time() const { return twin_->data()->time - t0_; }
+
+bool Episode::done() const {
+  const double t = time();
+  return task_.Done(t) || t >= task_.time_limit();
+}
+
+const TaskObservation& Episode::Observe() {
+  const mjData* d = twin_->data();
+  obs_.t = time();
+  if (rig_) task_.Visualize(&rig_->renderer());
+  sensing_->Assemble(d->time, &obs_.frame);
+  obs_.tcp = T_start_.inverse() * *twin_->TcpPose();
+  obs_.gripper_width = twin_->gripper_state().width;
+  obs_.gripper_command = gripper_command_;
+  obs_.fisheye = rig_ && wants_fisheye_ ? &rig_->fisheye() : nullptr;
+  obs_.depth = rig_ && wants_depth_ ? &rig_->depth() : nullptr;
+  return obs_;
+}
+
+void Episode::Trace(const ActionChunk& chunk) const {
+  if (!trace_) return;
+  const Eigen::Vector3d p = (T_start_ * obs_.tcp).translation();
+  const Eigen::Vector3d c =
+      chunk.empty() ? Eigen::Vector3d::Zero() : (T_start_ * chunk[0].d).eval();
+  std::fprintf(stderr,
+               "t %6.2f tcp %.4f %.4f %.4f cmd %.4f %.4f %.4f w %.4f w_g %.4f F_int %6.2f "
+               "wrench %6.2f %6.2f %6.2f tactile %7.2f %7.2f um\n",
+               obs_.t, p.x(), p.y(), p.z(), c.x(), c.y(), c.z(), obs_.gripper_width,
+               chunk.empty() ? 0.0 : chunk[0].w_g, obs_.frame.gripper.grasp_force,
+               obs_.frame.wrench[0], obs_.frame.wrench[1], obs_.frame.wrench[2],
+               1e6 * obs_.frame.tactile_left.norm(), 1e6 * obs_.frame.tactile_right.norm());
+}
+
+std::string Episode::Step(const Action& a) {
+  if (std::string why = CheckAction(a); !why.empty()) return "invalid action: " + why;
+  const mjData* d = twin_->data();
+  Eigen::Isometry3d rel = Eigen::Isometry3d::Identity();
+  rel.linear() = core::FromRot6d(a.r6d);
+  rel.translation() = a.d;
+  const control::VirtualTarget vt =
+      control::ComputeVirtualTarget(*schedule_, T_start_ * rel, T_start_.linear() * a.f);
+  from_ = Interpolate(from_, to_, std::clamp((d->time - seg_t0_) / period_, 0.0, 1.0));
+  k_from_ = k_to_;
+  to_ = vt.pose;
+  k_to_ = vt.stiffness;
+  seg_t0_ = d->time;
+  twin_->SetGripperWidth(a.w_g);
+  gripper_command_ = a.w_g;
+  const mjModel* m = twin_->model();
+  twin_->Run(period_, [this, m, d] { task_.Monitor(d->time - t0_, m, d); });
+  return "";
+}
+
+EpisodeResult Episode::Finish(const std::string& policy_error) {
+  EpisodeResult result = result_;
+  task_.Finish(twin_->model(), twin_->data(), &result);
   if (!policy_error.empty()) {
     result.success = false;
     result.outcome = "policy_error";
     result.reason = policy_error;
   }
-  result.metrics["mujoco_warnings"] = twin.warning_count();
-  result.metrics["controller_faults"] = static_cast<double>(twin.loop().faults());
-  result.sim_seconds = d->time - t0;
-  if (video) video->Commit();
+  result.metrics["mujoco_warnings"] = twin_->warning_count();
+  result.metrics["controller_faults"] = static_cast<double>(twin_->loop().faults());
+  result.sim_seconds = time();
+  if (video_) video_->Commit();
   result.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
   return result;
+}
+
+EpisodeResult Task::Run(Policy& policy, std::uint64_t seed, const RunOptions& options) {
+  Episode episode(*this, seed, policy, options);
+  policy.Reset(seed);
+  std::string policy_error;
+  while (policy_error.empty() && !episode.done()) {
+    const ActionChunk chunk = policy.Act(episode.Observe());
+    episode.Trace(chunk);
+    if (chunk.empty()) policy_error = "the policy returned no actions";
+    for (const Action& a : chunk) {
+      policy_error = episode.Step(a);
+      if (!policy_error.empty() || episode.done()) break;
+    }
+  }
+  return episode.Finish(policy_error);
 }
 
 }  // namespace omniumi::tasks

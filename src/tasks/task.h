@@ -9,6 +9,7 @@
 // A policy reply that is empty, non-finite or out of range ends the episode as a failure with
 // the reason; the process goes on.
 
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -27,6 +28,10 @@
 #include "sim/sensing.h"
 #include "sim/twin.h"
 #include "tasks/action.h"
+
+namespace omniumi::sim {
+class VideoRecorder;
+}
 
 namespace omniumi::tasks {
 
@@ -111,6 +116,8 @@ struct TableColumn {
   bool rate = false;
 };
 
+class Episode;
+
 class Task {
  public:
   virtual ~Task() = default;
@@ -147,6 +154,7 @@ class Task {
   // geometry, e.g. ink on a board as a texture.
   virtual void Visualize(sim::Renderer* /*renderer*/) {}
 
+  friend class Episode;
   // Shared randomisation helpers.
   static void ScaleBodyMass(mjModel* m, int body, double scale);
   static void ScaleLights(core::Rng& rng, mjModel* m, double spread);
@@ -157,6 +165,50 @@ class Task {
   double settle_seconds_ = 0.5;
   double policy_hz_ = 10.0;
   control::StiffnessSchedule::Spec schedule_;
+};
+
+// One episode of a task, stepped from outside (Task::Run drives one with a Policy; an
+// environment or a remote policy can drive one action at a time). The constructor loads,
+// randomises and settles the scene; then Observe / Step until done(), then Finish once.
+// Not movable: the simulation loop's tasks point into it. One thread: its renderer's GL context
+// is current on the thread that constructed it.
+class Episode {
+ public:
+  Episode(Task& task, std::uint64_t seed, const Policy& policy, const RunOptions& options = {});
+  ~Episode();
+  Episode(const Episode&) = delete;
+  Episode& operator=(const Episode&) = delete;
+
+  // The observation now (valid until the next call).
+  const TaskObservation& Observe();
+  // Executes one action over one control period (targets interpolated at 1 kHz); "" or why the
+  // action was rejected (nothing is executed then).
+  std::string Step(const Action& a);
+  // The task says done, or its time limit has passed.
+  [[nodiscard]] bool done() const;
+  [[nodiscard]] double time() const;  // s since the episode started (after settling)
+  // --trace: one stderr line for the chunk about to be executed.
+  void Trace(const ActionChunk& chunk) const;
+  // Metrics, success and outcome; a non-empty policy_error makes it a policy_error failure.
+  EpisodeResult Finish(const std::string& policy_error = "");
+
+ private:
+  Task& task_;
+  std::chrono::steady_clock::time_point wall0_;
+  EpisodeResult result_;
+  bool wants_depth_ = false, wants_fisheye_ = false, trace_ = false;
+  std::unique_ptr<sim::Twin> twin_;
+  std::unique_ptr<sim::SensingStack> sensing_;
+  std::unique_ptr<sim::CameraRig> rig_;
+  std::unique_ptr<sim::ThirdPersonCamera> third_;
+  std::unique_ptr<sim::VideoRecorder> video_;
+  std::vector<unsigned char> frame_;
+  std::unique_ptr<control::StiffnessSchedule> schedule_;
+  bool active_ = false;
+  Eigen::Isometry3d from_ = Eigen::Isometry3d::Identity(), to_ = from_, T_start_ = from_;
+  Eigen::Vector3d k_from_ = Eigen::Vector3d::Zero(), k_to_ = k_from_;
+  double seg_t0_ = 0.0, period_ = 0.1, t0_ = 0.0, gripper_command_ = 0.0;
+  TaskObservation obs_;
 };
 
 }  // namespace omniumi::tasks

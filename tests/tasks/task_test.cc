@@ -68,6 +68,33 @@ TEST(Task, APolicyThatEmitsNanEndsItsEpisodeAsAFailureAndTheProcessGoesOn) {
   EXPECT_EQ(again.outcome, "policy_error");
 }
 
+TEST(Episode, SteppedFromOutsideItIsTheEpisodeRunGives) {
+  auto task = MakeTask("nested_cup_release");
+  auto policy = MakeReferencePolicy("ref-tactile");
+  const EpisodeResult run = task->Run(*policy, 6);
+  Episode ep(*task, 6, *policy);
+  policy->Reset(6);
+  int steps = 0;
+  while (!ep.done()) {
+    const ActionChunk chunk = policy->Act(ep.Observe());
+    ASSERT_EQ(chunk.size(), 1u);
+    // A rejected action executes nothing: the time stays where it was.
+    Action bad = chunk[0];
+    bad.w_g = std::numeric_limits<double>::quiet_NaN();
+    const double t = ep.time();
+    EXPECT_NE(ep.Step(bad).find("not finite"), std::string::npos);
+    EXPECT_EQ(ep.time(), t);
+    ASSERT_EQ(ep.Step(chunk[0]), "");
+    EXPECT_NEAR(ep.time(), t + 0.1, 1e-9);
+    ++steps;
+  }
+  const EpisodeResult stepped = ep.Finish();
+  EXPECT_EQ(stepped.outcome, run.outcome);
+  EXPECT_EQ(stepped.metrics, run.metrics);
+  EXPECT_EQ(stepped.sim_seconds, run.sim_seconds);
+  EXPECT_NEAR(steps * 0.1, run.sim_seconds, 0.11);
+}
+
 TEST(BottleTask, WithGraspForcePlacesWithoutItSlipsAndSeedsRepeat) {
   auto task = MakeTask("bottle_pick_place");
   auto with = MakeReferencePolicy("ref-grasp-force");
