@@ -413,19 +413,7 @@ int CmdMerge(const MergeArgs& a) {
   }
   recs = Dedupe(recs, "merge");
   // The suite as the shards ran it (rows, seed), to summarise.
-  bench::Suite suite;
-  suite.name = suite_json.at("name").get<std::string>();
-  suite.seed = suite_json.at("seed").get<std::uint64_t>();
-  for (const auto& r : suite_json.at("rows")) {
-    bench::SuiteRow row;
-    row.task = r.at("task").get<std::string>();
-    row.policy = r.at("policy").get<std::string>();
-    row.label = r.at("label").get<std::string>();
-    row.params = r.at("params").get<std::vector<std::string>>();
-    row.episodes = r.at("episodes").get<int>();
-    row.min_success = r.at("min_success").get<double>();
-    suite.rows.push_back(row);
-  }
+  const bench::Suite suite = bench::Suite::FromJson(suite_json);
   const auto all = bench::AllJobs(suite);
   if (static_cast<int>(recs.size()) < static_cast<int>(all.size())) {
     std::string missing;

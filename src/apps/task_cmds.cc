@@ -49,11 +49,7 @@ int CmdRunTask(const TaskRunArgs& a) {
   if (!a.json.empty()) RequireParentDirectory("--json", a.json);
   auto task = tasks::MakeTask(a.task);
   auto policy = tasks::MakeReferencePolicy(a.policy);
-  for (const auto& p : tasks::ReferencePolicies()) {
-    if (p.name == a.policy && p.task != a.task)
-      throw UserError("--policy " + a.policy + " is a reference policy of task " + p.task +
-                      ", not " + a.task);
-  }
+  tasks::RequirePolicyOfTask(a.policy, a.task);
   for (const auto& kv : a.params) tasks::ApplyParam(*task, *policy, kv);
   tasks::RunOptions opt;
   opt.gl = sim::ParseGlBackend(a.gl);

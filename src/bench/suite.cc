@@ -32,6 +32,23 @@ nlohmann::json Suite::ToJson() const {
   return {{"name", name}, {"seed", seed}, {"rows", rows_j}};
 }
 
+Suite Suite::FromJson(const nlohmann::json& j) {
+  Suite s;
+  s.name = j.at("name").get<std::string>();
+  s.seed = j.at("seed").get<std::uint64_t>();
+  for (const auto& r : j.at("rows")) {
+    SuiteRow row;
+    row.task = r.at("task").get<std::string>();
+    row.policy = r.at("policy").get<std::string>();
+    row.label = r.at("label").get<std::string>();
+    row.params = r.at("params").get<std::vector<std::string>>();
+    row.episodes = r.at("episodes").get<int>();
+    row.min_success = r.at("min_success").get<double>();
+    s.rows.push_back(row);
+  }
+  return s;
+}
+
 int Suite::total_episodes() const {
   int n = 0;
   for (const auto& r : rows) n += r.episodes;
@@ -46,10 +63,7 @@ fs::path SuiteDir() { return fs::path(sim::DataDir()) / "benchmarks" / "suites";
 void CheckRow(const SuiteRow& row) {
   auto task = tasks::MakeTask(row.task);
   auto policy = tasks::MakeReferencePolicy(row.policy);
-  for (const auto& p : tasks::ReferencePolicies()) {
-    if (p.name == row.policy && p.task != row.task)
-      throw UserError("policy " + row.policy + " belongs to task " + p.task + ", not " + row.task);
-  }
+  tasks::RequirePolicyOfTask(row.policy, row.task);
   for (const auto& kv : row.params) tasks::ApplyParam(*task, *policy, kv);
 }
 

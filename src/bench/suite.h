@@ -31,6 +31,8 @@ struct Suite {
   // What decides the episodes' results (name, seed, rows): run.json keeps it, --resume and
   // merge compare it.
   [[nodiscard]] nlohmann::json ToJson() const;
+  // The inverse of ToJson (run.json of a finished run; no checks beyond the JSON's types).
+  static Suite FromJson(const nlohmann::json& j);
   [[nodiscard]] int total_episodes() const;
 };
 

@@ -518,6 +518,14 @@ const std::vector<PolicyInfo>& ReferencePolicies() {
   return list;
 }
 
+void RequirePolicyOfTask(const std::string& policy, const std::string& task) {
+  for (const auto& p : ReferencePolicies()) {
+    if (p.name == policy && p.task != task)
+      throw core::UserError("--policy " + policy + " is a reference policy of task " + p.task +
+                            ", not " + task);
+  }
+}
+
 std::unique_ptr<Policy> MakeReferencePolicy(const std::string& name) {
   if (name == "ref-grasp-force") return std::make_unique<BottlePolicy>(true);
   if (name == "ref-no-grasp-force") return std::make_unique<BottlePolicy>(false);

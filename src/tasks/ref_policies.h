@@ -18,6 +18,8 @@ struct PolicyInfo {
 const std::vector<PolicyInfo>& ReferencePolicies();
 // core::UserError for an unknown name (listing the known ones).
 std::unique_ptr<Policy> MakeReferencePolicy(const std::string& name);
+// core::UserError when `policy` is a reference policy of another task than `task`.
+void RequirePolicyOfTask(const std::string& policy, const std::string& task);
 
 // Moves a commanded TCP position toward waypoints at a bounded speed (base frame).
 class WaypointFollower {
