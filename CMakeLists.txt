@@ -16,6 +16,15 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 option(OMNIUMI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OMNIUMI_BUILD_TESTS "Build the tests" ON)
 option(OMNIUMI_BUILD_BENCHMARKS "Build the Google Benchmarks" ON)
+# `import omniumi` (pybind11) for Debian's /usr/bin/python3. Not with the sanitizers: an ASan
+# module cannot be loaded into a plain interpreter.
+if(OMNIUMI_SANITIZE)
+  set(omniumi_python_default OFF)
+else()
+  set(omniumi_python_default ON)
+endif()
+option(OMNIUMI_WITH_PYTHON "Build the Python module (build/python/omniumi*.so)"
+       ${omniumi_python_default})
 
 if(OMNIUMI_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -33,6 +42,10 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(mujoco 2.2 REQUIRED)
 find_package(Threads REQUIRED)
+# Policy servers: ZeroMQ (cppzmq over libzmq) carrying MessagePack (msgpack-cxx, header-only,
+# used without Boost).
+find_package(cppzmq REQUIRED)
+find_package(msgpack REQUIRED CONFIG NAMES msgpack msgpackc-cxx)
 # MPI (Debian's OpenMPI) spreads `omniumi bench` over processes under mpirun; on when found.
 find_package(MPI COMPONENTS CXX QUIET)
 option(OMNIUMI_WITH_MPI "Build omniumi bench with MPI (mpirun -n K)" ${MPI_CXX_FOUND})
@@ -48,6 +61,17 @@ include(cmake/OmniumiOpenCV.cmake)
 add_library(omniumi_urdfdom INTERFACE)
 target_include_directories(omniumi_urdfdom SYSTEM INTERFACE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(omniumi_urdfdom INTERFACE ${urdfdom_LIBRARIES})
+
+if(OMNIUMI_WITH_PYTHON)
+  # pyenv's python may come first on PATH (without numpy): bind to Debian's interpreter.
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.10 REQUIRED CONFIG)
+endif()
+message(STATUS "omniumi: Python module ${OMNIUMI_WITH_PYTHON}")
 
 add_subdirectory(src)
 

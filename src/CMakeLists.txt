@@ -38,10 +38,17 @@ omniumi_library(omniumi_tasks
           tasks/registry.cc
   DEPS omniumi_sim)
 
+# Learned policies: the observation/action spec, the policy-server protocol and its client.
+omniumi_library(omniumi_policy
+  SOURCES policy/observation.cc policy/protocol.cc policy/remote_policy.cc
+  DEPS omniumi_tasks nlohmann_json::nlohmann_json
+  PRIVATE_DEPS cppzmq msgpackc-cxx)
+target_compile_definitions(omniumi_policy PRIVATE MSGPACK_NO_BOOST)
+
 # The benchmark runner: suites, the worker pool, summaries and the gate; MPI when built with it.
 omniumi_library(omniumi_bench
   SOURCES bench/suite.cc bench/stats.cc bench/runner.cc bench/report.cc bench/cluster.cc
-  DEPS omniumi_tasks nlohmann_json::nlohmann_json
+  DEPS omniumi_tasks omniumi_policy nlohmann_json::nlohmann_json
   PRIVATE_DEPS yaml-cpp)
 if(OMNIUMI_WITH_MPI)
   target_link_libraries(omniumi_bench PRIVATE MPI::MPI_CXX)
@@ -57,3 +64,11 @@ target_compile_definitions(omniumi_app PRIVATE OMNIUMI_VERSION="${PROJECT_VERSIO
 add_executable(omniumi apps/main.cc)
 target_link_libraries(omniumi PRIVATE omniumi_app)
 omniumi_warnings(omniumi)
+
+if(OMNIUMI_WITH_PYTHON)
+  pybind11_add_module(omniumi_python python/module.cc)
+  set_target_properties(omniumi_python PROPERTIES OUTPUT_NAME omniumi
+                        LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+  target_link_libraries(omniumi_python PRIVATE omniumi_policy)
+  omniumi_warnings(omniumi_python)
+endif()

@@ -37,6 +37,10 @@ omniumi_test(bench_unit_test SOURCES bench/stats_test.cc bench/report_test.cc
              DEPS omniumi_bench LABEL unit)
 omniumi_test(bench_test SOURCES bench/suite_test.cc DEPS omniumi_bench LABEL integration)
 
+omniumi_test(policy_test SOURCES policy/policy_test.cc DEPS omniumi_policy cppzmq
+             LABEL integration)
+target_compile_definitions(policy_test PRIVATE MSGPACK_NO_BOOST)
+
 omniumi_test(cli_test SOURCES apps/cli_test.cc apps/kinematics_cli_test.cc apps/render_cli_test.cc
                       apps/task_cli_test.cc apps/bench_cli_test.cc
              DEPS omniumi_app omniumi_urdfdom nlohmann_json::nlohmann_json
@@ -78,6 +82,25 @@ if(OMNIUMI_WITH_MPI)
   set_tests_properties(bench.mpirun_2_ranks PROPERTIES LABELS integration
     ENVIRONMENT "OMNIUMI_DATA_DIR=${PROJECT_SOURCE_DIR};ASAN_OPTIONS=detect_leaks=0:abort_on_error=1"
     PASS_REGULAR_EXPRESSION "mpi: ok")
+endif()
+
+# Policy servers over the protocol (scripts/policy_server.py, Debian's python3-zmq/-msgpack).
+set(omniumi_py /usr/bin/python3)
+add_test(NAME policy.server_killed_mid_episode
+  COMMAND ${omniumi_py} ${CMAKE_CURRENT_SOURCE_DIR}/policy/server_test.py kill
+          $<TARGET_FILE:omniumi> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/policy_kill)
+set_tests_properties(policy.server_killed_mid_episode PROPERTIES LABELS integration
+  ENVIRONMENT "OMNIUMI_DATA_DIR=${PROJECT_SOURCE_DIR}" PASS_REGULAR_EXPRESSION "kill: ok")
+if(OMNIUMI_WITH_PYTHON)
+  set(omniumi_pyenv "OMNIUMI_DATA_DIR=${PROJECT_SOURCE_DIR};PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+  add_test(NAME policy.server_same_outcome_as_builtin
+    COMMAND ${omniumi_py} ${CMAKE_CURRENT_SOURCE_DIR}/policy/server_test.py same_outcome
+            $<TARGET_FILE:omniumi> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(policy.server_same_outcome_as_builtin PROPERTIES LABELS integration
+    ENVIRONMENT "${omniumi_pyenv}" PASS_REGULAR_EXPRESSION "same_outcome: ok")
+  add_test(NAME python.env COMMAND ${omniumi_py} ${CMAKE_CURRENT_SOURCE_DIR}/python/env_test.py)
+  set_tests_properties(python.env PROPERTIES LABELS integration
+    ENVIRONMENT "${omniumi_pyenv}" PASS_REGULAR_EXPRESSION "python.env: ok")
 endif()
 
 # The CLI binary itself: help, version, and exit code 2 on a bad flag.

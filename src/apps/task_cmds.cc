@@ -7,6 +7,7 @@
 
 #include "apps/files.h"
 #include "core/status.h"
+#include "policy/remote_policy.h"
 #include "tasks/ref_policies.h"
 #include "tasks/registry.h"
 
@@ -48,8 +49,7 @@ int CmdRunTask(const TaskRunArgs& a) {
   if (a.policy.empty()) throw UserError("--task needs --policy (see 'omniumi list')");
   if (!a.json.empty()) RequireParentDirectory("--json", a.json);
   auto task = tasks::MakeTask(a.task);
-  auto policy = tasks::MakeReferencePolicy(a.policy);
-  tasks::RequirePolicyOfTask(a.policy, a.task);
+  auto policy = policy::MakePolicy(a.policy, a.task);
   for (const auto& kv : a.params) tasks::ApplyParam(*task, *policy, kv);
   tasks::RunOptions opt;
   opt.gl = sim::ParseGlBackend(a.gl);

@@ -11,6 +11,7 @@
 #include <mutex>
 #include <thread>
 
+#include "policy/remote_policy.h"
 #include "tasks/ref_policies.h"
 #include "tasks/registry.h"
 
@@ -25,7 +26,7 @@ nlohmann::json RunEpisode(const Suite& suite, const EpisodeJob& job, sim::ModelC
   const auto wall0 = std::chrono::steady_clock::now();
   try {
     auto task = tasks::MakeTask(row.task);
-    auto policy = tasks::MakeReferencePolicy(row.policy);
+    auto policy = policy::MakePolicy(row.policy, row.task);
     for (const auto& kv : row.params) tasks::ApplyParam(*task, *policy, kv);
     tasks::RunOptions opt;
     opt.gl = gl;

@@ -7,6 +7,7 @@
 
 #include "core/status.h"
 #include "sim/scene.h"
+#include "policy/remote_policy.h"
 #include "tasks/ref_policies.h"
 #include "tasks/registry.h"
 
@@ -62,8 +63,7 @@ fs::path SuiteDir() { return fs::path(sim::DataDir()) / "benchmarks" / "suites";
 // Checks that the row's names and parameters make an episode (the same calls a run makes).
 void CheckRow(const SuiteRow& row) {
   auto task = tasks::MakeTask(row.task);
-  auto policy = tasks::MakeReferencePolicy(row.policy);
-  tasks::RequirePolicyOfTask(row.policy, row.task);
+  auto policy = policy::MakePolicy(row.policy, row.task);
   for (const auto& kv : row.params) tasks::ApplyParam(*task, *policy, kv);
 }
 
@@ -202,7 +202,7 @@ void ApplyOverrides(Suite* suite, const SuiteOverrides& o) {
     bool used = false;
     for (auto& r : suite->rows) {
       auto task = tasks::MakeTask(r.task);
-      auto policy = tasks::MakeReferencePolicy(r.policy);
+      auto policy = policy::MakePolicy(r.policy, r.task);
       if (!task->params().Has(key) && !policy->params().Has(key)) continue;
       for (const auto& p : r.params) tasks::ApplyParam(*task, *policy, p);
       tasks::ApplyParam(*task, *policy, kv);  // range check

@@ -295,7 +295,7 @@ class WhiteboardPolicy final : public Policy {
           Next(Phase::kLocateEraser);
         break;
       case Phase::kLocateEraser: {
-        if (o.depth == nullptr || o.depth->count == 0 || o.depth->stamp < o.t - 0.2) break;
+        if (o.depth == nullptr || o.depth->count == 0 || o.depth->stamp < o.frame.t - 0.2) break;
         const auto obj = sensors::LocateSupportedObject(o.depth->depth.data(), o.depth_intrinsics,
                                                         tcp * o.T_tcp_depth, {0, 0, -1}, 0.04,
                                                         0.005, kFingerRange);
@@ -335,7 +335,7 @@ class WhiteboardPolicy final : public Policy {
         break;
       case Phase::kFitBoard: {
         Regulate(f_int);
-        if (o.depth == nullptr || o.depth->stamp < o.t - 0.2) break;
+        if (o.depth == nullptr || o.depth->stamp < o.frame.t - 0.2) break;
         const auto plane =
             sensors::FitPlane(o.depth->depth.data(), o.depth_intrinsics, tcp * o.T_tcp_depth,
                               {0, 0, -1}, kBoardCenter, {0.15, 0.1}, 0.003, kFingerRange);

@@ -195,6 +195,7 @@ Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const Run
 
   // Depth camera mount in the TCP frame (a fixed calibration on the real device).
   obs_.T_base_start = T_start_;
+  obs_.control_hz = task.policy_hz_;
   if (rig_ && wants_depth_) {
     const int cam = mj_name2id(m, mjOBJ_CAMERA, "depth_mount");
     const int tcp = mj_name2id(m, mjOBJ_SITE, "tcp");
@@ -216,6 +217,11 @@ double Episode::time() const { return twin_->data()->time - t0_; }
 bool Episode::done() const {
   const double t = time();
   return task_.Done(t) || t >= task_.time_limit();
+}
+
+bool Episode::timed_out() const {
+  const double t = time();
+  return !task_.Done(t) && t >= task_.time_limit();
 }
 
 const TaskObservation& Episode::Observe() {
@@ -289,12 +295,15 @@ EpisodeResult Task::Run(Policy& policy, std::uint64_t seed, const RunOptions& op
   while (policy_error.empty() && !episode.done()) {
     const ActionChunk chunk = policy.Act(episode.Observe());
     episode.Trace(chunk);
-    if (chunk.empty()) policy_error = "the policy returned no actions";
-    for (const Action& a : chunk) {
-      policy_error = episode.Step(a);
+    if (chunk.empty())
+      policy_error = policy.failure().empty() ? "the policy returned no actions" : policy.failure();
+    for (std::size_t i = 0; i < chunk.size(); ++i) {
+      policy_error = episode.Step(chunk[i]);
       if (!policy_error.empty() || episode.done()) break;
+      if (i + 1 < chunk.size() && policy.observes_every_step()) policy.See(episode.Observe());
     }
   }
+  policy.End();
   return episode.Finish(policy_error);
 }
 

@@ -47,6 +47,7 @@ struct TaskObservation {
   const sim::CameraFrame* depth = nullptr;
   sensors::PinholeIntrinsics depth_intrinsics;
   Eigen::Isometry3d T_tcp_depth = Eigen::Isometry3d::Identity();  // calibrated camera mount
+  double control_hz = 10.0;  // actions per second (one per control period)
 };
 
 struct ParamDoc {
@@ -84,6 +85,14 @@ class Policy {
   virtual ActionChunk Act(const TaskObservation& obs) = 0;
   [[nodiscard]] virtual bool wants_depth() const { return false; }
   [[nodiscard]] virtual bool wants_fisheye() const { return false; }
+  // A policy with an observation history sees every control period's observation: Act's, and
+  // See's after each action of a chunk but the last.
+  [[nodiscard]] virtual bool observes_every_step() const { return false; }
+  virtual void See(const TaskObservation& /*obs*/) {}
+  // Why the last Act returned no actions ("" = no reason given).
+  [[nodiscard]] virtual std::string failure() const { return ""; }
+  // The episode is over (e.g. a remote policy closes its session).
+  virtual void End() {}
   [[nodiscard]] Params& params() { return params_; }
   [[nodiscard]] const Params& params() const { return params_; }
 
@@ -186,6 +195,8 @@ class Episode {
   std::string Step(const Action& a);
   // The task says done, or its time limit has passed.
   [[nodiscard]] bool done() const;
+  // Done because the time limit passed, not because the task said so.
+  [[nodiscard]] bool timed_out() const;
   [[nodiscard]] double time() const;  // s since the episode started (after settling)
   // --trace: one stderr line for the chunk about to be executed.
   void Trace(const ActionChunk& chunk) const;

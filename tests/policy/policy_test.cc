@@ -1,0 +1,201 @@
+// The policy spec's arrays, the wire format and the remote client's failure paths.
+#include <cmath>
+#include <cstring>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <zmq.hpp>
+
+#include "core/status.h"
+#include "policy/observation.h"
+#include "policy/protocol.h"
+#include "policy/remote_policy.h"
+
+namespace omniumi::policy {
+namespace {
+
+tasks::TaskObservation Obs(double t) {
+  tasks::TaskObservation o;
+  o.t = t;
+  o.frame.t = t + 0.5;
+  o.tcp.translation() = Eigen::Vector3d(t, 2 * t, 3 * t);
+  o.gripper_width = 0.05;
+  o.frame.gripper.grasp_force = 10 * t;
+  o.frame.tactile_left[3] = 1e-4 * t;
+  return o;
+}
+
+TEST(ObsHistory, StacksOldestFirstAndPadsWithTheFirst) {
+  ObsSpec s;
+  s.horizon = 3;
+  s.rgb = s.depth = false;
+  ObsHistory h(s);
+  EXPECT_TRUE(h.Build().empty());
+  h.Push(Obs(0.1));
+  ArrayMap m = h.Build();
+  ASSERT_EQ(m.at("t").shape, (std::vector<std::int64_t>{3}));
+  EXPECT_DOUBLE_EQ(m.at("t").as<double>()[0], 0.1);
+  EXPECT_DOUBLE_EQ(m.at("t").as<double>()[2], 0.1);
+  for (int i = 2; i <= 5; ++i) h.Push(Obs(0.1 * i));
+  m = h.Build();
+  EXPECT_DOUBLE_EQ(m.at("t").as<double>()[0], 0.3);
+  EXPECT_DOUBLE_EQ(m.at("t").as<double>()[1], 0.4);
+  EXPECT_DOUBLE_EQ(m.at("t").as<double>()[2], 0.5);
+  EXPECT_EQ(m.at("tcp_pos").shape, (std::vector<std::int64_t>{3, 3}));
+  EXPECT_DOUBLE_EQ(m.at("tcp_pos").as<double>()[3 * 2 + 1], 1.0);
+  EXPECT_EQ(m.at("tactile_markers").shape, (std::vector<std::int64_t>{3, 2, 63, 2}));
+  EXPECT_EQ(m.at("tactile_z").dtype, DType::kF32);
+  EXPECT_EQ(m.count("rgb"), 0u);
+  for (const KeyDoc& k : ObservationKeys(s)) EXPECT_EQ(m.count(k.name), 1u) << k.name;
+}
+
+TEST(ObservationView, RebuildsTheNewestStep) {
+  ObsSpec s;
+  s.rgb = s.depth = false;
+  ObsHistory h(s);
+  h.Push(Obs(0.1));
+  h.Push(Obs(0.2));
+  ObservationView v;
+  v.Set(h.Build(), ObsHistory::Context(Obs(0.0)));
+  EXPECT_DOUBLE_EQ(v.obs().t, 0.2);
+  EXPECT_DOUBLE_EQ(v.obs().frame.gripper.grasp_force, 2.0);
+  EXPECT_NEAR(v.obs().tcp.translation().z(), 0.6, 1e-15);
+  EXPECT_DOUBLE_EQ(v.obs().frame.tactile_left[3], 2e-5);
+  EXPECT_EQ(v.obs().depth, nullptr);
+  ArrayMap bad = h.Build();
+  bad.erase("f_int");
+  EXPECT_THROW(v.Set(bad, ObsHistory::Context(Obs(0))), core::UserError);
+  bad = h.Build();
+  bad.at("tcp_pos").shape = {2, 4};
+  EXPECT_THROW(v.Set(bad, ObsHistory::Context(Obs(0))), core::UserError);
+}
+
+TEST(Protocol, ArraysSurviveTheWire) {
+  ArrayMap m;
+  Array a(DType::kU8, {2, 3, 3});
+  for (std::size_t i = 0; i < a.data.size(); ++i) a.data[i] = static_cast<unsigned char>(i);
+  m["img"] = a;
+  Array f(DType::kF32, {4});
+  f.as<float>()[2] = 1.5f;
+  m["f"] = f;
+  MessageWriter w(3);
+  w.Str("op", "act");
+  w.Int("step", 7);
+  w.Arrays("obs", m);
+  const Message msg(w.data(), w.size());
+  EXPECT_EQ(msg.Str("op"), "act");
+  EXPECT_EQ(msg.Number("step"), 7.0);
+  const ArrayMap back = msg.Arrays("obs");
+  EXPECT_EQ(back.at("img").shape, a.shape);
+  EXPECT_EQ(back.at("img").data, a.data);
+  EXPECT_EQ(back.at("f").as<float>()[2], 1.5f);
+  EXPECT_THROW((void)msg.Str("nope"), ProtocolError);
+  EXPECT_THROW(Message("\x01\x02", 2), ProtocolError);
+}
+
+TEST(Actions, ShapeAndDtypeAreChecked) {
+  tasks::ActionChunk c;
+  EXPECT_NE(ActionsFromArray(Array(DType::kF64, {4, 12}), &c).find("expected [N,13]"),
+            std::string::npos);
+  EXPECT_NE(ActionsFromArray(Array(DType::kU8, {1, 13}), &c).find("dtype"), std::string::npos);
+  Array ok(DType::kF32, {2, 13});
+  ok.as<float>()[13 + 12] = 0.03f;
+  EXPECT_EQ(ActionsFromArray(ok, &c), "");
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_FLOAT_EQ(static_cast<float>(c[1].w_g), 0.03f);
+  const Array round = ActionsToArray(c);
+  EXPECT_EQ(round.shape, (std::vector<std::int64_t>{2, 13}));
+}
+
+TEST(RemotePolicy, AddressesAreChecked) {
+  EXPECT_THROW(RemotePolicy("tcp://localhost", "t"), core::UserError);
+  EXPECT_THROW(RemotePolicy("tcp://:99x", "t"), core::UserError);
+  EXPECT_NO_THROW(RemotePolicy("tcp://127.0.0.1:5555", "t"));
+  EXPECT_THROW(MakePolicy("no-such-policy", "nested_cup_release"), core::UserError);
+}
+
+TEST(RemotePolicy, NoServerIsATimeout) {
+  RemotePolicy p("tcp://127.0.0.1:9", "nested_cup_release");  // nothing listens on port 9
+  p.params().Set("timeout_s", 0.2);
+  p.Reset(0);
+  const tasks::ActionChunk c = p.Act(Obs(0.0));
+  EXPECT_TRUE(c.empty());
+  EXPECT_EQ(p.failure().rfind("policy timeout: no reply from tcp://127.0.0.1:9 within 0.2 s", 0),
+            0u)
+      << p.failure();
+}
+
+// A server thread answering each request with `reply(request)`.
+template <typename F>
+std::string ServeOnce(zmq::socket_t& rep, int requests, F reply) {
+  std::string last;
+  for (int i = 0; i < requests; ++i) {
+    zmq::message_t m;
+    if (!rep.recv(m)) break;
+    const Message req(m.data(), m.size());
+    last = req.Str("op");
+    const std::string out = reply(req);
+    rep.send(zmq::buffer(out), zmq::send_flags::none);
+  }
+  return last;
+}
+
+std::string Bytes(const MessageWriter& w) { return {w.data(), w.size()}; }
+
+TEST(RemotePolicy, BadRepliesEndTheEpisodeWithTheReason) {
+  struct Case {
+    std::string name;
+    std::function<std::string()> act_reply;
+    std::string expect;
+  };
+  const std::vector<Case> cases = {
+      {"error",
+       [] {
+         MessageWriter w(1);
+         w.Str("error", "model crashed");
+         return Bytes(w);
+       },
+       "policy error: model crashed"},
+      {"shape",
+       [] {
+         MessageWriter w(1);
+         w.OneArray("actions", Array(DType::kF64, {3, 7}));
+         return Bytes(w);
+       },
+       "policy reply: actions: shape [3,7], expected [N,13]"},
+      {"not an array",
+       [] {
+         MessageWriter w(1);
+         w.Str("actions", "not an array");
+         return Bytes(w);
+       },
+       "policy reply: actions: expected an array map"},
+      {"garbage", [] { return std::string("\xc1"); }, "policy reply: not a MessagePack"},
+  };
+  zmq::context_t ctx(1);
+  for (const auto& c : cases) {
+    zmq::socket_t rep(ctx, zmq::socket_type::rep);
+    rep.bind("tcp://127.0.0.1:*");  // a free port
+    const std::string url = rep.get(zmq::sockopt::last_endpoint);
+    std::thread server([&] {
+      ServeOnce(rep, 2, [&](const Message& req) {
+        if (req.Str("op") == "reset") {
+          MessageWriter w(1);
+          w.Str("ok", "yes");
+          return Bytes(w);
+        }
+        return c.act_reply();
+      });
+    });
+    RemotePolicy p(url, "nested_cup_release");
+    p.params().Set("rgb", 0);
+    p.params().Set("depth", 0);
+    p.Reset(0);
+    EXPECT_TRUE(p.Act(Obs(0.0)).empty()) << c.name;
+    EXPECT_EQ(p.failure().rfind(c.expect, 0), 0u) << c.name << ": " << p.failure();
+    server.join();
+  }
+}
+
+}  // namespace
+}  // namespace omniumi::policy
