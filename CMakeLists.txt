@@ -46,6 +46,8 @@ find_package(Threads REQUIRED)
 # used without Boost).
 find_package(cppzmq REQUIRED)
 find_package(msgpack REQUIRED CONFIG NAMES msgpack msgpackc-cxx)
+# Datasets (omniumi record): the HDF5 C library.
+find_package(HDF5 REQUIRED COMPONENTS C)
 # MPI (Debian's OpenMPI) spreads `omniumi bench` over processes under mpirun; on when found.
 find_package(MPI COMPONENTS CXX QUIET)
 option(OMNIUMI_WITH_MPI "Build omniumi bench with MPI (mpirun -n K)" ${MPI_CXX_FOUND})

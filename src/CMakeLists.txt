@@ -5,7 +5,7 @@ omniumi_library(omniumi_core
   DEPS Eigen3::Eigen)
 
 omniumi_library(omniumi_hal
-  SOURCES hal/clock.cc
+  SOURCES hal/clock.cc hal/replay.cc
   DEPS omniumi_core)
 
 omniumi_library(omniumi_sensors
@@ -45,6 +45,12 @@ omniumi_library(omniumi_policy
   PRIVATE_DEPS cppzmq msgpackc-cxx)
 target_compile_definitions(omniumi_policy PRIVATE MSGPACK_NO_BOOST)
 
+# Datasets: robomimic HDF5 recording and the replay of raw device logs (libhdf5).
+omniumi_library(omniumi_data
+  SOURCES data/hdf5.cc data/dataset.cc
+  DEPS omniumi_policy omniumi_tasks HDF5::HDF5
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+
 # The benchmark runner: suites, the worker pool, summaries and the gate; MPI when built with it.
 omniumi_library(omniumi_bench
   SOURCES bench/suite.cc bench/stats.cc bench/runner.cc bench/report.cc bench/cluster.cc
@@ -57,7 +63,8 @@ endif()
 
 omniumi_library(omniumi_app
   SOURCES apps/cli.cc apps/files.cc apps/render_cmds.cc apps/task_cmds.cc apps/bench_cmds.cc
-  DEPS omniumi_sim omniumi_tasks omniumi_bench
+          apps/data_cmds.cc
+  DEPS omniumi_sim omniumi_tasks omniumi_bench omniumi_data
   PRIVATE_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json omniumi::opencv_imgcodecs)
 target_compile_definitions(omniumi_app PRIVATE OMNIUMI_VERSION="${PROJECT_VERSION}")
 

@@ -20,7 +20,7 @@ omniumi_test(control_test
 target_include_directories(control_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(control_test PRIVATE
   OMNIUMI_FIXTURES_DIR="${OMNIUMI_FIXTURES_DIR}" OMNIUMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-omniumi_test(hal_test SOURCES hal/clock_test.cc DEPS omniumi_hal LABEL unit)
+omniumi_test(hal_test SOURCES hal/clock_test.cc hal/replay_test.cc DEPS omniumi_hal LABEL unit)
 omniumi_test(sim_test
              SOURCES sim/mujoco_errors_test.cc sim/model_test.cc sim/loop_test.cc
                      sim/arm_model_test.cc sim/twin_test.cc sim/scene_config_test.cc
@@ -91,6 +91,12 @@ add_test(NAME policy.server_killed_mid_episode
           $<TARGET_FILE:omniumi> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/policy_kill)
 set_tests_properties(policy.server_killed_mid_episode PROPERTIES LABELS integration
   ENVIRONMENT "OMNIUMI_DATA_DIR=${PROJECT_SOURCE_DIR}" PASS_REGULAR_EXPRESSION "kill: ok")
+# Datasets: record -> h5py, the zarr export, the replay of the raw log (no bindings needed).
+add_test(NAME data.record_export_replay
+  COMMAND ${omniumi_py} ${CMAKE_CURRENT_SOURCE_DIR}/data/dataset_test.py $<TARGET_FILE:omniumi>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/datasets)
+set_tests_properties(data.record_export_replay PROPERTIES LABELS integration
+  ENVIRONMENT "OMNIUMI_DATA_DIR=${PROJECT_SOURCE_DIR}" PASS_REGULAR_EXPRESSION "datasets: ok")
 if(OMNIUMI_WITH_PYTHON)
   set(omniumi_pyenv "OMNIUMI_DATA_DIR=${PROJECT_SOURCE_DIR};PYTHONPATH=${PROJECT_BINARY_DIR}/python")
   add_test(NAME policy.server_same_outcome_as_builtin

@@ -19,6 +19,7 @@
 #include "control/robot_model.h"
 
 #include "apps/bench_cmds.h"
+#include "apps/data_cmds.h"
 #include "apps/files.h"
 #include "apps/render_cmds.h"
 #include "apps/task_cmds.h"
@@ -545,6 +546,35 @@ int RunCli(int argc, const char* const* argv) {
   fit->add_option("--seed", fa.seed, "Seed of the recording")->default_val(0);
   fit->add_option("--out", fa.out, "Output file (e.g. models/sensors/tactile_pca.txt)")->required();
 
+  RecordArgs rec;
+  auto* record = app.add_subcommand(
+      "record", "Record task episodes as a robomimic-style HDF5 dataset (docs/datasets.md)");
+  record->add_option("--task", rec.task, "Task (see 'omniumi list')")->required();
+  record->add_option("--policy", rec.policy, "Reference policy name or tcp://HOST:PORT server")
+      ->required();
+  record->add_option("--episodes", rec.episodes, "Number of episodes (demos)")
+      ->default_val(1)
+      ->check(CLI::Range(1, 100000));
+  record->add_option("--seed", rec.seed, "Seed of the first episode (then +1 each)")
+      ->default_val(0);
+  record->add_option("--param", rec.params, "Task or policy parameter key=value (repeatable)");
+  record->add_option("--out", rec.out, "Output .hdf5 file (written whole at the end)")->required();
+  record->add_flag("--no-rgb", rec.no_rgb, "Leave the fisheye images out");
+  record->add_flag("--no-depth", rec.no_depth, "Leave the depth images out");
+  record->add_option("--gl", rec.gl, "OpenGL backend: osmesa or egl")->default_val("osmesa");
+
+  ReplayArgs rep;
+  auto* replay = app.add_subcommand(
+      "replay",
+      "Play a recorded raw device log through the shared sensor models (no MuJoCo): "
+      "compensated wrench and grasp force from the raw readings");
+  replay->add_option("--log", rep.log, "Dataset .hdf5 (omniumi record, or a hardware log)")
+      ->required();
+  replay->add_option("--demo", rep.demo, "Demo index")
+      ->default_val(0)
+      ->check(CLI::NonNegativeNumber);
+  replay->add_option("--csv", rep.csv, "Write t, recomputed and recorded wrench per reading");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -557,8 +587,8 @@ int RunCli(int argc, const char* const* argv) {
     std::string msg = e.what();
     if (argc > 1 && argv[1][0] != '-' && app.get_subcommands().empty()) {
       msg = std::string("unknown subcommand '") + argv[1] +
-            "' (expected: list, run, bench, merge, render, perf, kinematics, calibrate-ft, "
-            "fit-tactile)";
+            "' (expected: list, run, bench, merge, record, replay, render, perf, "
+            "kinematics, calibrate-ft, fit-tactile)";
     }
     for (char& c : msg) {
       if (c == '\n') c = ' ';
@@ -595,6 +625,8 @@ int RunCli(int argc, const char* const* argv) {
       return CmdBench(ba);
     }
     if (*merge) return CmdMerge(ma);
+    if (*record) return CmdRecord(rec);
+    if (*replay) return CmdReplay(rep);
   } catch (const core::UserError& e) {
     std::fprintf(stderr, "omniumi: error: %s\n", e.what());
     return 2;

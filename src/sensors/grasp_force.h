@@ -26,6 +26,7 @@ class GraspForceEstimator {
   // Returns the filtered F_int (N); non-finite input holds the last value.
   core::Status Update(double motor_current, double motor_velocity, double* force);
   // The unfiltered formula, for checks: k_tau i / r_g.
+  [[nodiscard]] const Spec& spec() const { return spec_; }
   [[nodiscard]] double Raw(double motor_current) const {
     return spec_.k_tau * motor_current / spec_.r_g;
   }

@@ -51,6 +51,10 @@ SensingStack::SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& 
   compensator_ = std::make_unique<sensors::WrenchCompensator>(cs);
 
   tare_done_ = spec.tare_seconds <= 0.0;
+  if (spec_.log != nullptr) {
+    spec_.log->compensator = compensator_->spec();
+    spec_.log->grasp = grasp_.spec();
+  }
   loop->Add("sensing.ft", Stage::kRead, p.ft.rate_hz, [this](double t, double) {
     (void)ft_->Read(t, &w_);
     // The sensor's orientation: on hardware from the tracker or the robot's FK; here the site.
@@ -66,6 +70,7 @@ SensingStack::SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& 
         unbiased.force_bias = bias.head<3>();
         unbiased.torque_bias = bias.tail<3>();
         compensator_->SetPayload(unbiased);
+        if (spec_.log != nullptr) spec_.log->compensator = compensator_->spec();
         tare_done_ = true;
       }
       assembler_.PushWrench(t, core::Vector6d::Zero());
@@ -74,6 +79,17 @@ SensingStack::SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& 
     core::Vector6d w_ee;
     const core::Status s = compensator_->Update(R, w_.w, &w_ee);
     assembler_.PushWrench(t, w_ee);
+    if (spec_.log != nullptr) {
+      hal::WrenchSample raw = w_;
+      raw.stamp = t;
+      hal::PoseSample pose;
+      pose.stamp = t;
+      pose.pose = SitePose(d_, ft_->site());
+      pose.valid = true;
+      spec_.log->raw.ft.push_back(raw);
+      spec_.log->raw.ft_pose.push_back(pose);
+      spec_.log->wrench_ee.push_back(w_ee);
+    }
     return s;
   });
   // The gripper's current sensor reads what the driver applies (the last ctrl written).
@@ -87,6 +103,13 @@ SensingStack::SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& 
               gs.width = g_.width;
               const core::Status s = grasp_.Update(i, g_.motor_velocity, &gs.grasp_force);
               assembler_.PushGripper(t, gs);
+              if (spec_.log != nullptr) {
+                hal::GripperState rec = g_;
+                rec.stamp = t;
+                rec.motor_current = i;
+                spec_.log->raw.gripper.push_back(rec);
+                spec_.log->grasp_force.push_back(gs.grasp_force);
+              }
               return s;
             });
   loop->Add("sensing.tactile", Stage::kRead, p.tactile.rate_hz, [this](double t, double) {

@@ -10,6 +10,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include "hal/replay.h"
 #include "sensors/grasp_force.h"
 #include "sensors/observation.h"
 #include "sensors/tactile.h"
@@ -20,6 +21,17 @@
 #include "sim/sensor_models.h"
 
 namespace omniumi::sim {
+
+// Everything the devices reported, at their rates (datasets' raw/ group, hal/replay.h), and
+// what the shared models made of it.
+struct SensingLog {
+  hal::DeviceLog raw;                     // F/T from the end of the tare on; gripper from t = 0
+  std::vector<core::Vector6d> wrench_ee;  // compensated wrench per F/T reading (TCP frame)
+  std::vector<double> grasp_force;        // F_int per gripper reading
+  // The models' settings (the compensator's payload as tared): enough to replay the raw log.
+  sensors::WrenchCompensator::Spec compensator;
+  sensors::GraspForceEstimator::Spec grasp;
+};
 
 class SensingStack {
  public:
@@ -33,6 +45,7 @@ class SensingStack {
     // payload's identified mass and centre of mass (what a deployment does at start-up; the
     // bias drifts between sessions). The wrench reads zero until the tare is done.
     double tare_seconds = 0.0;
+    SensingLog* log = nullptr;  // when set, every reading is appended (recording)
   };
   // Wires the tasks into `loop`; names are resolved now (core::UserError if missing).
   SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& spec,
@@ -45,6 +58,13 @@ class SensingStack {
     return pad == 0 ? *tac_l_ : *tac_r_;
   }
   [[nodiscard]] bool tared() const { return tare_done_; }
+  [[nodiscard]] const Eigen::Isometry3d& T_sensor_tcp() const { return T_sensor_tcp_; }
+  [[nodiscard]] const sensors::WrenchCompensator::Spec& compensator_spec() const {
+    return compensator_->spec();
+  }
+  [[nodiscard]] const sensors::GraspForceEstimator::Spec& grasp_spec() const {
+    return grasp_.spec();
+  }
   [[nodiscard]] const sensors::PayloadParams& payload() const {
     return compensator_->spec().payload;
   }

@@ -110,8 +110,8 @@ Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const Run
   result_.task = task.name();
   result_.policy = policy.name();
   result_.seed = seed;
-  wants_depth_ = policy.wants_depth();
-  wants_fisheye_ = policy.wants_fisheye();
+  wants_depth_ = policy.wants_depth() || options.depth;
+  wants_fisheye_ = policy.wants_fisheye() || options.fisheye;
   trace_ = options.trace;
 
   const sim::SceneConfig cfg = sim::ResolveScene(task.scene());
@@ -149,6 +149,7 @@ Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const Run
   ss.payload = CalibratedArmPayload();
   ss.seed = seed;
   ss.tare_seconds = 0.8 * task.settle_seconds_;
+  ss.log = options.sensing_log;
   sensing_ = std::make_unique<sim::SensingStack>(m, d, &twin_->loop(), ss, cfg.mjcf_path);
 
   if (wants_depth_ || wants_fisheye_ || !options.video.empty()) {
@@ -292,15 +293,21 @@ EpisodeResult Task::Run(Policy& policy, std::uint64_t seed, const RunOptions& op
   Episode episode(*this, seed, policy, options);
   policy.Reset(seed);
   std::string policy_error;
+  const bool every_step = policy.observes_every_step() || options.on_step;
   while (policy_error.empty() && !episode.done()) {
-    const ActionChunk chunk = policy.Act(episode.Observe());
+    const TaskObservation* obs = &episode.Observe();
+    const ActionChunk chunk = policy.Act(*obs);
     episode.Trace(chunk);
     if (chunk.empty())
       policy_error = policy.failure().empty() ? "the policy returned no actions" : policy.failure();
     for (std::size_t i = 0; i < chunk.size(); ++i) {
+      if (options.on_step && CheckAction(chunk[i]).empty()) options.on_step(*obs, chunk[i]);
       policy_error = episode.Step(chunk[i]);
       if (!policy_error.empty() || episode.done()) break;
-      if (i + 1 < chunk.size() && policy.observes_every_step()) policy.See(episode.Observe());
+      if (i + 1 < chunk.size() && every_step) {
+        obs = &episode.Observe();
+        if (policy.observes_every_step()) policy.See(*obs);
+      }
     }
   }
   policy.End();

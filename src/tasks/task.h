@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -113,7 +114,12 @@ struct RunOptions {
   sim::GlBackend gl = sim::GlBackend::kOsmesa;
   std::string video;   // "" = none; else .mp4/.avi of the third-person view at 30 fps
   bool trace = false;  // one stderr line per control period: time, TCP, action, gripper, wrench
-  sim::ModelCache* models = nullptr;  // shared compiled scene models (the benchmark's workers)
+  sim::ModelCache* models = nullptr;       // shared compiled scene models (the benchmark's workers)
+  bool fisheye = false, depth = false;     // render these even when the policy does not want them
+  sim::SensingLog* sensing_log = nullptr;  // every device reading, from the start (recording)
+  // Before each executed action: the observation it follows (the latest control period's) and
+  // the action (recording). Costs an observation per control period.
+  std::function<void(const TaskObservation&, const Action&)> on_step;
 };
 
 // A column of the task's table in the paper's layout (benchmark summaries): the mean of a
@@ -198,6 +204,7 @@ class Episode {
   // Done because the time limit passed, not because the task said so.
   [[nodiscard]] bool timed_out() const;
   [[nodiscard]] double time() const;  // s since the episode started (after settling)
+  [[nodiscard]] const sim::SensingStack& sensing() const { return *sensing_; }
   // --trace: one stderr line for the chunk about to be executed.
   void Trace(const ActionChunk& chunk) const;
   // Metrics, success and outcome; a non-empty policy_error makes it a policy_error failure.

@@ -1,0 +1,61 @@
+#include "apps/data_cmds.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include "apps/files.h"
+#include "core/status.h"
+#include "data/dataset.h"
+
+namespace omniumi::app {
+
+int CmdRecord(const RecordArgs& a) {
+  data::RecordRequest r;
+  r.task = a.task;
+  r.policy = a.policy;
+  r.out = a.out;
+  r.params = a.params;
+  r.seed = a.seed;
+  r.episodes = a.episodes;
+  r.rgb = !a.no_rgb;
+  r.depth = !a.no_depth;
+  r.gl = sim::ParseGlBackend(a.gl);
+  const data::RecordSummary s =
+      data::Record(r, [&](int e, const tasks::EpisodeResult& res, std::int64_t steps) {
+        std::fprintf(stderr, "record: episode %d/%d seed %llu: %s (%s), %lld steps, %.1f s wall\n",
+                     e + 1, a.episodes, static_cast<unsigned long long>(res.seed),
+                     res.success ? "success" : "failure", res.outcome.c_str(),
+                     static_cast<long long>(steps), res.wall_seconds);
+      });
+  std::printf("%s: %d demos (%d successful), %lld samples, %.1f MB\n", a.out.c_str(), s.episodes,
+              s.successes, static_cast<long long>(s.samples), static_cast<double>(s.bytes) / 1e6);
+  return 0;
+}
+
+int CmdReplay(const ReplayArgs& a) {
+  if (!a.csv.empty()) RequireParentDirectory("--csv", a.csv);
+  const data::ReplayLog log = data::LoadReplayLog(a.log, a.demo);
+  const data::ReplayResult r = data::Replay(log);
+  std::printf(
+      "replay %s demo %d: %zu F/T readings -> compensated wrench (max |diff| to the recording "
+      "%.3g), %zu gripper readings -> grasp force (max |diff| %.3g)\n",
+      a.log.c_str(), a.demo, r.wrench_ee.size(), r.max_wrench_diff, r.grasp_force.size(),
+      r.max_grasp_diff);
+  if (!a.csv.empty()) {
+    std::ostringstream os;
+    os << "t,fx,fy,fz,tx,ty,tz,rec_fx,rec_fy,rec_fz,rec_tx,rec_ty,rec_tz\n";
+    os.precision(10);
+    // Replay skips nothing for a twin log: rows pair one to one with the recording.
+    for (std::size_t i = 0; i < r.wrench_ee.size() && i < log.wrench_ee.size(); ++i) {
+      os << r.ft_stamp[i];
+      for (int j = 0; j < 6; ++j) os << ',' << r.wrench_ee[i][j];
+      for (int j = 0; j < 6; ++j) os << ',' << log.wrench_ee[i][j];
+      os << '\n';
+    }
+    WriteFileAtomically("--csv", a.csv, os.str());
+    std::printf("wrote %s\n", a.csv.c_str());
+  }
+  return 0;
+}
+
+}  // namespace omniumi::app

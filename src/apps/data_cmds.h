@@ -1,0 +1,26 @@
+#pragma once
+// `omniumi record` (datasets from task episodes) and `omniumi replay` (a recorded raw log
+// through the shared sensor models, without MuJoCo).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace omniumi::app {
+
+struct RecordArgs {
+  std::string task, policy, out, gl = "osmesa";
+  std::vector<std::string> params;
+  std::uint64_t seed = 0;
+  int episodes = 1;
+  bool no_rgb = false, no_depth = false;
+};
+int CmdRecord(const RecordArgs& a);
+
+struct ReplayArgs {
+  std::string log, csv;
+  int demo = 0;
+};
+int CmdReplay(const ReplayArgs& a);
+
+}  // namespace omniumi::app

@@ -1,0 +1,63 @@
+#pragma once
+// Replay backend: device drivers that play a recorded log (the twin's `omniumi record` raw/
+// group, or a hardware log in the same layout) through the hal interfaces, so that the shared
+// sensor models (wrench compensation, grasp force) run on it without MuJoCo. Read(t) returns
+// the latest sample stamped at or before t; before the first it returns kUnavailable.
+
+#include <cstddef>
+#include <vector>
+
+#include "hal/devices.h"
+
+namespace omniumi::hal {
+
+// Raw readings at the devices' own rates, each stamped.
+struct DeviceLog {
+  std::vector<WrenchSample> ft;       // raw F/T readings (sensor frame)
+  std::vector<PoseSample> ft_pose;    // sensor pose (world) at each F/T reading
+  std::vector<GripperState> gripper;  // motor current (as measured), velocity, width
+};
+
+// The sample index for time t in stamps that only grow, moving a cursor forward (time never
+// goes back in a replay; an earlier t restarts the search). -1 before the first sample.
+template <typename Sample>
+long LatestAtOrBefore(const std::vector<Sample>& s, double t, std::size_t* cursor) {
+  if (s.empty() || t < s.front().stamp) return -1;
+  if (*cursor >= s.size() || s[*cursor].stamp > t) *cursor = 0;
+  while (*cursor + 1 < s.size() && s[*cursor + 1].stamp <= t) ++*cursor;
+  return static_cast<long>(*cursor);
+}
+
+class ReplayForceTorqueSensor final : public ForceTorqueSensor {
+ public:
+  explicit ReplayForceTorqueSensor(const DeviceLog& log) : log_(log) {}
+  Status Read(double t, WrenchSample* sample) override;
+
+ private:
+  const DeviceLog& log_;
+  std::size_t cursor_ = 0;
+};
+
+class ReplayPoseTracker final : public PoseTracker {
+ public:
+  explicit ReplayPoseTracker(const DeviceLog& log) : log_(log) {}
+  Status Read(double t, PoseSample* sample) override;
+
+ private:
+  const DeviceLog& log_;
+  std::size_t cursor_ = 0;
+};
+
+// Commands are not replayed: Write accepts them and does nothing.
+class ReplayGripper final : public Gripper {
+ public:
+  explicit ReplayGripper(const DeviceLog& log) : log_(log) {}
+  Status Read(double t, GripperState* state) override;
+  Status Write(double, const GripperCommand&) override { return Status::Ok(); }
+
+ private:
+  const DeviceLog& log_;
+  std::size_t cursor_ = 0;
+};
+
+}  // namespace omniumi::hal

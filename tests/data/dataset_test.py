@@ -1,0 +1,107 @@
+#!/usr/bin/python3
+"""Datasets (ctest data.record_export_replay): `omniumi record` writes robomimic HDF5 that h5py
+reads, scripts/export_zarr.py turns it into UMI's zarr layout, `omniumi replay` recomputes the
+compensated wrench from the raw log exactly; bad input is exit 2 with nothing written.
+
+  dataset_test.py OMNIUMI REPO OUTDIR
+"""
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+import zarr
+
+
+def run(cmd, expect=0):
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    assert p.returncode == expect, f"{cmd}: exit {p.returncode}\n{p.stdout}\n{p.stderr}"
+    return p
+
+
+def main(omniumi, repo, outdir):
+    shutil.rmtree(outdir, ignore_errors=True)
+    os.makedirs(outdir)
+    h5 = os.path.join(outdir, "cups.hdf5")
+    run([omniumi, "record", "--task", "nested_cup_release", "--policy", "ref-tactile",
+         "--episodes", "2", "--seed", "4", "--no-depth", "--out", h5])
+    assert os.listdir(outdir) == ["cups.hdf5"], os.listdir(outdir)  # no temporary left
+
+    with h5py.File(h5, "r") as f:
+        data = f["data"]
+        env = json.loads(data.attrs["env_args"])
+        assert env["env_name"] == "nested_cup_release" and env["env_kwargs"]["policy"] == "ref-tactile"
+        demos = sorted(data.keys())
+        assert demos == ["demo_0", "demo_1"], demos
+        lengths = []
+        for name in demos:
+            d = data[name]
+            T = int(d.attrs["num_samples"])
+            assert T > 50, T
+            lengths.append(T)
+            obs = d["obs"]
+            expect = {"t": ((T,), "float64"), "tcp_pos": ((T, 3), "float64"),
+                      "tcp_rot6d": ((T, 6), "float64"), "gripper_width": ((T, 1), "float64"),
+                      "f_int": ((T, 1), "float64"), "f_ext": ((T, 6), "float64"),
+                      "rgb": ((T, 224, 224, 3), "uint8"), "tactile_z": ((T, 2, 16), "float32"),
+                      "tactile_markers": ((T, 2, 63, 2), "float64")}
+            for k, (shape, dtype) in expect.items():
+                assert obs[k].shape == shape and obs[k].dtype == dtype, (k, obs[k].shape, obs[k].dtype)
+            assert "depth" not in obs  # --no-depth
+            assert d["actions"].shape == (T, 13)
+            dones = d["dones"][()]
+            assert dones[-1] == 1 and dones[:-1].sum() == 0, "dones must mark the last step only"
+            assert d["rewards"][-1] == float(d.attrs["success"])
+            t = obs["t"][()]
+            assert np.all(np.diff(t) > 0), "observation times must grow"
+            assert int(d.attrs["seed"]) == 4 + demos.index(name)
+            assert d["raw/ft"].shape[1] == 6 and d["raw/ft"].shape[0] > 1000
+        assert int(data.attrs["total"]) == sum(lengths)
+
+    z = os.path.join(outdir, "cups.zarr")
+    run(["/usr/bin/python3", os.path.join(repo, "scripts", "export_zarr.py"), h5, z])
+    root = zarr.open(z, mode="r")
+    ends = root["meta/episode_ends"][:]
+    assert list(ends) == list(np.cumsum(lengths)), (ends, lengths)
+    n = sum(lengths)
+    for k, shape in [("camera0_rgb", (n, 224, 224, 3)), ("robot0_eef_pos", (n, 3)),
+                     ("robot0_eef_rot_axis_angle", (n, 3)), ("robot0_gripper_width", (n, 1)),
+                     ("robot0_f_int", (n, 1)), ("robot0_f_ext", (n, 6)),
+                     ("tactile_z", (n, 2, 16)), ("action", (n, 13))]:
+        assert root["data"][k].shape == shape, (k, root["data"][k].shape)
+    # The first sample of each episode is its start pose.
+    start = root["data/robot0_demo_start_pose"][:]
+    pos = root["data/robot0_eef_pos"][:]
+    assert np.allclose(start[ends[0], :3], pos[ends[0]], atol=1e-6)
+
+    csv = os.path.join(outdir, "replay.csv")
+    p = run([omniumi, "replay", "--log", h5, "--demo", "1", "--csv", csv])
+    print(p.stdout.strip())
+    assert "max |diff| to the recording 0)" in p.stdout and "(max |diff| 0)" in p.stdout, p.stdout
+    rows = np.loadtxt(csv, delimiter=",", skiprows=1)
+    assert rows.shape[1] == 13 and rows.shape[0] > 1000
+
+    # Bad input: exit 2, one line naming the problem, nothing written.
+    bad = os.path.join(outdir, "bad")
+    for cmd, what in [
+        ([omniumi, "record", "--task", "nested_cup_release", "--policy", "ref-tactile",
+          "--out", os.path.join(bad, "x.hdf5")], "no directory"),
+        ([omniumi, "record", "--task", "nested_cup_release", "--policy", "ref-grasp-force",
+          "--out", os.path.join(outdir, "y.hdf5")], "ref-grasp-force"),
+        ([omniumi, "record", "--task", "nested_cup_release", "--policy", "ref-tactile",
+          "--out", os.path.join(outdir, "y.txt")], ".hdf5"),
+        ([omniumi, "replay", "--log", os.path.join(outdir, "missing.hdf5")], "not an HDF5 file"),
+        ([omniumi, "replay", "--log", csv], "not an HDF5 file"),
+        ([omniumi, "replay", "--log", h5, "--demo", "7"], "no data/demo_7"),
+    ]:
+        p = run(cmd, expect=2)
+        assert what in p.stderr and p.stderr.count("\n") == 1, (cmd, p.stderr)
+    assert sorted(os.listdir(outdir)) == ["cups.hdf5", "cups.zarr", "replay.csv"], os.listdir(outdir)
+    print("datasets: ok")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2], sys.argv[3])
