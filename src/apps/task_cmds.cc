@@ -29,7 +29,8 @@ std::string DescribeTasks() {
       os << line;
     }
   }
-  os << "policies (--policy NAME):\n";
+  os << "policies (--policy NAME, or --policy tcp://HOST:PORT for a policy server: "
+        "docs/policy_protocol.md):\n";
   for (const auto& p : tasks::ReferencePolicies()) {
     char line[256];
     std::snprintf(line, sizeof line, "  %-20s %-18s %s\n", p.name.c_str(), p.task.c_str(),
@@ -37,6 +38,18 @@ std::string DescribeTasks() {
     os << line;
     const auto policy = tasks::MakeReferencePolicy(p.name);
     for (const auto& d : policy->params().docs()) {
+      std::snprintf(line, sizeof line, "      %-24s %-8g %s\n", d.key.c_str(), d.value,
+                    d.doc.c_str());
+      os << line;
+    }
+  }
+  {
+    char line[256];
+    std::snprintf(line, sizeof line, "  %-20s %-18s %s\n", "tcp://HOST:PORT", "any",
+                  "a policy server (docs/policy_spec.md, scripts/policy_server.py)");
+    os << line;
+    const policy::RemotePolicy remote("tcp://127.0.0.1:5555", "");
+    for (const auto& d : remote.params().docs()) {
       std::snprintf(line, sizeof line, "      %-24s %-8g %s\n", d.key.c_str(), d.value,
                     d.doc.c_str());
       os << line;

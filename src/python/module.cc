@@ -153,7 +153,8 @@ class Env {
     py::dict info;
     info["t"] = o.t;
     info["seed"] = seed_;
-    info["context"] = ToDict(policy::ObsHistory::Context(o));
+    context_ = policy::ObsHistory::Context(o);
+    info["context"] = Context();
     return py::make_tuple(ToDict(history_->Build()), info);
   }
 
@@ -201,6 +202,11 @@ class Env {
     return KeyDocs(policy::ObservationKeys(spec_));
   }
   [[nodiscard]] int horizon() const { return spec_.horizon; }
+  [[nodiscard]] py::dict Context() const {
+    if (!episode_) throw std::logic_error("Env.context before Env.reset");
+    policy::ArrayMap copy = context_;
+    return ToDict(std::move(copy));
+  }
 
  private:
   std::unique_ptr<tasks::Task> task_;
@@ -211,6 +217,7 @@ class Env {
   tasks::RunOptions options_;
   std::unique_ptr<tasks::Episode> episode_;
   std::optional<tasks::EpisodeResult> result_;
+  policy::ArrayMap context_;
 };
 
 class ReferencePolicy {
@@ -285,6 +292,8 @@ PYBIND11_MODULE(omniumi, m) {
       .def_property_readonly("task", &Env::task)
       .def_property_readonly("max_seconds", &Env::max_seconds)
       .def_property_readonly("horizon", &Env::horizon)
+      .def_property_readonly("context", &Env::Context,
+                             "The episode's calibration (T_base_start, T_tcp_depth, ...)")
       .def("observation_keys", &Env::observation_keys);
 
   py::class_<ReferencePolicy>(m, "ReferencePolicy",

@@ -53,7 +53,7 @@ def main():
     policy.reset(0)
     done, steps = False, 0
     while not done:
-        obs, reward, terminated, truncated, end = env.step(policy.act(obs, info["context"]))
+        obs, reward, terminated, truncated, end = env.step(policy.act(obs, env.context))
         done = terminated or truncated
         steps += 1
     print("episode:", end["outcome"], "after", steps, "chunks; reward", reward)
@@ -71,6 +71,11 @@ def main():
         assert "no_such_param" in str(e), e
     else:
         raise AssertionError("unknown parameter accepted")
+    # docs/policy_spec.md documents every key.
+    import os
+    spec = open(os.path.join(os.environ["OMNIUMI_DATA_DIR"], "docs", "policy_spec.md")).read()
+    for k in omniumi.observation_keys() + omniumi.context_keys():
+        assert f"| `{k['name']}` | {k['dtype']} |" in spec, f"docs/policy_spec.md lacks {k['name']}"
     print("python.env: ok")
     return 0
 
