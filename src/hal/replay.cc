@@ -3,31 +3,27 @@
 namespace omniumi::hal {
 
 namespace {
-Status Before(double t) {
-  (void)t;
-  return Status(core::StatusCode::kUnavailable, "replay: no sample at or before this time");
+
+template <typename Sample>
+Status ReadLatest(const std::vector<Sample>& samples, double t, std::size_t* cursor, Sample* out) {
+  const long i = LatestAtOrBefore(samples, t, cursor);
+  if (i < 0) return Status(core::StatusCode::kUnavailable, "replay: no sample at or before t");
+  *out = samples[static_cast<std::size_t>(i)];
+  return Status::Ok();
 }
+
 }  // namespace
 
 Status ReplayForceTorqueSensor::Read(double t, WrenchSample* sample) {
-  const long i = LatestAtOrBefore(log_.ft, t, &cursor_);
-  if (i < 0) return Before(t);
-  *sample = log_.ft[static_cast<std::size_t>(i)];
-  return Status::Ok();
+  return ReadLatest(log_.ft, t, &cursor_, sample);
 }
 
 Status ReplayPoseTracker::Read(double t, PoseSample* sample) {
-  const long i = LatestAtOrBefore(log_.ft_pose, t, &cursor_);
-  if (i < 0) return Before(t);
-  *sample = log_.ft_pose[static_cast<std::size_t>(i)];
-  return Status::Ok();
+  return ReadLatest(log_.ft_pose, t, &cursor_, sample);
 }
 
 Status ReplayGripper::Read(double t, GripperState* state) {
-  const long i = LatestAtOrBefore(log_.gripper, t, &cursor_);
-  if (i < 0) return Before(t);
-  *state = log_.gripper[static_cast<std::size_t>(i)];
-  return Status::Ok();
+  return ReadLatest(log_.gripper, t, &cursor_, state);
 }
 
 }  // namespace omniumi::hal
