@@ -70,7 +70,9 @@ nlohmann::json ObsSpec::ToJson() const {
           {"tactile_z", tactile_z},
           {"tactile_markers", tactile_markers},
           {"execute_steps", execute_steps},
-          {"timeout_s", timeout_s}};
+          {"timeout_s", timeout_s},
+          {"control_hz", control_hz},
+          {"latency_steps", latency_steps}};
 }
 
 namespace {

@@ -55,6 +55,8 @@ struct ObsSpec {
   bool tactile_markers = true;  // raw marker displacement field per pad
   int execute_steps = 0;        // actions executed of each chunk before asking again; 0 = all
   double timeout_s = 5.0;       // a policy call without a reply by then ends the episode
+  double control_hz = 0.0;      // actions per second; 0 = the task's
+  int latency_steps = 0;        // simulated inference latency, control periods
 
   [[nodiscard]] nlohmann::json ToJson() const;
 };

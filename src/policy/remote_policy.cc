@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <zmq.hpp>
 
+#include "core/rotation.h"
 #include "core/status.h"
 #include "tasks/ref_policies.h"
 
@@ -39,7 +40,11 @@ std::vector<tasks::ParamDoc> RemoteParams() {
           {"tactile_z", 1, 0, 1, "send the PCA tactile embedding (1) or not (0)"},
           {"tactile_markers", 1, 0, 1, "send the raw marker fields (1) or not (0)"},
           {"execute_steps", 0, 0, 1000, "actions executed per chunk before asking again; 0: all"},
-          {"timeout_s", 5, 0.01, 600, "s without a reply before the episode fails"}};
+          {"timeout_s", 5, 0.01, 600, "s without a reply before the episode fails"},
+          {"control_hz", 0, 0, 100, "actions per second; 0: the task's (10 Hz)"},
+          {"latency_steps", 0, 0, 50,
+           "inference latency in control periods: the last command is held that long, then "
+           "the chunk runs from that row on"}};
 }
 
 }  // namespace
@@ -70,6 +75,8 @@ ObsSpec RemotePolicy::spec() const {
   s.tactile_markers = params_.Get("tactile_markers") > 0.5;
   s.execute_steps = static_cast<int>(params_.Get("execute_steps"));
   s.timeout_s = params_.Get("timeout_s");
+  s.control_hz = params_.Get("control_hz");
+  s.latency_steps = static_cast<int>(params_.Get("latency_steps"));
   return s;
 }
 
@@ -83,6 +90,7 @@ void RemotePolicy::Reset(std::uint64_t seed) {
   timeout_s_ = s.timeout_s;
   execute_steps_ = s.execute_steps;
   started_ = false;
+  has_last_ = false;
   step_ = 0;
   failure_.clear();
   episode_id_ = NewEpisodeId();
@@ -133,6 +141,16 @@ std::string RemotePolicy::Call(const MessageWriter& request, std::unique_ptr<Mes
   return "";
 }
 
+tasks::Action RemotePolicy::HoldAt(const tasks::TaskObservation& obs) {
+  tasks::Action a;
+  a.d = obs.tcp.translation();
+  a.r6d = core::ToRot6d(obs.tcp.linear());
+  a.w_g = obs.gripper_command;
+  return a;
+}
+
+double RemotePolicy::control_hz() const { return params_.Get("control_hz"); }
+
 void RemotePolicy::See(const tasks::TaskObservation& obs) {
   if (history_) history_->Push(obs);
 }
@@ -173,8 +191,25 @@ tasks::ActionChunk RemotePolicy::Act(const tasks::TaskObservation& obs) {
     failure_ = std::string("policy reply: ") + e.what();
   }
   if (!failure_.empty()) return {};
+  // Inference latency: while the server "thinks", the robot holds the last command; the rows
+  // meant for that time have passed and are dropped (UMI's latency matching).
+  const auto latency = static_cast<std::size_t>(params_.Get("latency_steps"));
+  if (latency > 0) {
+    if (latency >= chunk.size()) {
+      failure_ = "policy reply: a chunk of " + std::to_string(chunk.size()) +
+                 " actions does not outlast latency_steps=" + std::to_string(latency);
+      return {};
+    }
+    chunk.erase(chunk.begin(), chunk.begin() + static_cast<long>(latency));
+  }
   if (execute_steps_ > 0 && chunk.size() > static_cast<std::size_t>(execute_steps_))
     chunk.resize(static_cast<std::size_t>(execute_steps_));
+  if (latency > 0) {
+    const tasks::Action hold = has_last_ ? last_ : HoldAt(obs);
+    chunk.insert(chunk.begin(), latency, hold);
+  }
+  last_ = chunk.back();
+  has_last_ = true;
   return chunk;
 }
 

@@ -37,6 +37,7 @@ class RemotePolicy final : public tasks::Policy {
   void See(const tasks::TaskObservation& obs) override;
   [[nodiscard]] std::string failure() const override { return failure_; }
   void End() override;
+  [[nodiscard]] double control_hz() const override;
 
   // The spec from the policy parameters (--param obs_horizon=..., rgb=0, ...).
   [[nodiscard]] ObsSpec spec() const;
@@ -46,6 +47,8 @@ class RemotePolicy final : public tasks::Policy {
  private:
   // Sends and waits for the reply; "" or the failure reason.
   std::string Call(const MessageWriter& request, std::unique_ptr<Message>* reply);
+  // Holding the current pose and width (the command before the first chunk).
+  static tasks::Action HoldAt(const tasks::TaskObservation& obs);
 
   std::string endpoint_, task_, episode_id_;
   std::uint64_t seed_ = 0;
@@ -57,6 +60,8 @@ class RemotePolicy final : public tasks::Policy {
   int execute_steps_ = 0;
   std::string failure_;
   std::size_t last_bytes_ = 0;
+  tasks::Action last_;  // the last action handed out (held during latency)
+  bool has_last_ = false;
 };
 
 // A reference policy by name (checked against the task) or a RemotePolicy for an address.

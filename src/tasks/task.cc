@@ -178,7 +178,8 @@ Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const Run
   // Targets: the policy's pose for the end of each control period, interpolated at 1 kHz.
   schedule_ = std::make_unique<control::StiffnessSchedule>(task.schedule_);
   k_from_ = k_to_ = Eigen::Vector3d::Constant(task.schedule_.k_max);
-  period_ = 1.0 / task.policy_hz_;
+  const double hz = policy.control_hz() > 0.0 ? policy.control_hz() : task.policy_hz_;
+  period_ = 1.0 / hz;
   twin_->loop().Add("task.target", sim::Stage::kRead, 1000.0, [this](double t, double) {
     if (!active_) return core::Status::Ok();
     const double s = std::clamp((t - seg_t0_) / period_, 0.0, 1.0);
@@ -196,7 +197,7 @@ Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const Run
 
   // Depth camera mount in the TCP frame (a fixed calibration on the real device).
   obs_.T_base_start = T_start_;
-  obs_.control_hz = task.policy_hz_;
+  obs_.control_hz = 1.0 / period_;
   if (rig_ && wants_depth_) {
     const int cam = mj_name2id(m, mjOBJ_CAMERA, "depth_mount");
     const int tcp = mj_name2id(m, mjOBJ_SITE, "tcp");

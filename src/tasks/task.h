@@ -94,6 +94,8 @@ class Policy {
   [[nodiscard]] virtual std::string failure() const { return ""; }
   // The episode is over (e.g. a remote policy closes its session).
   virtual void End() {}
+  // Actions per second it wants (> 0), else the task's control rate (10 Hz).
+  [[nodiscard]] virtual double control_hz() const { return 0.0; }
   [[nodiscard]] Params& params() { return params_; }
   [[nodiscard]] const Params& params() const { return params_; }
 

@@ -199,3 +199,48 @@ TEST(RemotePolicy, BadRepliesEndTheEpisodeWithTheReason) {
 
 }  // namespace
 }  // namespace omniumi::policy
+
+namespace omniumi::policy {
+namespace {
+
+TEST(RemotePolicy, LatencyHoldsTheLastCommandAndDropsThePassedRows) {
+  zmq::context_t ctx(1);
+  zmq::socket_t rep(ctx, zmq::socket_type::rep);
+  rep.bind("tcp://127.0.0.1:*");
+  const std::string url = rep.get(zmq::sockopt::last_endpoint);
+  std::thread server([&] {
+    ServeOnce(rep, 3, [&](const Message& req) {
+      MessageWriter w(1);
+      if (req.Str("op") == "reset") {
+        w.Str("ok", "yes");
+      } else {
+        tasks::ActionChunk chunk(4);
+        for (int i = 0; i < 4; ++i) chunk[static_cast<std::size_t>(i)].d.x() = 0.01 * (i + 1);
+        w.OneArray("actions", ActionsToArray(chunk));
+      }
+      return Bytes(w);
+    });
+  });
+  RemotePolicy p(url, "nested_cup_release");
+  p.params().Set("rgb", 0);
+  p.params().Set("depth", 0);
+  p.params().Set("latency_steps", 2);
+  p.params().Set("control_hz", 20);
+  EXPECT_DOUBLE_EQ(p.control_hz(), 20.0);
+  p.Reset(0);
+  tasks::TaskObservation o = Obs(0.0);
+  o.tcp.translation() = Eigen::Vector3d(0.5, 0, 0);
+  const tasks::ActionChunk first = p.Act(o);
+  ASSERT_EQ(first.size(), 4u) << p.failure();
+  EXPECT_DOUBLE_EQ(first[0].d.x(), 0.5);  // held: where the TCP is
+  EXPECT_DOUBLE_EQ(first[1].d.x(), 0.5);
+  EXPECT_DOUBLE_EQ(first[2].d.x(), 0.03);  // rows 2, 3 of the reply
+  EXPECT_DOUBLE_EQ(first[3].d.x(), 0.04);
+  const tasks::ActionChunk second = p.Act(o);
+  ASSERT_EQ(second.size(), 4u) << p.failure();
+  EXPECT_DOUBLE_EQ(second[0].d.x(), 0.04);  // held: the last command
+  server.join();
+}
+
+}  // namespace
+}  // namespace omniumi::policy
