@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <mutex>
 
 #include <nlohmann/json.hpp>
@@ -141,11 +142,17 @@ std::vector<KeyDoc> ObservationKeys(const ObsSpec& spec) {
       {"f_ext", DType::kF64, {6}, "N, N m: compensated external wrench, TCP frame"}};
   if (spec.rgb) {
     k.push_back({"rgb", DType::kU8, {s.rgb_h, s.rgb_w, 3}, "wrist fisheye RGB, top row first"});
-    k.push_back({"rgb_stamp", DType::kF64, {}, "s (episode time) the image was taken; -1: none"});
+    k.push_back({"rgb_stamp",
+                 DType::kF64,
+                 {},
+                 "s (episode time) the image was taken (< 0: while settling); NaN: none yet"});
   }
   if (spec.depth) {
     k.push_back({"depth", DType::kF32, {s.depth_h, s.depth_w}, "m along the axis, 0 = invalid"});
-    k.push_back({"depth_stamp", DType::kF64, {}, "s (episode time) the image was taken; -1: none"});
+    k.push_back({"depth_stamp",
+                 DType::kF64,
+                 {},
+                 "s (episode time) the image was taken (< 0: while settling); NaN: none yet"});
   }
   if (spec.tactile_z)
     k.push_back({"tactile_z", DType::kF32, {2, s.z_dims}, "PCA tactile embedding, left/right pad"});
@@ -211,7 +218,8 @@ void ObsHistory::Push(const tasks::TaskObservation& o) {
       }
     } else if (k.name == "rgb_stamp" || k.name == "depth_stamp") {
       const sim::CameraFrame* f = k.name == "rgb_stamp" ? o.fisheye : o.depth;
-      a.as<double>()[0] = f != nullptr && f->count > 0 ? f->stamp - t0 : -1.0;
+      a.as<double>()[0] =
+          f != nullptr && f->count > 0 ? f->stamp - t0 : std::numeric_limits<double>::quiet_NaN();
     } else if (k.name == "tactile_z") {
       const sensors::TactilePca& pca = DefaultTactilePca();
       const int n = pca.dims();
@@ -362,7 +370,7 @@ void ObservationView::Set(const ArrayMap& obs, const ArrayMap& context) {
     depth_.depth.resize(static_cast<std::size_t>(s.depth_w * s.depth_h));
     std::memcpy(depth_.depth.data(), d, depth_.depth.size() * sizeof(float));
     depth_.stamp = f64(newest("depth_stamp", DType::kF64, {}, true), 0);
-    depth_.count = depth_.stamp >= 0.0 ? 1 : 0;
+    depth_.count = std::isfinite(depth_.stamp) ? 1 : 0;
     obs_.depth = &depth_;
   }
   obs_.fisheye = nullptr;
@@ -371,7 +379,7 @@ void ObservationView::Set(const ArrayMap& obs, const ArrayMap& context) {
     rgb_.height = s.rgb_h;
     rgb_.rgb.assign(c, c + static_cast<std::size_t>(s.rgb_w * s.rgb_h * 3));
     rgb_.stamp = f64(newest("rgb_stamp", DType::kF64, {}, true), 0);
-    rgb_.count = rgb_.stamp >= 0.0 ? 1 : 0;
+    rgb_.count = std::isfinite(rgb_.stamp) ? 1 : 0;
     obs_.fisheye = &rgb_;
   }
 }

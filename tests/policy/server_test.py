@@ -59,12 +59,8 @@ def same_outcome(omniumi, repo):
     assert remote["success"] == local["success"], (remote, local)
     assert remote["outcome"] == local["outcome"], (remote, local)
     assert local["success"], "the built-in policy should place the bottle on this seed"
-    # The rotation crosses the wire as 6-D (re-orthonormalised on the server): last-bit
-    # differences in the TCP pose, which the contacts amplify a little. Same outcome, close
-    # metrics.
-    for k, v in local["metrics"].items():
-        r = remote["metrics"][k]
-        assert abs(r - v) <= 0.02 * abs(v) + 1e-4, f"metric {k}: remote {r}, local {v}"
+    # The same observations reach the same policy code: the same episode, to the last bit.
+    assert remote["metrics"] == local["metrics"], (remote["metrics"], local["metrics"])
     print("same_outcome: ok")
 
 
