@@ -206,15 +206,16 @@ void ObsHistory::Push(const tasks::TaskObservation& o) {
     } else if (k.name == "f_ext") {
       Fill(&a, o.frame.wrench.data(), 6);
     } else if (k.name == "rgb" || k.name == "depth") {
+      // The latest image, or zeros before the first (or at a size the spec does not expect).
       const sim::CameraFrame* f = k.name == "rgb" ? o.fisheye : o.depth;
-      std::fill(a.data.begin(), a.data.end(), 0);
-      if (f != nullptr && f->count > 0) {
-        const auto& src = k.name == "rgb" ? f->rgb : std::vector<unsigned char>();
-        if (k.name == "rgb" && src.size() == a.data.size()) {
-          std::memcpy(a.data.data(), src.data(), src.size());
-        } else if (k.name == "depth" && f->depth.size() == static_cast<std::size_t>(a.count())) {
-          Fill(&a, f->depth.data(), f->depth.size());
-        }
+      const bool have = f != nullptr && f->count > 0;
+      if (have && k.name == "rgb" && f->rgb.size() == a.data.size()) {
+        std::memcpy(a.data.data(), f->rgb.data(), a.data.size());
+      } else if (have && k.name == "depth" &&
+                 f->depth.size() == static_cast<std::size_t>(a.count())) {
+        Fill(&a, f->depth.data(), f->depth.size());
+      } else {
+        std::fill(a.data.begin(), a.data.end(), 0);
       }
     } else if (k.name == "rgb_stamp" || k.name == "depth_stamp") {
       const sim::CameraFrame* f = k.name == "rgb_stamp" ? o.fisheye : o.depth;
