@@ -10,6 +10,7 @@
 #include "control/hybrid_impedance.h"
 #include "control/kinematics.h"
 #include "control/virtual_target.h"
+#include "sim/bilateral_rig.h"
 #include "sim/loop.h"
 #include "sim/model.h"
 #include "sim/mujoco_errors.h"
@@ -248,83 +249,35 @@ TEST(ExecutionPathNames, ParseAndReject) {
   EXPECT_THROW(control::ParseExecutionPath("force"), core::UserError);
 }
 
-class BilateralRig {
- public:
-  explicit BilateralRig(const std::string& scene)
-      : cfg_(ResolveScene(scene)),
-        m_(LoadModel(cfg_.mjcf_path)),
-        d_(MakeData(m_.get())),
-        params_(
-            LoadGripperParams(std::string(OMNIUMI_SOURCE_DIR) + "/models/gripper/gripper.yaml")),
-        slave_(m_.get(), d_.get(),
-               {"gripper_travel", true, "gripper_motor", params_.k_tau, params_.r_g,
-                params_.width_open, params_.r_g},
-               scene),
-        master_(m_.get(), d_.get(), {"master_trigger", false, "master_motor", 0.05, 1.0, 0.0, 0.0},
-                scene),
-        loop_(m_.get(), d_.get()),
-        op_(RequireId(m_.get(), mjOBJ_ACTUATOR, "operator_finger", scene)) {
-    mj_resetDataKeyframe(m_.get(), d_.get(), mj_name2id(m_.get(), mjOBJ_KEY, "start"));
-    mj_forward(m_.get(), d_.get());
-  }
-  // Wires the bilateral law and an operator finger that drives the trigger towards theta_h(t)
-  // with a spring-damper hand (0.5 N m/rad, 0.01 N m s/rad).
-  void Wire(control::BilateralGripper& bg, std::function<double(double)> theta_h) {
-    loop_.Add("read", Stage::kRead, 1000, [&](double t, double) {
-      (void)master_.Read(t, &ms_);
-      return slave_.Read(t, &ss_);
-    });
-    loop_.Add("bilateral", Stage::kUpdate, 1000,
-              [&](double t, double) { return bg.Update(t, ms_, ss_, &mc_, &sc_); });
-    loop_.Add("write", Stage::kWrite, 1000, [&, theta_h](double t, double) {
-      d_->ctrl[op_] = 0.5 * (theta_h(t) - ms_.motor_angle) - 0.01 * ms_.motor_velocity;
-      (void)master_.Write(t, mc_);
-      return slave_.Write(t, sc_);
-    });
-  }
-  SceneConfig cfg_;
-  ModelPtr m_;
-  DataPtr d_;
-  GripperParams params_;
-  MujocoGripper slave_, master_;
-  Loop loop_;
-  int op_;
-  hal::GripperState ms_, ss_;
-  hal::GripperCommand mc_, sc_;
-};
-
 control::BilateralGripper::Spec BilateralSpec() {
   return LoadBilateralSpec(std::string(OMNIUMI_SOURCE_DIR) + "/models/gripper/bilateral.yaml");
 }
 
 TEST(ControlSim, BilateralSlaveTracksTheMasterWithin1mmInFreeMotion) {
-  BilateralRig rig("handheld_free");
-  control::BilateralGripper bg(BilateralSpec());
-  rig.Wire(bg, [](double t) { return 0.15 + 0.1 * std::sin(2 * std::numbers::pi * 0.25 * t); });
+  BilateralRig rig(
+      "handheld_free", BilateralSpec(),
+      {0.5, 0.01, [](double t) { return 0.15 + 0.1 * std::sin(2 * std::numbers::pi * 0.25 * t); }});
   double worst = 0.0;
-  rig.loop_.Run(8.0, [&] {
-    if (rig.d_->time < 1.0) return;
+  rig.Run(8.0, [&] {
+    if (rig.data()->time < 1.0) return;
     const double target_width =
-        rig.params_.width_open - rig.params_.r_g * 10.0 * rig.ms_.motor_angle;
-    worst = std::max(worst, std::abs(rig.ss_.width - target_width));
+        rig.params().width_open - rig.params().r_g * 10.0 * rig.master().motor_angle;
+    worst = std::max(worst, std::abs(rig.slave().width - target_width));
   });
   std::printf("bilateral free motion: worst slave width error %.3f mm\n", 1e3 * worst);
   EXPECT_LT(worst, 1e-3);
-  EXPECT_EQ(DataWarningCount(rig.d_.get()), 0);
+  EXPECT_EQ(DataWarningCount(rig.data()), 0);
 }
 
 TEST(ControlSim, BilateralMasterRendersOneOverATimesTheSlaveTorqueOnARigidGrasp) {
-  BilateralRig rig("handheld_block");
-  control::BilateralGripper bg(BilateralSpec());
-  rig.Wire(bg, [](double t) { return std::min(0.4, 0.1 * t); });  // squeeze, then hold
-  const int master_act = RequireId(rig.m_.get(), mjOBJ_ACTUATOR, "master_motor", "test");
-  const int slave_act = RequireId(rig.m_.get(), mjOBJ_ACTUATOR, "gripper_motor", "test");
+  BilateralRig rig("handheld_block", BilateralSpec(),
+                   {0.5, 0.01, [](double t) { return std::min(0.4, 0.1 * t); }});  // squeeze, hold
   double rendered = 0, slave = 0;
   long n = 0;
-  rig.loop_.Run(7.0, [&] {
-    if (rig.d_->time < 6.0) return;
-    rendered += rig.d_->actuator_force[master_act];  // N m on the trigger
-    slave += rig.d_->ctrl[slave_act];                // N m of the slave motor
+  rig.Run(7.0, [&] {
+    if (rig.data()->time < 6.0) return;
+    rendered += rig.rendered_torque();  // N m on the trigger
+    slave += rig.slave_torque();        // N m of the slave motor
     ++n;
   });
   rendered /= static_cast<double>(n);
@@ -332,11 +285,11 @@ TEST(ControlSim, BilateralMasterRendersOneOverATimesTheSlaveTorqueOnARigidGrasp)
   std::printf(
       "bilateral rigid grasp: slave %.4f N m, master renders %.4f N m, ratio %.3f (1/a = 0.2); "
       "width %.1f mm\n",
-      slave, rendered, -rendered / slave, 1e3 * rig.ss_.width);
-  EXPECT_GT(slave, 0.05);            // really squeezing the block
-  EXPECT_LT(rig.ss_.width, 0.0405);  // fingers on the 40 mm block
+      slave, rendered, -rendered / slave, 1e3 * rig.slave().width);
+  EXPECT_GT(slave, 0.05);                // really squeezing the block
+  EXPECT_LT(rig.slave().width, 0.0405);  // fingers on the 40 mm block
   EXPECT_NEAR(-rendered, slave / 5.0, 0.05 * slave / 5.0);
-  EXPECT_EQ(DataWarningCount(rig.d_.get()), 0);
+  EXPECT_EQ(DataWarningCount(rig.data()), 0);
 }
 
 }  // namespace

@@ -1,0 +1,79 @@
+#include "sim/bilateral_rig.h"
+
+#include "sim/mujoco_errors.h"
+#include "sim/scene.h"
+
+namespace omniumi::sim {
+
+BilateralRig::BilateralRig(const std::string& scene, const control::BilateralGripper::Spec& spec,
+                           Operator op)
+    : cfg_(ResolveScene(scene)),
+      m_(LoadModel(cfg_.mjcf_path)),
+      d_(MakeData(m_.get())),
+      params_(LoadGripperParams(DataDir() + "/models/gripper/gripper.yaml")),
+      bilateral_(spec),
+      slave_(m_.get(), d_.get(),
+             {"gripper_travel", true, "gripper_motor", params_.k_tau, params_.r_g,
+              params_.width_open, params_.r_g},
+             cfg_.mjcf_path),
+      master_(m_.get(), d_.get(),
+              {"master_trigger", false, "master_motor", spec.k_tau_master, 1.0, 0.0, 0.0},
+              cfg_.mjcf_path),
+      loop_(m_.get(), d_.get()),
+      op_(std::move(op)) {
+  finger_ = RequireId(m_.get(), mjOBJ_ACTUATOR, "operator_finger", cfg_.mjcf_path);
+  master_act_ = RequireId(m_.get(), mjOBJ_ACTUATOR, "master_motor", cfg_.mjcf_path);
+  slave_act_ = RequireId(m_.get(), mjOBJ_ACTUATOR, "gripper_motor", cfg_.mjcf_path);
+  pad_left_ = RequireId(m_.get(), mjOBJ_GEOM, "pad_left_geom", cfg_.mjcf_path);
+  pad_right_ = RequireId(m_.get(), mjOBJ_GEOM, "pad_right_geom", cfg_.mjcf_path);
+  mj_resetDataKeyframe(m_.get(), d_.get(), RequireId(m_.get(), mjOBJ_KEY, "start", cfg_.mjcf_path));
+  mj_forward(m_.get(), d_.get());
+  loop_.Add("read", Stage::kRead, spec.rate_hz, [this](double t, double) {
+    (void)master_.Read(t, &master_state_);
+    return slave_.Read(t, &slave_state_);
+  });
+  loop_.Add("bilateral", Stage::kUpdate, spec.rate_hz, [this](double t, double) {
+    return bilateral_.Update(t, master_state_, slave_state_, &master_cmd_, &slave_cmd_);
+  });
+  loop_.Add("write", Stage::kWrite, spec.rate_hz, [this](double t, double) {
+    const double target = op_.theta ? op_.theta(t) : 0.0;
+    d_->ctrl[finger_] = op_.stiffness * (target - master_state_.motor_angle) -
+                        op_.damping * master_state_.motor_velocity;
+    (void)master_.Write(t, master_cmd_);
+    return slave_.Write(t, slave_cmd_);
+  });
+}
+
+void BilateralRig::Run(double seconds, const std::function<void()>& after_tick) {
+  ScopedMujocoContext ctx(cfg_.mjcf_path);
+  loop_.Run(seconds, after_tick);
+}
+
+double BilateralRig::commanded_width() const {
+  const auto& s = bilateral_.spec();
+  return params_.width_open - params_.r_g * (s.b * master_state_.motor_angle - s.delta);
+}
+
+double BilateralRig::rendered_torque() const { return d_->actuator_force[master_act_]; }
+
+double BilateralRig::slave_torque() const { return d_->ctrl[slave_act_]; }
+
+double BilateralRig::slave_torque_limit() const {
+  return bilateral_.spec().max_current_slave * bilateral_.spec().k_tau_slave;
+}
+
+double BilateralRig::grasp_force() const {
+  double f = 0.0;
+  for (int i = 0; i < d_->ncon; ++i) {
+    const mjContact& c = d_->contact[i];
+    const bool left = c.geom1 == pad_left_ || c.geom2 == pad_left_;
+    const bool right = c.geom1 == pad_right_ || c.geom2 == pad_right_;
+    if (!left && !right) continue;
+    mjtNum w[6];
+    mj_contactForce(m_.get(), d_.get(), i, w);
+    f += w[0];
+  }
+  return 0.5 * f;  // the two pads squeeze with the same force: one of them is the grasp force
+}
+
+}  // namespace omniumi::sim
