@@ -93,7 +93,7 @@ void WhiteboardTask::Randomize(core::Rng& rng, mjModel* m, mjData* d) {
 void WhiteboardTask::Begin(const mjModel*, mjData*) {
   was_touching_ = lifted_ = false;
   first_contact_ = last_contact_ = rest_since_ = -1;
-  wiped_m_ = window_sum_ = max_force_ = 0;
+  wiped_m_ = window_sum_ = window_sq_ = max_force_ = 0;
   window_n_ = 0;
   windows_.clear();
   drawn_version_ = -1;
@@ -142,9 +142,12 @@ void WhiteboardTask::Monitor(double t, const mjModel* m, const mjData* d) {
   was_touching_ = touching;
   last_pad_ = pad;
   window_sum_ += force;
+  window_sq_ += force * force;
   if (++window_n_ == 100) {
-    windows_.push_back({t, window_sum_ / window_n_});
+    const double mean = window_sum_ / window_n_;
+    windows_.push_back({t, mean, std::max(0.0, window_sq_ / window_n_ - mean * mean)});
     window_sum_ = 0;
+    window_sq_ = 0;
     window_n_ = 0;
   }
   // Put back: lifted off the table once, then resting on it again, let go.
@@ -186,20 +189,25 @@ void WhiteboardTask::Finish(const mjModel*, const mjData* d, EpisodeResult* r) {
   const double residual = ink_.residual_fraction();
   // Wiping: between the first and last felt contact, 0.5 s trimmed at each end (touch-down
   // and lift-off), in 0.1 s means.
-  double sum = 0, lo = 0;
+  double sum = 0, sq = 0, var = 0, lo = 0;
   int n = 0;
   for (const Window& w : windows_) {
     if (first_contact_ < 0 || w.t < first_contact_ + 0.5 || w.t > last_contact_ - 0.5) continue;
     sum += w.force;
+    sq += w.force * w.force;
+    var += w.var;
     lo = n == 0 ? w.force : std::min(lo, w.force);
     ++n;
   }
+  const double mean = n > 0 ? sum / n : 0.0;
   const Eigen::Vector2d xy(d->xpos[3 * eraser_], d->xpos[3 * eraser_ + 1]);
   const bool returned = rest_since_ >= 0 && (xy - eraser_xy0_).norm() < 0.03;
   r->metrics["residual_fraction"] = residual;
   r->metrics["success_at_5pct"] = residual <= 0.05 ? 1.0 : 0.0;
   r->metrics["success_at_50pct"] = residual <= 0.5 ? 1.0 : 0.0;
-  r->metrics["mean_normal_force_N"] = n > 0 ? sum / n : 0.0;
+  r->metrics["mean_normal_force_N"] = mean;
+  r->metrics["normal_force_sd_N"] = n > 0 ? std::sqrt(std::max(0.0, sq / n - mean * mean)) : 0.0;
+  r->metrics["normal_force_osc_N"] = n > 0 ? std::sqrt(var / n) : 0.0;
   r->metrics["min_normal_force_N"] = n > 0 ? lo : 0.0;
   r->metrics["max_normal_force_N"] = max_force_;
   r->metrics["wiping_s"] = n > 0 ? 0.1 * n : 0.0;

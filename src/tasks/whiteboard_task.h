@@ -5,7 +5,8 @@
 // (total and centre of pressure) and the pad's slide over the board wear the cells under it.
 // Metrics: residual_fraction (ink left / ink drawn), Success@5 % (the headline) and @50 %, the
 // mean and minimum normal force while wiping (0.1 s means between the first and last felt
-// contact, 0.5 s trimmed at each end), and whether the eraser went back to its place.
+// contact, 0.5 s trimmed at each end), their standard deviation, the force oscillation (RMS of the
+// 1 kHz force about each 0.1 s mean), and whether the eraser went back to its place.
 
 #include <vector>
 
@@ -43,6 +44,7 @@ class WhiteboardTask final : public Task {
   struct Window {
     double t;
     double force;  // mean felt normal force over the window (N)
+    double var;    // variance of the 1 kHz felt force within the window (N^2)
   };
   int board_ = -1, board_geom_ = -1, eraser_ = -1, felt_ = -1, block_ = -1, ink_tex_ = -1;
   double hx_ = 0.0225, hy_ = 0.06;  // felt half sizes
@@ -54,7 +56,7 @@ class WhiteboardTask final : public Task {
   bool was_touching_ = false, lifted_ = false;
   Eigen::Vector2d last_pad_ = Eigen::Vector2d::Zero();
   double first_contact_ = -1, last_contact_ = -1, rest_since_ = -1, wiped_m_ = 0;
-  double window_sum_ = 0, max_force_ = 0;
+  double window_sum_ = 0, window_sq_ = 0, max_force_ = 0;
   int window_n_ = 0, drawn_version_ = -1, ink_version_ = 0;
   std::vector<Window> windows_;
 };
