@@ -263,6 +263,7 @@ int CmdBench(const BenchArgs& a) {
   ov.seed = a.seed;
   ov.params = a.params;
   ov.only = a.only;
+  ov.gains_file = a.gains;
   bench::ApplyOverrides(&suite, ov);
   const auto [shard_i, shard_n] = ParseShard(a.shard);
   const sim::GlBackend gl = sim::ParseGlBackend(a.gl);

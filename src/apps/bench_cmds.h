@@ -10,7 +10,7 @@
 namespace omniumi::app {
 
 struct BenchArgs {
-  std::string suite, out, baseline, shard, only, gl = "osmesa";
+  std::string suite, out, baseline, shard, only, gains, gl = "osmesa";
   int episodes = 0, threads = 0;  // threads 0: one per core
   bool has_seed = false;
   std::uint64_t seed = 0;

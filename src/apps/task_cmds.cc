@@ -1,6 +1,7 @@
 #include "apps/task_cmds.h"
 
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -8,6 +9,7 @@
 #include "apps/files.h"
 #include "core/status.h"
 #include "policy/remote_policy.h"
+#include "sim/gains.h"
 #include "tasks/ref_policies.h"
 #include "tasks/registry.h"
 
@@ -68,6 +70,11 @@ int CmdRunTask(const TaskRunArgs& a) {
   opt.gl = sim::ParseGlBackend(a.gl);
   opt.video = a.video;
   opt.trace = a.trace;
+  std::optional<sim::Gains> gains;
+  if (!a.gains.empty()) {
+    gains = sim::LoadGains(a.gains);
+    opt.gains = &*gains;
+  }
   const tasks::EpisodeResult r = task->Run(*policy, a.seed, opt);
 
   std::printf("task %s, policy %s, seed %llu: %s (%s): %s\n", r.task.c_str(), r.policy.c_str(),
@@ -92,6 +99,7 @@ int CmdRunTask(const TaskRunArgs& a) {
     nlohmann::json policy_params = nlohmann::json::object();
     for (const auto& p : policy->params().docs()) policy_params[p.key] = p.value;
     j["policy_params"] = policy_params;
+    if (gains) j["gains"] = a.gains;
     WriteFileAtomically("--json", a.json, j.dump(2) + "\n");
   }
   return 0;

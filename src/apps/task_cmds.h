@@ -8,7 +8,7 @@
 namespace omniumi::app {
 
 struct TaskRunArgs {
-  std::string task, policy, json, video, gl = "osmesa";
+  std::string task, policy, json, video, gains, gl = "osmesa";
   std::uint64_t seed = 0;
   bool trace = false;
   std::vector<std::string> params;  // key=value

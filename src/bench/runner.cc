@@ -9,9 +9,11 @@
 #include <condition_variable>
 #include <deque>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "policy/remote_policy.h"
+#include "sim/gains.h"
 #include "tasks/ref_policies.h"
 #include "tasks/registry.h"
 
@@ -31,6 +33,11 @@ nlohmann::json RunEpisode(const Suite& suite, const EpisodeJob& job, sim::ModelC
     tasks::RunOptions opt;
     opt.gl = gl;
     opt.models = models;
+    std::optional<sim::Gains> gains;
+    if (!suite.gains.empty()) {
+      gains = sim::ParseGains(suite.gains, "--gains");
+      opt.gains = &*gains;
+    }
     const tasks::EpisodeResult r = task->Run(*policy, job.seed, opt);
     nlohmann::json metrics = nlohmann::json::object();
     for (const auto& [k, v] : r.metrics) {

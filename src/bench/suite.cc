@@ -1,13 +1,16 @@
 #include "bench/suite.h"
 
 #include <filesystem>
+#include <fstream>
 #include <set>
+#include <sstream>
 
 #include <yaml-cpp/yaml.h>
 
 #include "core/status.h"
-#include "sim/scene.h"
 #include "policy/remote_policy.h"
+#include "sim/gains.h"
+#include "sim/scene.h"
 #include "tasks/ref_policies.h"
 #include "tasks/registry.h"
 
@@ -30,7 +33,9 @@ nlohmann::json Suite::ToJson() const {
                       {"episodes", r.episodes},
                       {"min_success", r.min_success}});
   }
-  return {{"name", name}, {"seed", seed}, {"rows", rows_j}};
+  nlohmann::json j = {{"name", name}, {"seed", seed}, {"rows", rows_j}};
+  if (!gains.empty()) j["gains"] = gains;
+  return j;
 }
 
 Suite Suite::FromJson(const nlohmann::json& j) {
@@ -47,6 +52,7 @@ Suite Suite::FromJson(const nlohmann::json& j) {
     row.min_success = r.at("min_success").get<double>();
     s.rows.push_back(row);
   }
+  if (j.contains("gains")) s.gains = j.at("gains").get<std::string>();
   return s;
 }
 
@@ -194,6 +200,13 @@ void ApplyOverrides(Suite* suite, const SuiteOverrides& o) {
   if (o.episodes > 0)
     for (auto& r : suite->rows) r.episodes = o.episodes;
   if (o.has_seed) suite->seed = o.seed;
+  if (!o.gains_file.empty()) {
+    (void)sim::LoadGains(o.gains_file);  // checked here, once
+    std::ifstream in(o.gains_file);
+    std::ostringstream text;
+    text << in.rdbuf();
+    suite->gains = text.str();
+  }
   for (const auto& kv : o.params) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos || eq == 0)

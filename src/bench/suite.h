@@ -28,6 +28,7 @@ struct Suite {
   std::string name, description, source;  // source: the file it came from
   std::uint64_t seed = 0;
   std::vector<SuiteRow> rows;
+  std::string gains;  // gains file text every episode runs with (--gains; "" = defaults)
   // What decides the episodes' results (name, seed, rows): run.json keeps it, --resume and
   // merge compare it.
   [[nodiscard]] nlohmann::json ToJson() const;
@@ -49,6 +50,7 @@ struct SuiteOverrides {
   std::uint64_t seed = 0;
   std::vector<std::string> params;  // appended to every row whose task or policy has the key
   std::string only;                 // keep rows whose key contains this text ("" = all)
+  std::string gains_file;           // controller gains for every episode (sim/gains.h)
 };
 // core::UserError when a --param key belongs to no row or --only matches no row.
 void ApplyOverrides(Suite* suite, const SuiteOverrides& o);

@@ -1,5 +1,6 @@
 #include "sim/twin.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -29,7 +30,8 @@ Twin::Twin(const SceneConfig& config, const Options& options) : config_(config) 
   mj_forward(model_.get(), data_.get());
   loop_ = std::make_unique<Loop>(model_.get(), data_.get());
   if (config.arm)
-    WireArm(*config.arm, options.controller.empty() ? config.arm->controller : options.controller);
+    WireArm(*config.arm, options.controller.empty() ? config.arm->controller : options.controller,
+            options.gains);
   if (config.gripper) WireGripper(*config.gripper);
   if (config.hand) WireHand(*config.hand, options.seed);
   const WarningReport w = TakeMujocoWarnings();
@@ -37,7 +39,7 @@ Twin::Twin(const SceneConfig& config, const Options& options) : config_(config) 
   if (!w.last.empty()) last_handler_warning_ = w.last;
 }
 
-void Twin::WireArm(const ArmConfig& arm, const std::string& controller) {
+void Twin::WireArm(const ArmConfig& arm, const std::string& controller, const Gains* gains) {
   const std::string& where = config_.yaml_path;
   robot_ = std::make_unique<control::RobotModel>(
       control::RobotModel::FromUrdfFile(arm.urdf, arm.base_link, arm.tip_link));
@@ -51,6 +53,8 @@ void Twin::WireArm(const ArmConfig& arm, const std::string& controller) {
   arm_state_.Resize(robot_->nq());
   arm_cmd_.Resize(robot_->nq());
   flange_site_ = RequireId(model_.get(), mjOBJ_SITE, arm.flange_site, config_.mjcf_path);
+  for (const auto& name : arm.actuators)
+    arm_actuators_.push_back(RequireId(model_.get(), mjOBJ_ACTUATOR, name, config_.mjcf_path));
   const Eigen::VectorXd home = Eigen::Map<const Eigen::VectorXd>(arm.home.data(), robot_->nq());
   loop_->Add("arm.read", Stage::kRead, arm.rate_hz,
              [this](double t, double) { return arm_->Read(t, &arm_state_); });
@@ -75,6 +79,7 @@ void Twin::WireArm(const ArmConfig& arm, const std::string& controller) {
     specs.hybrid.rot_stiffness = k_rot;
     specs.hybrid.joint_damping = Eigen::VectorXd::Constant(robot_->nq(), 2.0);
     specs.hybrid.tau_rate_limit = arm.tau_rate_limit;
+    if (gains != nullptr) ApplyGains(*gains, &specs.hybrid);
     specs.cartesian.rot_stiffness = k_rot;
     specs.cartesian.tau_rate_limit = arm.tau_rate_limit;
     arm_exec_ = control::MakeExecution(path, *robot_, specs);
@@ -185,7 +190,24 @@ void Twin::WireHand(const HandConfig& h, std::uint64_t seed) {
 
 void Twin::Run(double seconds, const std::function<void()>& after_tick) {
   ScopedMujocoContext ctx(config_.mjcf_path);
-  loop_->Run(seconds, after_tick);
+  if (arm_actuators_.empty()) {
+    loop_->Run(seconds, after_tick);
+  } else {
+    const mjModel* m = model_.get();
+    const mjData* d = data_.get();
+    loop_->Run(seconds, [&] {
+      // Torque saturation: any arm motor at (98 % of) its limit this tick.
+      bool saturated = false;
+      for (const int a : arm_actuators_) {
+        const double lo = m->actuator_ctrlrange[2 * a], hi = m->actuator_ctrlrange[2 * a + 1];
+        const double u = d->ctrl[a];
+        if (m->actuator_ctrllimited[a] && (u >= 0.98 * hi || u <= 0.98 * lo)) saturated = true;
+      }
+      saturated_s_ = saturated ? saturated_s_ + m->opt.timestep : 0.0;
+      longest_saturation_s_ = std::max(longest_saturation_s_, saturated_s_);
+      if (after_tick) after_tick();
+    });
+  }
   const WarningReport w = TakeMujocoWarnings();
   handler_warnings_ += w.count;
   if (!w.last.empty()) last_handler_warning_ = w.last;

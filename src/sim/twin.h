@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -16,6 +17,7 @@
 #include "control/kinematics.h"
 #include "control/robot_model.h"
 #include "hal/types.h"
+#include "sim/gains.h"
 #include "sim/loop.h"
 #include "sim/model.h"
 #include "sim/mujoco_hal.h"
@@ -29,6 +31,7 @@ class Twin {
     std::uint64_t seed = 0;
     std::string controller;        // overrides the scene's arm.controller when not empty
     ModelCache* models = nullptr;  // copy the compiled model from here instead of parsing the file
+    const Gains* gains = nullptr;  // overrides of the arm controller's gains (--gains FILE)
     static Options WithSeed(std::uint64_t s) {
       Options o;
       o.seed = s;
@@ -64,12 +67,15 @@ class Twin {
   // FNV-1a hash of qpos, qvel and time, for determinism checks.
   [[nodiscard]] std::uint64_t StateHash() const;
 
+  // Longest stretch of simulated time (s) with an arm motor at its torque limit.
+  [[nodiscard]] double longest_saturation_s() const { return longest_saturation_s_; }
+
   // MuJoCo warnings (handler calls + mjData counters) since construction.
   [[nodiscard]] int warning_count() const;
   [[nodiscard]] std::string warning_summary() const;
 
  private:
-  void WireArm(const ArmConfig& arm, const std::string& controller);
+  void WireArm(const ArmConfig& arm, const std::string& controller, const Gains* gains);
   void WireGripper(const GripperConfig& gripper);
   void WireHand(const HandConfig& hand, std::uint64_t seed);
 
@@ -92,6 +98,8 @@ class Twin {
   hal::ArmState arm_state_;
   hal::ArmCommand arm_cmd_;
   int flange_site_ = -1;
+  std::vector<int> arm_actuators_;
+  double saturated_s_ = 0.0, longest_saturation_s_ = 0.0;
 
   // Gripper
   std::unique_ptr<MujocoGripper> gripper_;

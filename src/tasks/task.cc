@@ -119,6 +119,7 @@ Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const Run
     throw std::logic_error(task.name() + ": task scenes need an arm and a gripper");
   sim::Twin::Options twin_options = sim::Twin::Options::WithSeed(seed);
   twin_options.models = options.models;
+  twin_options.gains = options.gains;
   twin_ = std::make_unique<sim::Twin>(cfg, twin_options);
   mjModel* m = twin_->mutable_model();
   mjData* d = twin_->data();
@@ -176,8 +177,10 @@ Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const Run
   }
 
   // Targets: the policy's pose for the end of each control period, interpolated at 1 kHz.
-  schedule_ = std::make_unique<control::StiffnessSchedule>(task.schedule_);
-  k_from_ = k_to_ = Eigen::Vector3d::Constant(task.schedule_.k_max);
+  control::StiffnessSchedule::Spec schedule = task.schedule_;
+  if (options.gains != nullptr) sim::ApplyGains(*options.gains, &schedule);
+  schedule_ = std::make_unique<control::StiffnessSchedule>(schedule);
+  k_from_ = k_to_ = Eigen::Vector3d::Constant(schedule.k_max);
   const double hz = policy.control_hz() > 0.0 ? policy.control_hz() : task.policy_hz_;
   period_ = 1.0 / hz;
   twin_->loop().Add("task.target", sim::Stage::kRead, 1000.0, [this](double t, double) {
@@ -283,6 +286,7 @@ EpisodeResult Episode::Finish(const std::string& policy_error) {
   }
   result.metrics["mujoco_warnings"] = twin_->warning_count();
   result.metrics["controller_faults"] = static_cast<double>(twin_->loop().faults());
+  result.metrics["torque_saturation_max_s"] = twin_->longest_saturation_s();
   result.sim_seconds = time();
   if (video_) video_->Commit();
   result.wall_seconds =

@@ -117,6 +117,7 @@ struct RunOptions {
   std::string video;   // "" = none; else .mp4/.avi of the third-person view at 30 fps
   bool trace = false;  // one stderr line per control period: time, TCP, action, gripper, wrench
   sim::ModelCache* models = nullptr;       // shared compiled scene models (the benchmark's workers)
+  const sim::Gains* gains = nullptr;       // controller gains overriding the defaults (--gains)
   bool fisheye = false, depth = false;     // render these even when the policy does not want them
   sim::SensingLog* sensing_log = nullptr;  // every device reading, from the start (recording)
   // Before each executed action: the observation it follows (the latest control period's) and

@@ -112,5 +112,21 @@ TEST(Suite, OverridesApplyToTheRowsThatHaveTheKey) {
   EXPECT_THROW(ApplyOverrides(&t, none), core::UserError);
 }
 
+TEST(Suite, GainsTravelWithTheSuiteIntoRunJson) {
+  Suite suite = LoadSuite("ci");
+  EXPECT_TRUE(suite.gains.empty());
+  EXPECT_FALSE(suite.ToJson().contains("gains"));
+  const std::string path = ::testing::TempDir() + "/gains_" + std::to_string(::getpid()) + ".yaml";
+  std::ofstream(path) << "virtual_target: {k_min: 500}\n";
+  SuiteOverrides o;
+  o.gains_file = path;
+  ApplyOverrides(&suite, o);
+  EXPECT_EQ(suite.gains, "virtual_target: {k_min: 500}\n");
+  const Suite back = Suite::FromJson(suite.ToJson());
+  EXPECT_EQ(back.gains, suite.gains);  // --resume and merge compare it
+  std::ofstream(path) << "virtual_target: {k_min: -5}\n";
+  EXPECT_THROW(ApplyOverrides(&suite, o), core::UserError);
+}
+
 }  // namespace
 }  // namespace omniumi::bench

@@ -1,0 +1,152 @@
+#include "sim/gains.h"
+
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/status.h"
+#include "sim/yaml_node.h"
+
+namespace omniumi::sim {
+
+using control::StiffnessSchedule;
+
+bool Gains::empty() const {
+  return !k_min && !k_max && !f_scale && !shape && !damping_ratio && joint_stiffness.empty() &&
+         joint_damping.empty() && !bilateral_kp && !bilateral_kd && !bilateral_a && !bilateral_b_l;
+}
+
+namespace {
+
+std::optional<double> Opt(YamlNode& n, const std::string& key, double lo, double hi = INFINITY) {
+  if (!n.Has(key)) return std::nullopt;
+  return n.Number(key, std::nullopt, lo, hi);
+}
+
+Gains FromNode(const YAML::Node& root_node, const std::string& where) {
+  if (!root_node || root_node.IsNull())
+    throw core::UserError(where +
+                          ": empty gains file (expected virtual_target, hybrid or bilateral)");
+  YamlNode root(root_node, where, "");
+  Gains g;
+  g.source = where;
+  if (root.Has("virtual_target")) {
+    YamlNode v = root.Child("virtual_target");
+    g.k_min = Opt(v, "k_min", 1e-6);
+    g.k_max = Opt(v, "k_max", 1e-6);
+    g.f_scale = Opt(v, "f_scale", 1e-6);
+    if (v.Has("shape")) {
+      const std::string s = v.String("shape", std::nullopt);
+      if (s == "linear") {
+        g.shape = StiffnessSchedule::Shape::kLinear;
+      } else if (s == "exponential") {
+        g.shape = StiffnessSchedule::Shape::kExponential;
+      } else {
+        v.Fail("shape", "'" + s + "' is not linear or exponential");
+      }
+    }
+    v.Finish();
+    if (g.k_min && g.k_max && *g.k_min > *g.k_max) v.Fail("k_min", "must not exceed k_max");
+  }
+  if (root.Has("hybrid")) {
+    YamlNode h = root.Child("hybrid");
+    g.damping_ratio = Opt(h, "damping_ratio", 0.0, 100.0);
+    if (h.Has("joint_stiffness")) g.joint_stiffness = h.Numbers("joint_stiffness", std::nullopt, 0);
+    if (h.Has("joint_damping")) g.joint_damping = h.Numbers("joint_damping", std::nullopt, 0);
+    h.Finish();
+  }
+  if (root.Has("bilateral")) {
+    YamlNode b = root.Child("bilateral");
+    g.bilateral_kp = Opt(b, "kp", 0.0);
+    g.bilateral_kd = Opt(b, "kd", 0.0);
+    g.bilateral_a = Opt(b, "a", 1e-9);
+    g.bilateral_b_l = Opt(b, "b_l", 0.0);
+    b.Finish();
+  }
+  root.Finish();
+  if (g.empty())
+    throw core::UserError(where + ": sets no gain (expected virtual_target, hybrid or bilateral)");
+  return g;
+}
+
+void Line(std::ostringstream& o, const char* key, const std::optional<double>& v) {
+  if (v) o << "  " << key << ": " << *v << "\n";
+}
+
+void List(std::ostringstream& o, const char* key, const std::vector<double>& v) {
+  if (v.empty()) return;
+  o << "  " << key << ": [";
+  for (size_t i = 0; i < v.size(); ++i) o << (i ? ", " : "") << v[i];
+  o << "]\n";
+}
+
+}  // namespace
+
+Gains LoadGains(const std::string& path) { return FromNode(ParseYamlFile(path), path); }
+
+Gains ParseGains(const std::string& yaml_text, const std::string& where) {
+  YAML::Node n;
+  try {
+    n = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw core::UserError(where + ": invalid YAML: " + e.msg + " (line " +
+                          std::to_string(e.mark.line + 1) + ")");
+  }
+  return FromNode(n, where);
+}
+
+std::string GainsToYaml(const Gains& g, const std::string& comment) {
+  std::ostringstream o;
+  o.precision(10);
+  std::istringstream lines(comment);
+  for (std::string l; std::getline(lines, l);) o << "# " << l << "\n";
+  if (g.k_min || g.k_max || g.f_scale || g.shape) {
+    o << "virtual_target:\n";
+    Line(o, "k_min", g.k_min);
+    Line(o, "k_max", g.k_max);
+    Line(o, "f_scale", g.f_scale);
+    if (g.shape)
+      o << "  shape: " << (*g.shape == StiffnessSchedule::Shape::kLinear ? "linear" : "exponential")
+        << "\n";
+  }
+  if (g.damping_ratio || !g.joint_stiffness.empty() || !g.joint_damping.empty()) {
+    o << "hybrid:\n";
+    Line(o, "damping_ratio", g.damping_ratio);
+    List(o, "joint_stiffness", g.joint_stiffness);
+    List(o, "joint_damping", g.joint_damping);
+  }
+  if (g.bilateral_kp || g.bilateral_kd || g.bilateral_a || g.bilateral_b_l) {
+    o << "bilateral:\n";
+    Line(o, "kp", g.bilateral_kp);
+    Line(o, "kd", g.bilateral_kd);
+    Line(o, "a", g.bilateral_a);
+    Line(o, "b_l", g.bilateral_b_l);
+  }
+  return o.str();
+}
+
+void ApplyGains(const Gains& g, StiffnessSchedule::Spec* s) {
+  if (g.k_min) s->k_min = *g.k_min;
+  if (g.k_max) s->k_max = *g.k_max;
+  if (g.f_scale) s->f_scale = *g.f_scale;
+  if (g.shape) s->shape = *g.shape;
+}
+
+void ApplyGains(const Gains& g, control::HybridImpedanceController::Spec* s) {
+  if (g.damping_ratio) s->damping_ratio = *g.damping_ratio;
+  if (!g.joint_stiffness.empty())
+    s->joint_stiffness = Eigen::Map<const Eigen::VectorXd>(
+        g.joint_stiffness.data(), static_cast<Eigen::Index>(g.joint_stiffness.size()));
+  if (!g.joint_damping.empty())
+    s->joint_damping = Eigen::Map<const Eigen::VectorXd>(
+        g.joint_damping.data(), static_cast<Eigen::Index>(g.joint_damping.size()));
+}
+
+void ApplyGains(const Gains& g, control::BilateralGripper::Spec* s) {
+  if (g.bilateral_kp) s->kp = *g.bilateral_kp;
+  if (g.bilateral_kd) s->kd = *g.bilateral_kd;
+  if (g.bilateral_a) s->a = *g.bilateral_a;
+  if (g.bilateral_b_l) s->b_l = *g.bilateral_b_l;
+}
+
+}  // namespace omniumi::sim
