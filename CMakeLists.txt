@@ -48,6 +48,14 @@ find_package(cppzmq REQUIRED)
 find_package(msgpack REQUIRED CONFIG NAMES msgpack msgpackc-cxx)
 # Datasets (omniumi record): the HDF5 C library.
 find_package(HDF5 REQUIRED COMPONENTS C)
+# Gain tuning (omniumi tune): NLopt. libnlopt-cxx-dev ships nlopt.hpp and NLopt::nlopt_cxx; the C
+# package's config (NLopt::nlopt) may be found first and serves the same header-only C++ API.
+find_package(NLopt REQUIRED CONFIG)
+if(TARGET NLopt::nlopt_cxx)
+  set(OMNIUMI_NLOPT NLopt::nlopt_cxx)
+else()
+  set(OMNIUMI_NLOPT NLopt::nlopt)
+endif()
 # MPI (Debian's OpenMPI) spreads `omniumi bench` over processes under mpirun; on when found.
 find_package(MPI COMPONENTS CXX QUIET)
 option(OMNIUMI_WITH_MPI "Build omniumi bench with MPI (mpirun -n K)" ${MPI_CXX_FOUND})

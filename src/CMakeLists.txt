@@ -27,7 +27,7 @@ omniumi_library(omniumi_sim
   SOURCES sim/mujoco_errors.cc sim/model.cc sim/loop.cc sim/mujoco_hal.cc sim/scene.cc
           sim/scene_config.cc sim/twin.cc sim/sensor_models.cc
           sim/ft_calibration.cc sim/sensing.cc sim/tactile_fit.cc sim/gl_context.cc
-          sim/renderer.cc sim/cameras.cc sim/camera_rig.cc sim/video.cc
+          sim/renderer.cc sim/cameras.cc sim/camera_rig.cc sim/video.cc sim/gains.cc sim/bilateral_rig.cc
   DEPS omniumi_core omniumi_hal omniumi_sensors omniumi_control mujoco::mujoco
   PRIVATE_DEPS yaml-cpp omniumi::opencv_videoio ${CMAKE_DL_LIBS})
 target_compile_definitions(omniumi_sim PUBLIC OMNIUMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -61,10 +61,16 @@ if(OMNIUMI_WITH_MPI)
   target_compile_definitions(omniumi_bench PRIVATE OMNIUMI_WITH_MPI=1)
 endif()
 
+# Gain tuning: problems, the built-in evaluators and the NLopt driver.
+omniumi_library(omniumi_tune
+  SOURCES tune/problem.cc tune/evaluators.cc tune/tuner.cc
+  DEPS omniumi_tasks
+  PRIVATE_DEPS yaml-cpp ${OMNIUMI_NLOPT})
+
 omniumi_library(omniumi_app
   SOURCES apps/cli.cc apps/files.cc apps/render_cmds.cc apps/task_cmds.cc apps/bench_cmds.cc
-          apps/data_cmds.cc
-  DEPS omniumi_sim omniumi_tasks omniumi_bench omniumi_data
+          apps/data_cmds.cc apps/tune_cmds.cc
+  DEPS omniumi_sim omniumi_tasks omniumi_bench omniumi_data omniumi_tune
   PRIVATE_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json omniumi::opencv_imgcodecs)
 target_compile_definitions(omniumi_app PRIVATE OMNIUMI_VERSION="${PROJECT_VERSION}")
 

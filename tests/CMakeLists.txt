@@ -25,6 +25,7 @@ omniumi_test(sim_test
              SOURCES sim/mujoco_errors_test.cc sim/model_test.cc sim/loop_test.cc
                      sim/arm_model_test.cc sim/twin_test.cc sim/scene_config_test.cc
                      sim/control_sim_test.cc sim/sensing_sim_test.cc sim/camera_test.cc
+                     sim/gains_test.cc
              DEPS omniumi_sim omniumi_urdfdom omniumi::opencv_imgcodecs LABEL integration)
 target_compile_definitions(sim_test PRIVATE OMNIUMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 omniumi_test(gl_context_test SOURCES sim/gl_context_test.cc DEPS omniumi_sim LABEL integration
@@ -37,12 +38,18 @@ omniumi_test(bench_unit_test SOURCES bench/stats_test.cc bench/report_test.cc
              DEPS omniumi_bench LABEL unit)
 omniumi_test(bench_test SOURCES bench/suite_test.cc DEPS omniumi_bench LABEL integration)
 
+omniumi_test(tune_test SOURCES tune/tune_test.cc DEPS omniumi_tune LABEL integration)
+if(NOT OMNIUMI_SANITIZE)
+  omniumi_test(tune_whiteboard_test SOURCES tune/tune_whiteboard_test.cc DEPS omniumi_tune
+               LABEL integration)
+endif()
+
 omniumi_test(policy_test SOURCES policy/policy_test.cc DEPS omniumi_policy cppzmq
              LABEL integration)
 target_compile_definitions(policy_test PRIVATE MSGPACK_NO_BOOST)
 
 omniumi_test(cli_test SOURCES apps/cli_test.cc apps/kinematics_cli_test.cc apps/render_cli_test.cc
-                      apps/task_cli_test.cc apps/bench_cli_test.cc
+                      apps/task_cli_test.cc apps/bench_cli_test.cc apps/tune_cli_test.cc
              DEPS omniumi_app omniumi_urdfdom nlohmann_json::nlohmann_json
                   omniumi::opencv_imgcodecs omniumi::opencv_videoio LABEL integration)
 target_include_directories(cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -23,6 +24,7 @@
 #include "apps/files.h"
 #include "apps/render_cmds.h"
 #include "apps/task_cmds.h"
+#include "apps/tune_cmds.h"
 #include "core/status.h"
 #include "sim/cameras.h"
 #include "sim/ft_calibration.h"
@@ -78,7 +80,7 @@ struct RunArgs {
   double seconds = 0.0;
   std::uint64_t seed = 0;
   std::string log;
-  std::string controller;
+  std::string controller, gains;
   std::string video, video_camera = "third", gl = "osmesa", quality = "fast";
   double video_fps = 30.0;
 };
@@ -257,7 +259,12 @@ int CmdRun(const RunArgs& a) {
   if (!a.controller.empty() && !cfg.arm) {
     throw core::UserError("--controller: scene '" + cfg.name + "' has no arm");
   }
-  sim::Twin twin(cfg, {a.seed, a.controller});
+  std::optional<sim::Gains> gains;
+  if (!a.gains.empty()) gains = sim::LoadGains(a.gains);
+  sim::Twin::Options twin_options = sim::Twin::Options::WithSeed(a.seed);
+  twin_options.controller = a.controller;
+  twin_options.gains = gains ? &*gains : nullptr;
+  sim::Twin twin(cfg, twin_options);
   const mjModel* m = twin.model();
   mjData* d = twin.data();
 
@@ -392,6 +399,9 @@ int RunCli(int argc, const char* const* argv) {
                   "Arm execution path: joint (joint impedance), hybrid (the paper's virtual-target "
                   "law), cartesian (franka-style), admittance; default: the scene's")
       ->check(CLI::IsMember({"joint", "hybrid", "cartesian", "admittance"}));
+  run->add_option("--gains", ra.gains,
+                  "Controller gains (YAML: virtual_target, hybrid, bilateral sections; e.g. "
+                  "best.yaml of 'omniumi tune')");
   run->add_option(
       "--video", ra.video,
       "Record an episode video (.mp4 or .avi), rendered offscreen (tasks: third-person, 30 fps)");
@@ -484,6 +494,8 @@ int RunCli(int argc, const char* const* argv) {
   auto* seed_opt = bench->add_option("--seed", ba.seed, "Suite seed (episode k runs seed+k)");
   bench->add_option("--param", ba.params,
                     "key=value for every row whose task or policy has the key (repeatable)");
+  bench->add_option("--gains", ba.gains,
+                    "Controller gains for every episode (YAML, e.g. best.yaml of 'omniumi tune')");
   bench->add_option("--only", ba.only, "Only the rows whose task/policy[label] contains TEXT");
   bench->add_flag("--resume", ba.resume,
                   "Finish the run in --out: skip the episodes episodes.jsonl already has");
@@ -506,6 +518,27 @@ int RunCli(int argc, const char* const* argv) {
   merge->add_option("--out", ma.out, "Directory of the merged run")->required();
   merge->add_option("--baseline", ma.baseline, "Gate the merged run against this baseline");
   merge->add_option("--alpha", ma.alpha, "Level of the gate's test")->default_val(0.05);
+
+  TuneArgs tu;
+  auto* tune =
+      app.add_subcommand("tune",
+                         "Tune controller gains in simulation with NLopt: best.yaml (for --gains), "
+                         "convergence.csv/.png, summary.json with held-out seeds");
+  tune->add_option("--problem", tu.problem,
+                   "Problem name (benchmarks/tune/NAME.yaml; see --list) or a .yaml file");
+  tune->add_option("--algorithm", tu.algorithm,
+                   "NLopt algorithm: bobyqa, neldermead, sbplx, cobyla, praxis (local), crs2, "
+                   "isres, direct (global); default: the problem's");
+  tune->add_option("--budget", tu.budget,
+                   "Evaluations, the initial point included (default: the "
+                   "problem's)")
+      ->check(CLI::Range(1, 100000));
+  tune->add_option("--threads", tu.threads, "Seeds evaluated in parallel (default: one per core)")
+      ->check(CLI::Range(1, 1024));
+  tune->add_option("--seed", tu.seed, "Seed of the optimiser (global algorithms)")->default_val(0);
+  tune->add_option("--out", tu.out, "Results directory");
+  tune->add_flag("--list", tu.list, "List the problems, evaluators, terms and algorithms");
+  tune->add_flag("--no-plot", tu.no_plot, "Skip convergence.png (no matplotlib needed)");
 
   KinematicsArgs ka;
   auto* kin = app.add_subcommand(
@@ -606,6 +639,7 @@ int RunCli(int argc, const char* const* argv) {
             "--task runs its own scene for its own duration: drop --scene/--seconds");
       ta.seed = ra.seed;
       ta.video = ra.video;
+      ta.gains = ra.gains;
       ta.gl = ra.gl;
       return CmdRunTask(ta);
     }
@@ -615,6 +649,7 @@ int RunCli(int argc, const char* const* argv) {
       throw core::UserError("--policy, --param and --json go with --task");
     if (*run) return CmdRun(ra);
     if (*kin) return CmdKinematics(ka);
+    if (*tune) return CmdTune(tu);
     if (*cal) return CmdCalibrateFt(ca);
     if (*fit) return CmdFitTactile(fa);
     if (*render) return CmdRender(rn);

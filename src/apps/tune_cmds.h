@@ -1,0 +1,17 @@
+#pragma once
+// `omniumi tune`: controller gain tuning in simulation (tune/tuner.h).
+
+#include <cstdint>
+#include <string>
+
+namespace omniumi::app {
+
+struct TuneArgs {
+  std::string problem, algorithm, out;
+  int budget = 0, threads = 0;  // 0: the problem's budget; one thread per core
+  std::uint64_t seed = 0;
+  bool list = false, no_plot = false;
+};
+int CmdTune(const TuneArgs& a);
+
+}  // namespace omniumi::app
