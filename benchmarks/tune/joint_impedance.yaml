@@ -12,6 +12,6 @@ weights: {tracking_mm: 0.1, overshoot: 1.0, force_error: 1.0}
 settings: {force_N: 10, stiffness: 2000, contact_stiffness: 1000, surface_z: 0.047}
 train_seeds: [1, 2, 3]
 heldout_seeds: [101, 102, 103]
-algorithm: bobyqa
+algorithm: crs2        # the landscape has a poor local basin at low K_qd: a global search
 budget: 30
 failed_objective: 10
