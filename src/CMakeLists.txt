@@ -67,10 +67,15 @@ omniumi_library(omniumi_tune
   DEPS omniumi_tasks
   PRIVATE_DEPS yaml-cpp ${OMNIUMI_NLOPT})
 
+# Demonstration quality: operator models, the handheld eraser demonstrations, signal distances.
+omniumi_library(omniumi_demo
+  SOURCES demo/signal_distance.cc demo/demonstration.cc demo/study.cc
+  DEPS omniumi_sim nlohmann_json::nlohmann_json)
+
 omniumi_library(omniumi_app
   SOURCES apps/cli.cc apps/files.cc apps/render_cmds.cc apps/task_cmds.cc apps/bench_cmds.cc
-          apps/data_cmds.cc apps/tune_cmds.cc
-  DEPS omniumi_sim omniumi_tasks omniumi_bench omniumi_data omniumi_tune
+          apps/data_cmds.cc apps/tune_cmds.cc apps/demo_cmds.cc
+  DEPS omniumi_sim omniumi_tasks omniumi_bench omniumi_data omniumi_tune omniumi_demo
   PRIVATE_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json omniumi::opencv_imgcodecs)
 target_compile_definitions(omniumi_app PRIVATE OMNIUMI_VERSION="${PROJECT_VERSION}")
 

@@ -44,12 +44,16 @@ if(NOT OMNIUMI_SANITIZE)
                LABEL integration)
 endif()
 
+omniumi_test(demo_unit_test SOURCES demo/signal_distance_test.cc DEPS omniumi_demo LABEL unit)
+omniumi_test(demo_test SOURCES demo/demo_quality_test.cc DEPS omniumi_demo LABEL integration)
+
 omniumi_test(policy_test SOURCES policy/policy_test.cc DEPS omniumi_policy cppzmq
              LABEL integration)
 target_compile_definitions(policy_test PRIVATE MSGPACK_NO_BOOST)
 
 omniumi_test(cli_test SOURCES apps/cli_test.cc apps/kinematics_cli_test.cc apps/render_cli_test.cc
                       apps/task_cli_test.cc apps/bench_cli_test.cc apps/tune_cli_test.cc
+                      apps/demo_cli_test.cc
              DEPS omniumi_app omniumi_urdfdom nlohmann_json::nlohmann_json
                   omniumi::opencv_imgcodecs omniumi::opencv_videoio LABEL integration)
 target_include_directories(cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -21,6 +21,7 @@
 
 #include "apps/bench_cmds.h"
 #include "apps/data_cmds.h"
+#include "apps/demo_cmds.h"
 #include "apps/files.h"
 #include "apps/render_cmds.h"
 #include "apps/task_cmds.h"
@@ -208,9 +209,7 @@ int CmdCalibrateFt(const CalibrateFtArgs& a) {
   const fs::path dir(a.out);
   WriteFileAtomically("--out", dir / "samples.csv", csv.str());
   WriteFileAtomically("--out", dir / "summary.json", j.dump(2) + "\n");
-  const std::string script = sim::DataDir() + "/scripts/plot_ft_calibration.py";
-  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + a.out + "'";
-  const int plot_rc = std::system(cmd.c_str());
+  const int plot_rc = RunPlotScript("plot_ft_calibration.py", a.out);
   std::printf("raw force spread over %d poses (sensor frame): [%.3f, %.3f, %.3f] N\n", a.poses,
               res.raw_spread.x(), res.raw_spread.y(), res.raw_spread.z());
   std::printf("compensated spread:                         [%.3f, %.3f, %.3f] N\n",
@@ -222,12 +221,7 @@ int CmdCalibrateFt(const CalibrateFtArgs& a) {
               res.identified.com.y(), res.identified.com.z());
   std::printf("results: %s/summary.json, %s/samples.csv%s\n", a.out.c_str(), a.out.c_str(),
               plot_rc == 0 ? (", " + a.out + "/forces.png").c_str() : "");
-  if (plot_rc != 0) {
-    std::fprintf(stderr,
-                 "omniumi: plot failed (%s); run scripts/install-deps for python3-matplotlib\n",
-                 cmd.c_str());
-    return 1;
-  }
+  if (plot_rc != 0) return 1;
   return 0;
 }
 
@@ -540,6 +534,25 @@ int RunCli(int argc, const char* const* argv) {
   tune->add_flag("--list", tu.list, "List the problems, evaluators, terms and algorithms");
   tune->add_flag("--no-plot", tu.no_plot, "Skip convergence.png (no matplotlib needed)");
 
+  DemoQualityArgs dq;
+  auto* demo = app.add_subcommand(
+      "demo-quality",
+      "Demonstration quality (paper Sec. 4.2): direct human vs teleoperation without force "
+      "feedback vs OmniUMI, DTW/RMSE to the human on grasp force, F_z and tactile, ablations");
+  demo->add_option("--seeds", dq.seeds, "Demonstrations per setting (seeds)")
+      ->default_val(20)
+      ->check(CLI::Range(1, 10000));
+  demo->add_option("--seed", dq.seed, "First seed")->default_val(0);
+  demo->add_option("--threads", dq.threads, "Demonstrations in parallel (default: one per core)")
+      ->check(CLI::Range(1, 1024));
+  demo->add_option("--ablation-seeds", dq.ablation_seeds,
+                   "Seeds of each ablation (a, visual delay, embodiment)")
+      ->default_val(5)
+      ->check(CLI::Range(1, 10000));
+  demo->add_flag("--no-ablations", dq.no_ablations, "Only the three settings");
+  demo->add_flag("--no-plot", dq.no_plot, "Skip the PNG plots");
+  demo->add_option("--out", dq.out, "Results directory")->required();
+
   KinematicsArgs ka;
   auto* kin = app.add_subcommand(
       "kinematics", "Tip pose, geometric Jacobian and gravity torques of a URDF chain");
@@ -650,6 +663,7 @@ int RunCli(int argc, const char* const* argv) {
     if (*run) return CmdRun(ra);
     if (*kin) return CmdKinematics(ka);
     if (*tune) return CmdTune(tu);
+    if (*demo) return CmdDemoQuality(dq);
     if (*cal) return CmdCalibrateFt(ca);
     if (*fit) return CmdFitTactile(fa);
     if (*render) return CmdRender(rn);

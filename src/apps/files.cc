@@ -2,9 +2,12 @@
 
 #include <unistd.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 
 #include "core/status.h"
+#include "sim/scene.h"
 
 namespace omniumi::app {
 
@@ -31,6 +34,17 @@ void WriteFileAtomically(const std::string& flag, const fs::path& path, std::str
     fs::remove(tmp, ec);
     throw core::UserError(flag + ": cannot write " + path.string());
   }
+}
+
+int RunPlotScript(const std::string& script_name, const std::string& dir) {
+  const std::string script = sim::DataDir() + "/scripts/" + script_name;
+  const std::string cmd = "/usr/bin/python3 '" + script + "' '" + dir + "'";
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0)
+    std::fprintf(stderr,
+                 "omniumi: plot failed (%s); run scripts/install-deps for python3-matplotlib\n",
+                 cmd.c_str());
+  return rc;
 }
 
 }  // namespace omniumi::app

@@ -16,4 +16,8 @@ void RequireParentDirectory(const std::string& flag, const std::string& path);
 void WriteFileAtomically(const std::string& flag, const std::filesystem::path& path,
                          std::string_view bytes);
 
+// Runs scripts/NAME (a matplotlib script under the data dir) on an output directory with
+// Debian's python3; 0 or, after a one-line stderr note on what to install, its exit status.
+int RunPlotScript(const std::string& script_name, const std::string& dir);
+
 }  // namespace omniumi::app

@@ -1,6 +1,5 @@
 #include "apps/render_cmds.h"
 
-
 #include <chrono>
 #include <cstdio>
 #include <filesystem>

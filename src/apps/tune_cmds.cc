@@ -195,15 +195,7 @@ int CmdTune(const TuneArgs& a) {
                 r.heldout_initial.terms.count(t) ? r.heldout_initial.terms.at(t) : NAN,
                 r.heldout_best.terms.count(t) ? r.heldout_best.terms.at(t) : NAN);
   int plot_rc = 0;
-  if (!a.no_plot) {
-    const std::string script = sim::DataDir() + "/scripts/plot_tune.py";
-    const std::string cmd = "/usr/bin/python3 '" + script + "' '" + a.out + "'";
-    plot_rc = std::system(cmd.c_str());
-    if (plot_rc != 0)
-      std::fprintf(stderr,
-                   "omniumi: plot failed (%s); run scripts/install-deps for python3-matplotlib\n",
-                   cmd.c_str());
-  }
+  if (!a.no_plot) plot_rc = RunPlotScript("plot_tune.py", a.out);
   std::printf("results: %s/best.yaml, convergence.csv, summary.json%s\n", a.out.c_str(),
               a.no_plot || plot_rc != 0 ? "" : ", convergence.png");
   return plot_rc == 0 ? 0 : 1;
