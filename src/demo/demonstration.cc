@@ -73,7 +73,7 @@ Eigen::Vector3d Lerp(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double 
 }
 
 // The timeline (s after the start; the device settles for the first 0.5 s).
-constexpr double kDescend = 0.5, kGrasp = 2.5, kLift = 4.0, kCarry = 5.0, kPress = 7.0;  // NOLINT
+constexpr double kDescend = 0.5, kGrasp = 2.5, kLift = 4.0, kCarry = 5.0, kPress = 7.0;
 constexpr double kStrokes = 9.0, kStrokesEnd = 14.0, kLiftOff = 14.5, kBack = 15.5;
 constexpr double kLower = 17.5, kRelease = 18.7, kLeave = 19.5, kEnd = 20.5;
 

@@ -21,8 +21,8 @@ TEST(SignalDistance, DtwForgivesTimingButNotShape) {
   EXPECT_EQ(Dtw(ref, ref), 0.0);
   const auto late = Pulse(200, 60, 40, 8.0);  // the same pulse 10 samples later
   EXPECT_LT(Dtw(ref, late), 0.05);
-  EXPECT_GT(Rmse(ref, late), 2.0);               // RMSE punishes the shift
-  const auto harder = Pulse(200, 50, 40, 24.0);  // 3x the force
+  EXPECT_GT(Rmse(ref, late), 2.0);                       // RMSE punishes the shift
+  const auto harder = Pulse(200, 50, 40, 24.0);          // 3x the force
   EXPECT_NEAR(Dtw(ref, harder), 16.0 * 40 / 200, 1e-9);  // 16 N more over 40 of 200 samples
   // Symmetric, and different lengths are fine.
   EXPECT_DOUBLE_EQ(Dtw(ref, harder), Dtw(harder, ref));
