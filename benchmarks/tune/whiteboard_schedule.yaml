@@ -9,7 +9,7 @@ params:
   f_scale: {lo: 1, hi: 40, initial: 30, log: true}             # N (exponential schedule)
   damping_ratio: {lo: 0.1, hi: 2.0, initial: 0.15}              # hybrid law's zeta
 weights: {residual: 1.0, force_error: 1.0, oscillation: 1.0}
-settings: {press_force_N: 10, exponential: 1, max_saturation_s: 0.5}
+settings: {press_force_N: 10, max_saturation_s: 0.5}
 train_seeds: [1000, 1001]
 heldout_seeds: [2000, 2001]
 algorithm: bobyqa

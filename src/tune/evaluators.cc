@@ -46,8 +46,8 @@ double MinJerk(double s) {
   return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
 }
 
-// (1) Whiteboard erasing: the virtual target's stiffness schedule and the hybrid law's damping
-// ratio, scored on full episodes of the task with the reference policy ref-wrench.
+// (1) Whiteboard erasing: the virtual target's (exponential) stiffness schedule and the hybrid
+// law's damping ratio, scored on full episodes of the task with the reference policy ref-wrench.
 class WhiteboardSchedule final : public Evaluator {
  public:
   std::vector<std::string> param_names() const override {
@@ -60,7 +60,7 @@ class WhiteboardSchedule final : public Evaluator {
         {"oscillation", "RMS of the 1 kHz normal force about its 0.1 s means, / press_force_N"}};
   }
   std::map<std::string, double> default_settings() const override {
-    return {{"press_force_N", 10.0}, {"exponential", 1.0}, {"max_saturation_s", 0.5}};
+    return {{"press_force_N", 10.0}, {"max_saturation_s", 0.5}};
   }
   Score Evaluate(const ProblemSpec& spec, const std::vector<double>& x,
                  std::uint64_t seed) const override {
@@ -68,9 +68,7 @@ class WhiteboardSchedule final : public Evaluator {
     auto policy = tasks::MakeReferencePolicy("ref-wrench");
     const double target = spec.Setting("press_force_N");
     policy->params().Set("press_force_N", target);
-    sim::Gains gains = ToGains(x);
-    if (spec.Setting("exponential") == 0.0)
-      gains.shape = control::StiffnessSchedule::Shape::kLinear;
+    const sim::Gains gains = ToGains(x);
     tasks::RunOptions opt;
     opt.models = &models_;
     opt.gains = &gains;
