@@ -8,6 +8,7 @@
 
 #include "control/bilateral_gripper.h"
 #include "core/rng.h"
+#include "sim/bilateral_rig.h"
 #include "sim/loop.h"
 #include "sim/model.h"
 #include "sim/mujoco_errors.h"
@@ -153,6 +154,7 @@ DemoTrace RunDemonstration(const OperatorModel& op, std::uint64_t seed,
       m, d, {"master_trigger", false, "master_motor", bs.k_tau_master, 1.0, 0.0, 0.0}, src);
   const int master_act = sim::RequireId(m, mjOBJ_ACTUATOR, "master_motor", src);
   sim::MujocoForceTorque ft(m, d, "ft_force", "ft_torque", src);
+  const int ft_site = m->sensor_objid[sim::RequireId(m, mjOBJ_SENSOR, "ft_force", src)];
   sim::Loop loop(m, d);
   sim::SensingStack::Spec ss;
   ss.profile = sim::LoadSensorProfile(sim::DefaultSensorProfilePath());
@@ -190,24 +192,20 @@ DemoTrace RunDemonstration(const OperatorModel& op, std::uint64_t seed,
   });
   loop.Add("demo.operator", sim::Stage::kUpdate, 1000.0, [&](double t, double) {
     // What there is to perceive.
-    double grasp_f = 0.0, press_f = 0.0;
+    const double grasp_f = sim::PadGraspForce(m, d, pad_l, pad_r);
+    double press_f = 0.0;
     for (int i = 0; i < d->ncon; ++i) {
       const mjContact& c = d->contact[i];
+      if (!((c.geom1 == felt_geom && c.geom2 == board_geom) ||
+            (c.geom2 == felt_geom && c.geom1 == board_geom)))
+        continue;
       mjtNum f6[6];
-      const bool pad = c.geom1 == pad_l || c.geom2 == pad_l || c.geom1 == pad_r || c.geom2 == pad_r;
-      const bool wipe = (c.geom1 == felt_geom && c.geom2 == board_geom) ||
-                        (c.geom2 == felt_geom && c.geom1 == board_geom);
-      if (!pad && !wipe) continue;
       mj_contactForce(m, d, i, f6);
-      if (pad) grasp_f += 0.5 * f6[0];
-      if (wipe) press_f += f6[0];
+      press_f += f6[0];
     }
     if (press_f > 0.5) on_board = true;
     const Eigen::Vector3d ft_world =
-        Eigen::Map<const Eigen::Matrix3d>(
-            d->site_xmat + 9 * m->sensor_objid[mj_name2id(m, mjOBJ_SENSOR, "ft_force")])
-            .transpose() *
-        w.w.head<3>();
+        Eigen::Map<const Eigen::Matrix3d>(d->site_xmat + 9 * ft_site).transpose() * w.w.head<3>();
     felt_grasp.Push(grasp_f);
     felt_torque.Push(-d->actuator_force[master_act]);
     const double handle_f = ft0 - ft_world.z();  // load change felt through the handle

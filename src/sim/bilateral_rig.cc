@@ -63,17 +63,21 @@ double BilateralRig::slave_torque_limit() const {
 }
 
 double BilateralRig::grasp_force() const {
+  return PadGraspForce(m_.get(), d_.get(), pad_left_, pad_right_);
+}
+
+double PadGraspForce(const mjModel* m, const mjData* d, int pad_left, int pad_right) {
   double f = 0.0;
-  for (int i = 0; i < d_->ncon; ++i) {
-    const mjContact& c = d_->contact[i];
-    const bool left = c.geom1 == pad_left_ || c.geom2 == pad_left_;
-    const bool right = c.geom1 == pad_right_ || c.geom2 == pad_right_;
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    const bool left = c.geom1 == pad_left || c.geom2 == pad_left;
+    const bool right = c.geom1 == pad_right || c.geom2 == pad_right;
     if (!left && !right) continue;
     mjtNum w[6];
-    mj_contactForce(m_.get(), d_.get(), i, w);
+    mj_contactForce(m, d, i, w);
     f += w[0];
   }
-  return 0.5 * f;  // the two pads squeeze with the same force: one of them is the grasp force
+  return 0.5 * f;
 }
 
 }  // namespace omniumi::sim

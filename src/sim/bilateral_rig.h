@@ -17,6 +17,10 @@
 
 namespace omniumi::sim {
 
+// Privileged: the grasp force of the gripper's pads (N): half the normal force of all their
+// contacts (the two pads squeeze with the same force).
+double PadGraspForce(const mjModel* m, const mjData* d, int pad_left, int pad_right);
+
 class BilateralRig {
  public:
   struct Operator {
