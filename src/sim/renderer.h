@@ -34,7 +34,18 @@ struct PinholeView {
   int x = 0, y = 0, w = 0, h = 0;
 };
 
-class Renderer {
+// Where a task paints its surface state (e.g. ink on a board) as texture pixels: a Renderer, or
+// a recording of them for rendering later (sim/film.h).
+class TextureSink {
+ public:
+  virtual ~TextureSink() = default;
+  // The model whose textures are painted (texture sizes: tex_width x tex_height x 3).
+  [[nodiscard]] virtual const mjModel* model() const = 0;
+  // Replaces texture `texid`'s RGB pixels.
+  virtual void UploadTexture(int texid, const unsigned char* rgb) = 0;
+};
+
+class Renderer final : public TextureSink {
  public:
   // Copies the model (so the settings can change its offscreen options) and makes the context.
   // core::UserError if the backend cannot start.
@@ -47,7 +58,7 @@ class Renderer {
   [[nodiscard]] int buffer_height() const { return con_.offHeight; }
   [[nodiscard]] GlBackend backend() const { return gl_->backend(); }
   [[nodiscard]] const std::string& gl_description() const { return gl_->description(); }
-  [[nodiscard]] const mjModel* model() const { return model_.get(); }
+  [[nodiscard]] const mjModel* model() const override { return model_.get(); }
   // core::UserError "<what>: W x H exceeds the offscreen buffer ..." when it does not fit.
   void CheckFits(int width, int height, const std::string& what) const;
 
@@ -61,7 +72,7 @@ class Renderer {
   void DrawMujocoCamera(mjData* d, int camera_id, int width, int height);
   // Replaces texture `texid`'s RGB pixels (tex_width x tex_height x 3, as in the model) in the
   // renderer's model copy and on the GPU, e.g. a task's changing surface state.
-  void UploadTexture(int texid, const unsigned char* rgb);
+  void UploadTexture(int texid, const unsigned char* rgb) override;
   // Reads the w x h rectangle at the origin; rows bottom-up (OpenGL). Either pointer may be null.
   void Read(int width, int height, unsigned char* rgb, float* depth);
 

@@ -19,12 +19,14 @@ VideoRecorder::VideoRecorder(const std::string& path, double fps, int width, int
   const fs::path p(path);
   const std::string ext = p.extension().string();
   int fourcc = 0;
-  if (ext == ".mp4") {
-    fourcc = cv::VideoWriter::fourcc('m', 'p', '4', 'v');
+  if (ext == ".webm") {
+    fourcc = cv::VideoWriter::fourcc('V', 'P', '8', '0');  // plays in every browser
+  } else if (ext == ".mp4") {
+    fourcc = cv::VideoWriter::fourcc('a', 'v', 'c', '1');  // H.264: browsers play it
   } else if (ext == ".avi") {
     fourcc = cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
   } else {
-    throw UserError("--video " + path + ": expected a .mp4 or .avi file name");
+    throw UserError("--video " + path + ": expected a .webm, .mp4 or .avi file name");
   }
   const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
   std::error_code ec;
@@ -35,7 +37,11 @@ VideoRecorder::VideoRecorder(const std::string& path, double fps, int width, int
   name.append(p.stem().string()).append(".partial-").append(std::to_string(getpid())).append(ext);
   tmp_ = (dir / name).string();
   writer_ = std::make_unique<cv::VideoWriter>();
-  if (!writer_->open(tmp_, cv::CAP_FFMPEG, fourcc, fps, cv::Size(width, height), true))
+  bool open = writer_->open(tmp_, cv::CAP_FFMPEG, fourcc, fps, cv::Size(width, height), true);
+  if (!open && ext == ".mp4")  // an FFmpeg without an H.264 encoder: MPEG-4 part 2
+    open = writer_->open(tmp_, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps,
+                         cv::Size(width, height), true);
+  if (!open)
     throw UserError("--video " + path + ": OpenCV's FFmpeg writer cannot open " + tmp_ +
                     " (run scripts/install-deps; is the directory writable?)");
 }

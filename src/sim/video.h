@@ -13,7 +13,9 @@ namespace omniumi::sim {
 
 class VideoRecorder {
  public:
-  // path must end in .mp4 (MPEG-4 part 2) or .avi (Motion JPEG); core::UserError if it does not
+  // path must end in .mp4 (H.264, which browsers play; MPEG-4 part 2 where FFmpeg has no H.264
+  // encoder), .webm (VP8, twice as slow to encode) or .avi (Motion JPEG); core::UserError if it
+  // does not
   // or if the writer cannot open.
   VideoRecorder(const std::string& path, double fps, int width, int height);
   ~VideoRecorder();

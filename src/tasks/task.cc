@@ -7,6 +7,7 @@
 
 #include "core/status.h"
 #include "sim/cameras.h"
+#include "sim/film.h"
 #include "sim/model.h"
 #include "sim/mujoco_hal.h"
 #include "sim/scene.h"
@@ -106,7 +107,7 @@ Eigen::Isometry3d Interpolate(const Eigen::Isometry3d& a, const Eigen::Isometry3
 }  // namespace
 
 Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const RunOptions& options)
-    : task_(task), wall0_(std::chrono::steady_clock::now()) {
+    : task_(task), wall0_(std::chrono::steady_clock::now()), options_(options) {
   result_.task = task.name();
   result_.policy = policy.name();
   result_.seed = seed;
@@ -168,11 +169,28 @@ Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const Run
     video_ = std::make_unique<sim::VideoRecorder>(options.video, 30.0, 640, 480);
     frame_.resize(640 * 480 * 3);
     twin_->loop().Add("task.video", sim::Stage::kRead, 30.0, [this](double t, double) {
-      task_.Visualize(&rig_->renderer());
+      Paint(&rig_->renderer(), &rig_drawn_);
       hal::ImageView v{640, 480, 3, frame_.data(), nullptr};
       const core::Status st = third_->Grab(t, &v);
       if (st.ok()) video_->Write(frame_.data());
       return st;
+    });
+  }
+
+  // The film for videos decided at the end: the same ticks a live video grabs.
+  if (!options.film_cameras.empty()) {
+    for (const auto& c : options.film_cameras)
+      if (c != "third" && c != "fisheye")
+        throw UserError("video camera '" + c + "': expected third or fisheye");
+    if (!(options.film_fps > 0.0 && options.film_fps <= 120.0))
+      throw UserError("video fps " + std::to_string(options.film_fps) + ": expected (0, 120]");
+    film_ = std::make_unique<sim::Film>(m);
+    fisheye_profile_ = profile.fisheye;
+    model_name_ = cfg.mjcf_path;
+    twin_->loop().Add("task.film", sim::Stage::kRead, options.film_fps, [this](double t, double) {
+      Paint(film_.get(), &film_drawn_);
+      film_->Capture(t, twin_->data());
+      return core::Status::Ok();
     });
   }
 
@@ -217,6 +235,13 @@ Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const Run
 
 Episode::~Episode() = default;
 
+void Episode::Paint(sim::TextureSink* sink, long* drawn) {
+  const long v = task_.texture_version();
+  if (v == *drawn) return;
+  task_.PaintTextures(sink);
+  *drawn = v;
+}
+
 double Episode::time() const { return twin_->data()->time - t0_; }
 
 bool Episode::done() const {
@@ -232,7 +257,7 @@ bool Episode::timed_out() const {
 const TaskObservation& Episode::Observe() {
   const mjData* d = twin_->data();
   obs_.t = time();
-  if (rig_) task_.Visualize(&rig_->renderer());
+  if (rig_) Paint(&rig_->renderer(), &rig_drawn_);
   sensing_->Assemble(d->time, &obs_.frame);
   obs_.tcp = T_start_.inverse() * *twin_->TcpPose();
   obs_.gripper_width = twin_->gripper_state().width;
@@ -289,6 +314,28 @@ EpisodeResult Episode::Finish(const std::string& policy_error) {
   result.metrics["torque_saturation_max_s"] = twin_->longest_saturation_s();
   result.sim_seconds = time();
   if (video_) video_->Commit();
+  if (film_ && options_.video_path) {
+    // A video that cannot be written is reported, never a reason to lose the result.
+    for (const auto& camera : options_.film_cameras) {
+      const std::string path = options_.video_path(result, camera);
+      if (path.empty()) continue;
+      try {
+        sim::FilmVideo v;
+        v.path = path;
+        v.camera = camera;
+        v.width = options_.film_width;
+        v.height = options_.film_height;
+        v.fps = options_.film_fps;
+        v.backend = options_.gl;
+        v.fisheye = fisheye_profile_;
+        v.model_name = model_name_;
+        sim::RenderFilm(twin_->model(), *film_, v);
+        result.videos.push_back(path);
+      } catch (const std::exception& e) {
+        result.video_error = e.what();
+      }
+    }
+  }
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
   return result;

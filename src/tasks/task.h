@@ -31,8 +31,9 @@
 #include "tasks/action.h"
 
 namespace omniumi::sim {
+class Film;
 class VideoRecorder;
-}
+}  // namespace omniumi::sim
 
 namespace omniumi::tasks {
 
@@ -110,6 +111,8 @@ struct EpisodeResult {
   std::string outcome, reason;
   std::map<std::string, double> metrics;
   double sim_seconds = 0.0, wall_seconds = 0.0;
+  std::vector<std::string> videos;  // the filmed videos written (RunOptions::video_path)
+  std::string video_error;          // why one could not be written ("" = none)
 };
 
 struct RunOptions {
@@ -123,6 +126,15 @@ struct RunOptions {
   // Before each executed action: the observation it follows (the latest control period's) and
   // the action (recording). Costs an observation per control period.
   std::function<void(const TaskObservation&, const Action&)> on_step;
+  // Videos decided once the result is known (a benchmark keeps those of failed episodes): the
+  // episode is filmed at film_fps from the start (sim/film.h: poses copied, nothing rendered
+  // while it runs) and, after Finish, each camera's video is rendered where
+  // video_path(result, camera) names a file ("" = none). Cameras: third (film_width x
+  // film_height) and fisheye (the profile's size).
+  std::vector<std::string> film_cameras;  // empty = no film
+  double film_fps = 30.0;
+  int film_width = 480, film_height = 360;
+  std::function<std::string(const EpisodeResult&, const std::string& camera)> video_path;
 };
 
 // A column of the task's table in the paper's layout (benchmark summaries): the mean of a
@@ -168,9 +180,12 @@ class Task {
   [[nodiscard]] virtual double hold_width() const { return -1.0; }
   // After settling, before the policy's first step (e.g. switch off start-up welds).
   virtual void Start(mjModel* /*m*/, mjData* /*d*/) {}
-  // Before images are taken (each control period and video frame): show task state that is not
-  // geometry, e.g. ink on a board as a texture.
-  virtual void Visualize(sim::Renderer* /*renderer*/) {}
+  // Task state that is not geometry, shown as textures (e.g. ink on a board): a number that
+  // changes whenever it changes, and painting it. Before images are taken (each control
+  // period, video frame and film frame) the episode repaints each renderer or film whose
+  // version is behind.
+  [[nodiscard]] virtual long texture_version() const { return 0; }
+  virtual void PaintTextures(sim::TextureSink* /*sink*/) {}
 
   friend class Episode;
   // Shared randomisation helpers.
@@ -224,6 +239,13 @@ class Episode {
   std::unique_ptr<sim::ThirdPersonCamera> third_;
   std::unique_ptr<sim::VideoRecorder> video_;
   std::vector<unsigned char> frame_;
+  // Paints the task's textures into `sink` when *drawn is behind the task's version.
+  void Paint(sim::TextureSink* sink, long* drawn);
+  long rig_drawn_ = -1, film_drawn_ = -1;
+  std::unique_ptr<sim::Film> film_;
+  RunOptions options_;
+  sim::FisheyeProfile fisheye_profile_;
+  std::string model_name_;
   std::unique_ptr<control::StiffnessSchedule> schedule_;
   bool active_ = false;
   Eigen::Isometry3d from_ = Eigen::Isometry3d::Identity(), to_ = from_, T_start_ = from_;

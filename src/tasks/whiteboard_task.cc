@@ -96,7 +96,6 @@ void WhiteboardTask::Begin(const mjModel*, mjData*) {
   wiped_m_ = window_sum_ = window_sq_ = max_force_ = 0;
   window_n_ = 0;
   windows_.clear();
-  drawn_version_ = -1;
   ink_version_ = 0;
 }
 
@@ -164,9 +163,9 @@ void WhiteboardTask::Monitor(double t, const mjModel* m, const mjData* d) {
 
 bool WhiteboardTask::Done(double t) const { return rest_since_ >= 0 && t - rest_since_ > 0.5; }
 
-void WhiteboardTask::Visualize(sim::Renderer* renderer) {
-  if (ink_tex_ < 0 || renderer == nullptr || drawn_version_ == ink_version_) return;
-  const mjModel* m = renderer->model();
+void WhiteboardTask::PaintTextures(sim::TextureSink* sink) {
+  if (ink_tex_ < 0 || sink == nullptr) return;
+  const mjModel* m = sink->model();
   const int w = m->tex_width[ink_tex_], h = m->tex_height[ink_tex_];
   std::vector<unsigned char> rgb(static_cast<size_t>(3 * w * h));
   for (int r = 0; r < h; ++r) {
@@ -181,8 +180,7 @@ void WhiteboardTask::Visualize(sim::Renderer* renderer) {
       px[2] = ink ? 35 : 247;
     }
   }
-  renderer->UploadTexture(ink_tex_, rgb.data());
-  drawn_version_ = ink_version_;
+  sink->UploadTexture(ink_tex_, rgb.data());
 }
 
 void WhiteboardTask::Finish(const mjModel*, const mjData* d, EpisodeResult* r) {

@@ -38,7 +38,8 @@ class WhiteboardTask final : public Task {
   [[nodiscard]] bool Done(double t) const override;
   void Finish(const mjModel* m, const mjData* d, EpisodeResult* r) override;
   [[nodiscard]] double time_limit() const override { return 50.0; }
-  void Visualize(sim::Renderer* renderer) override;
+  [[nodiscard]] long texture_version() const override { return ink_version_; }
+  void PaintTextures(sim::TextureSink* sink) override;
 
  private:
   struct Window {
@@ -57,7 +58,8 @@ class WhiteboardTask final : public Task {
   Eigen::Vector2d last_pad_ = Eigen::Vector2d::Zero();
   double first_contact_ = -1, last_contact_ = -1, rest_since_ = -1, wiped_m_ = 0;
   double window_sum_ = 0, window_sq_ = 0, max_force_ = 0;
-  int window_n_ = 0, drawn_version_ = -1, ink_version_ = 0;
+  int window_n_ = 0;
+  long ink_version_ = 0;
   std::vector<Window> windows_;
 };
 
