@@ -35,6 +35,7 @@ omniumi_test(tasks_unit_test SOURCES tasks/metrics_test.cc tasks/ink_test.cc DEP
 omniumi_test(tasks_test SOURCES tasks/task_test.cc DEPS omniumi_tasks LABEL integration)
 
 omniumi_test(bench_unit_test SOURCES bench/stats_test.cc bench/report_test.cc
+                             bench/html_report_test.cc
              DEPS omniumi_bench LABEL unit)
 omniumi_test(bench_test SOURCES bench/suite_test.cc DEPS omniumi_bench LABEL integration)
 

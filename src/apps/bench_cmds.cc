@@ -18,6 +18,7 @@
 
 #include "apps/files.h"
 #include "bench/cluster.h"
+#include "bench/html_report.h"
 #include "bench/report.h"
 #include "bench/runner.h"
 #include "bench/suite.h"
@@ -179,9 +180,12 @@ std::vector<json> Dedupe(const std::vector<json>& recs, const std::string& where
     const int o = r.at("ordinal").get<int>();
     auto [it, fresh] = by.emplace(o, r);
     if (!fresh) {
+      // Wall time and which videos were kept depend on the machine and the completion order.
       json a = it->second, b = r;
-      a.erase("wall_seconds");
-      b.erase("wall_seconds");
+      for (const char* k : {"wall_seconds", "videos", "video_error"}) {
+        a.erase(k);
+        b.erase(k);
+      }
       if (a != b)
         throw UserError(where + ": two different results for " + r.at("row").get<std::string>() +
                         " episode " + std::to_string(r.at("index").get<int>()));
@@ -198,10 +202,32 @@ struct Outputs {
   bool gated = false;
 };
 
-// summary.json, summary.md, junit.xml (and the gate) from all records of the run.
+// report.html of a run directory from what it holds: run.json's suite, the records, gate.json
+// (or `gate`), timing.json.
+void WriteHtmlReport(const fs::path& dir, const json& suite_json, const json& summary,
+                     const std::vector<json>& recs, const bench::GateResult* gate,
+                     const std::string& baseline, const std::string& note) {
+  bench::HtmlReportInput in;
+  in.suite = suite_json;
+  in.summary = summary;
+  in.episodes = recs;
+  in.gate = gate;
+  in.baseline = baseline;
+  std::error_code ec;
+  if (fs::exists(dir / "timing.json", ec)) {
+    std::ifstream is(dir / "timing.json");
+    in.timing = json::parse(is, nullptr, false);
+    if (in.timing.is_discarded()) in.timing = nullptr;
+  }
+  in.note = note;
+  WriteFileAtomically("--out", dir / "report.html", bench::HtmlReport(in));
+}
+
+// summary.json, summary.md, junit.xml, gate.json (and the gate) and report.html from all
+// records of the run.
 Outputs WriteOutputs(const fs::path& dir, const bench::Suite& suite, const std::vector<json>& recs,
-                     const std::string& baseline, bool update_baseline, double alpha,
-                     double wall_s) {
+                     const std::string& baseline, bool update_baseline, double alpha, double wall_s,
+                     const std::string& note = "") {
   Outputs o;
   o.summary = bench::Summarize(suite, recs);
   WriteFileAtomically("--out", dir / "summary.json", o.summary.dump(2) + "\n");
@@ -209,6 +235,8 @@ Outputs WriteOutputs(const fs::path& dir, const bench::Suite& suite, const std::
   if (!baseline.empty() && !update_baseline) {
     o.gate = bench::CheckBaseline(o.summary, ReadJsonFile(baseline, "--baseline"), baseline, alpha);
     o.gated = true;
+    WriteFileAtomically("--out", dir / "gate.json",
+                        bench::GateToJson(o.gate, baseline).dump(2) + "\n");
   }
   WriteFileAtomically("--out", dir / "junit.xml",
                       bench::JUnitXml(o.summary, o.gated ? &o.gate : nullptr, wall_s));
@@ -218,7 +246,26 @@ Outputs WriteOutputs(const fs::path& dir, const bench::Suite& suite, const std::
     WriteFileAtomically("--baseline", baseline,
                         bench::MakeBaseline(o.summary, alpha).dump(2) + "\n");
   }
+  WriteHtmlReport(dir, suite.ToJson(), o.summary, recs, o.gated ? &o.gate : nullptr, baseline,
+                  note);
   return o;
+}
+
+// "WxH", both even (H.264) in [16, 4096].
+std::pair<int, int> ParseSize(const std::string& flag, const std::string& s) {
+  int w = 0, h = 0;
+  char extra = 0;
+  if (std::sscanf(s.c_str(), "%dx%d%c", &w, &h, &extra) != 2 || w < 16 || h < 16 || w > 4096 ||
+      h > 4096 || w % 2 != 0 || h % 2 != 0)
+    throw UserError(flag + " " + s + ": expected WxH, e.g. 480x360 (even, 16 to 4096 each)");
+  return {w, h};
+}
+
+// Rewrites episodes.jsonl whole (a temporary renamed into place), e.g. after pruning videos.
+void RewriteEpisodes(const fs::path& path, const std::vector<json>& recs) {
+  std::string lines;
+  for (const auto& r : recs) lines += r.dump() + "\n";
+  WriteFileAtomically("--out", path, lines);
 }
 
 // Prints the tables and the gate's verdict; the exit code.
@@ -244,7 +291,8 @@ int Report(const fs::path& dir, const Outputs& o, const std::string& baseline, b
     if (!o.gate.passed()) code = 1;
   }
   if (updated) std::printf("baseline written: %s\n", baseline.c_str());
-  std::printf("results: %s (episodes.jsonl, summary.json, summary.md, junit.xml)\n", dir.c_str());
+  std::printf("results: %s (report.html, episodes.jsonl, summary.json, summary.md, junit.xml)\n",
+              dir.c_str());
   return code;
 }
 
@@ -267,6 +315,12 @@ int CmdBench(const BenchArgs& a) {
   bench::ApplyOverrides(&suite, ov);
   const auto [shard_i, shard_n] = ParseShard(a.shard);
   const sim::GlBackend gl = sim::ParseGlBackend(a.gl);
+  bench::VideoPicker::Spec video_spec;
+  video_spec.mode = a.videos;
+  video_spec.per_row = a.videos_per_row;
+  video_spec.cameras = a.video_cameras;
+  std::tie(video_spec.width, video_spec.height) = ParseSize("--video-size", a.video_size);
+  video_spec.fps = a.video_fps;
   const int threads = a.threads > 0
                           ? a.threads
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
@@ -300,6 +354,12 @@ int CmdBench(const BenchArgs& a) {
                           "/run.json is another suite, seed, episode count or shard than this "
                           "command; rerun it with the same options");
         previous = Dedupe(ReadEpisodes(log_path, true), log_path.string());
+        // Videos a killed run was writing (sim/video.h's temporaries) go; their episodes rerun.
+        for (const auto& e : fs::directory_iterator(dir / "videos", ec)) {
+          const std::string name = e.path().filename().string();
+          if (name.starts_with(".") && name.find(".partial-") != std::string::npos)
+            fs::remove(e.path(), ec);
+        }
       } else {
         fs::create_directories(dir, ec);
         if (ec || !fs::is_directory(dir)) throw UserError("--out: cannot create " + dir.string());
@@ -325,6 +385,9 @@ int CmdBench(const BenchArgs& a) {
     if (static_cast<int>(i % static_cast<std::size_t>(cluster->size())) == cluster->rank())
       mine.push_back(todo[i]);
 
+  std::vector<json> previous_records;
+  for (const auto& r : hello.at("previous")) previous_records.push_back(r);
+  bench::VideoPicker videos(suite, video_spec, dir.string(), previous_records);
   std::vector<json> records = previous;
   std::unique_ptr<EpisodeLog> log;
   std::unique_ptr<Progress> progress;
@@ -359,7 +422,7 @@ int CmdBench(const BenchArgs& a) {
         else
           cluster->Send(rec.dump());
       },
-      pump);
+      pump, &videos);
   if (!root) {
     cluster->Done();
     return cluster->AgreeExitCode(0);
@@ -375,9 +438,16 @@ int CmdBench(const BenchArgs& a) {
                        {"episodes_per_s", wall > 0 ? ran / wall : 0.0},
                        {"sim_seconds_per_wall_second", wall > 0 ? sim_s / wall : 0.0},
                        {"threads", threads},
-                       {"ranks", cluster->size()}};
+                       {"ranks", cluster->size()},
+                       {"videos", a.videos},
+                       {"build", VersionString()}};
   int code = 1;
   try {
+    // Several workers may have filmed a failure beyond the cap; keep the first ones by index.
+    if (bench::PruneVideos(dir.string(), a.videos, a.videos_per_row, &records)) {
+      log.reset();
+      RewriteEpisodes(log_path, records);
+    }
     WriteFileAtomically("--out", dir / "timing.json", timing.dump(2) + "\n");
     const Outputs o =
         WriteOutputs(dir, suite, records, a.baseline, a.update_baseline, a.alpha, wall);
@@ -385,11 +455,57 @@ int CmdBench(const BenchArgs& a) {
     std::printf("%d episodes in %s (%.2f episodes/s, %.1f s simulated per wall second)\n", ran,
                 Duration(wall).c_str(), timing["episodes_per_s"].get<double>(),
                 timing["sim_seconds_per_wall_second"].get<double>());
+    int kept = 0;
+    for (const auto& r : records)
+      if (r.contains("videos")) kept += static_cast<int>(r.at("videos").size());
+    if (a.videos != "none")
+      std::printf("videos: %d in %s/videos (--videos %s, %d per row)\n", kept, dir.c_str(),
+                  a.videos.c_str(), a.videos_per_row);
+
   } catch (const UserError&) {
     cluster->AgreeExitCode(2);
     throw;
   }
   return cluster->AgreeExitCode(code);
+}
+
+int CmdReport(const ReportArgs& a) {
+  const fs::path dir = a.dir;
+  const json info = ReadJsonFile(dir / "run.json", "report " + a.dir);
+  if (!info.is_object() || !info.contains("suite") || !info.at("suite").is_object())
+    throw UserError("report " + a.dir + ": run.json has no suite (is it a bench run directory?)");
+  bench::Suite suite;
+  try {
+    suite = bench::Suite::FromJson(info.at("suite"));
+  } catch (const json::exception& e) {
+    throw UserError("report " + a.dir + ": run.json: " + e.what());
+  }
+  const std::vector<json> recs = Dedupe(ReadEpisodes(dir / "episodes.jsonl", false), a.dir);
+  for (const auto& r : recs)
+    if (!r.contains("index") || !r.contains("seed") || !r.contains("reason"))
+      throw UserError("report " + a.dir + ": episodes.jsonl has a record without index/seed");
+  const json summary = bench::Summarize(suite, recs);
+  bench::GateResult gate;
+  std::string baseline;
+  bool gated = false;
+  if (!a.baseline.empty()) {
+    if (a.alpha <= 0.0 || a.alpha >= 0.5) throw UserError("--alpha must be in (0, 0.5)");
+    gate =
+        bench::CheckBaseline(summary, ReadJsonFile(a.baseline, "--baseline"), a.baseline, a.alpha);
+    baseline = a.baseline;
+    gated = true;
+  } else if (std::error_code ec; fs::exists(dir / "gate.json", ec)) {
+    gate = bench::GateFromJson(ReadJsonFile(dir / "gate.json", "report"), &baseline);
+    gated = true;
+  }
+  WriteHtmlReport(dir, info.at("suite"), summary, recs, gated ? &gate : nullptr, baseline, "");
+  int videos = 0;
+  for (const auto& r : recs)
+    if (r.contains("videos")) videos += static_cast<int>(r.at("videos").size());
+  std::printf("report: %s (%zu episodes, %d videos%s)\n", (dir / "report.html").c_str(),
+              recs.size(), videos,
+              gated ? (gate.passed() ? ", gate passed" : ", gate FAILED") : "");
+  return 0;
 }
 
 int CmdMerge(const MergeArgs& a) {
@@ -409,9 +525,24 @@ int CmdMerge(const MergeArgs& a) {
       shards_seen.insert(info.at("shard")[0].get<int>());
       shard_n = info.at("shard")[1].get<int>();
     }
-    const auto part = ReadEpisodes(fs::path(d) / "episodes.jsonl", false);
+    auto part = ReadEpisodes(fs::path(d) / "episodes.jsonl", false);
+    for (auto& r : part) r["__from"] = d;  // where its videos are (dropped below)
     recs.insert(recs.end(), part.begin(), part.end());
   }
+  for (auto& r : recs) {  // a record without its video file keeps no video
+    if (!r.contains("videos")) continue;
+    json kept = json::object();
+    for (const auto& [camera, rel] : r.at("videos").items()) {
+      std::error_code ec;
+      if (fs::is_regular_file(fs::path(r.at("__from").get<std::string>()) / rel.get<std::string>(),
+                              ec))
+        kept[camera] = rel;
+    }
+    r["videos"] = kept;
+  }
+  std::map<int, std::string> from;
+  for (const auto& r : recs) from.emplace(r.at("ordinal").get<int>(), r.at("__from"));
+  for (auto& r : recs) r.erase("__from");
   recs = Dedupe(recs, "merge");
   // The suite as the shards ran it (rows, seed), to summarise.
   const bench::Suite suite = bench::Suite::FromJson(suite_json);
@@ -440,6 +571,33 @@ int CmdMerge(const MergeArgs& a) {
     throw UserError("--out " + dir.string() + " already holds a run; choose another --out");
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) throw UserError("--out: cannot create " + dir.string());
+  std::string mode, build;
+  for (const auto& d : a.dirs) {  // the shards' video settings and build (timing.json)
+    std::ifstream is(fs::path(d) / "timing.json");
+    const json t = json::parse(is, nullptr, false);
+    if (t.is_object() && t.contains("videos")) mode = t.at("videos").get<std::string>();
+    if (t.is_object() && t.contains("build")) build = t.at("build").get<std::string>();
+  }
+  // Each shard capped its own rows; the merged run keeps the first failures of each row.
+  if (mode == "failures") bench::PruneVideos(dir.string(), mode, a.videos_per_row, &recs);
+  // The kept videos, copied from their shards.
+  int copied = 0;
+  for (auto& r : recs) {
+    if (!r.contains("videos")) continue;
+    if (r.at("videos").empty()) {
+      r.erase("videos");
+      continue;
+    }
+    for (const auto& [camera, rel] : r.at("videos").items()) {
+      const fs::path src = fs::path(from.at(r.at("ordinal").get<int>())) / rel.get<std::string>();
+      const fs::path dst = dir / rel.get<std::string>();
+      std::error_code cec;
+      fs::create_directories(dst.parent_path(), cec);
+      fs::copy_file(src, dst, fs::copy_options::overwrite_existing, cec);
+      if (cec) throw UserError("merge: cannot copy " + src.string() + " to " + dst.string());
+      ++copied;
+    }
+  }
   std::string lines;
   for (const auto& r : recs) lines += r.dump() + "\n";
   WriteFileAtomically("--out", dir / "run.json",
@@ -447,7 +605,12 @@ int CmdMerge(const MergeArgs& a) {
   WriteFileAtomically("--out", dir / "episodes.jsonl", lines);
   double wall = 0.0;
   for (const auto& r : recs) wall += r.at("wall_seconds").get<double>();
-  const Outputs o = WriteOutputs(dir, suite, recs, a.baseline, false, a.alpha, wall);
+  json timing = {{"merged_from", a.dirs.size()}, {"videos", mode.empty() ? "none" : mode}};
+  if (!build.empty()) timing["build"] = build;
+  WriteFileAtomically("--out", dir / "timing.json", timing.dump(2) + "\n");
+  const Outputs o = WriteOutputs(dir, suite, recs, a.baseline, false, a.alpha, wall,
+                                 "merged from " + std::to_string(a.dirs.size()) + " directories");
+  if (copied > 0) std::printf("merge: %d videos copied into %s/videos\n", copied, dir.c_str());
   std::printf("merged %zu episodes from %zu directories\n", recs.size(), a.dirs.size());
   return Report(dir, o, a.baseline, false);
 }

@@ -1,7 +1,8 @@
 #pragma once
 // `omniumi bench` (suites over seeds on all cores, crash-safe results, the regression gate, MPI
-// and shards), `omniumi merge` (shards into one run) and `omniumi perf step` (twin vs raw MuJoCo
-// stepping, episodes/s at 1 and 2 threads).
+// and shards, videos and report.html), `omniumi merge` (shards into one run), `omniumi report`
+// (report.html anew) and `omniumi perf step` (twin vs raw MuJoCo stepping, episodes/s at 1 and 2
+// threads).
 
 #include <cstdint>
 #include <string>
@@ -17,6 +18,10 @@ struct BenchArgs {
   std::vector<std::string> params;
   bool resume = false, update_baseline = false;
   double alpha = 0.05;
+  std::string videos = "failures", video_size = "320x240";
+  int videos_per_row = 2;
+  std::vector<std::string> video_cameras = {"third"};
+  double video_fps = 15.0;
 };
 int CmdBench(const BenchArgs& a);
 
@@ -24,8 +29,15 @@ struct MergeArgs {
   std::vector<std::string> dirs;
   std::string out, baseline;
   double alpha = 0.05;
+  int videos_per_row = 2;  // videos kept per row of the merged run (the shards' failures)
 };
 int CmdMerge(const MergeArgs& a);
+
+struct ReportArgs {
+  std::string dir, baseline;
+  double alpha = 0.05;
+};
+int CmdReport(const ReportArgs& a);
 
 struct PerfStepArgs {
   std::string json, suite = "ci";

@@ -41,10 +41,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string VersionString() {
-  return std::string("omniumi ") + OMNIUMI_VERSION + " (MuJoCo " + mj_versionString() + ")";
-}
-
 // Writes a file through a temporary sibling renamed into place on Commit(), so that a failed run
 // leaves no partial output.
 class AtomicFile {
@@ -396,9 +392,9 @@ int RunCli(int argc, const char* const* argv) {
   run->add_option("--gains", ra.gains,
                   "Controller gains (YAML: virtual_target, hybrid, bilateral sections; e.g. "
                   "best.yaml of 'omniumi tune')");
-  run->add_option(
-      "--video", ra.video,
-      "Record an episode video (.mp4 or .avi), rendered offscreen (tasks: third-person, 30 fps)");
+  run->add_option("--video", ra.video,
+                  "Record an episode video (.webm, .mp4 or .avi), rendered offscreen (tasks: "
+                  "third-person, 30 fps)");
   run->add_option("--video-camera", ra.video_camera, "Camera of the video: third or fisheye")
       ->check(CLI::IsMember({"third", "fisheye"}))
       ->default_val("third");
@@ -504,6 +500,26 @@ int RunCli(int argc, const char* const* argv) {
                     "combine with 'omniumi merge'");
   bench->add_option("--gl", ba.gl, "OpenGL backend of the cameras: osmesa or egl")
       ->default_val("osmesa");
+  bench
+      ->add_option("--videos", ba.videos,
+                   "Episode videos for report.html, filmed while the episodes run (no rerun): "
+                   "none, failures (the first --videos-per-row failed episodes of each row) or "
+                   "all (the first --videos-per-row episodes)")
+      ->check(CLI::IsMember({"none", "failures", "all"}))
+      ->default_val("failures");
+  bench->add_option("--videos-per-row", ba.videos_per_row, "Videos kept per row (0: no cap)")
+      ->check(CLI::Range(0, 1000000))
+      ->default_val(2);
+  bench
+      ->add_option("--video-camera", ba.video_cameras,
+                   "Cameras of the videos: third (third-person) and/or fisheye (the wrist view)")
+      ->check(CLI::IsMember({"third", "fisheye"}))
+      ->default_val(std::vector<std::string>{"third"});
+  bench->add_option("--video-size", ba.video_size, "Third-person video size WxH")
+      ->default_val("320x240");
+  bench->add_option("--video-fps", ba.video_fps, "Video frames per second of simulated time")
+      ->check(CLI::Range(1.0, 120.0))
+      ->default_val(15.0);
 
   MergeArgs ma;
   auto* merge = app.add_subcommand(
@@ -512,6 +528,21 @@ int RunCli(int argc, const char* const* argv) {
   merge->add_option("--out", ma.out, "Directory of the merged run")->required();
   merge->add_option("--baseline", ma.baseline, "Gate the merged run against this baseline");
   merge->add_option("--alpha", ma.alpha, "Level of the gate's test")->default_val(0.05);
+  merge
+      ->add_option("--videos-per-row", ma.videos_per_row,
+                   "Failure videos kept per row of the merged run (0: all the shards made)")
+      ->check(CLI::Range(0, 1000000))
+      ->default_val(3);
+
+  ReportArgs rp;
+  auto* report = app.add_subcommand(
+      "report",
+      "Rebuild report.html of a bench or merge run directory from its episodes.jsonl and "
+      "run.json (tables, gate, episode strips, videos, metric plots, sweeps)");
+  report->add_option("dir", rp.dir, "The run directory")->required();
+  report->add_option("--baseline", rp.baseline,
+                     "Gate against this baseline (default: the run's own gate.json, if any)");
+  report->add_option("--alpha", rp.alpha, "Level of the gate's test")->default_val(0.05);
 
   TuneArgs tu;
   auto* tune =
@@ -633,7 +664,7 @@ int RunCli(int argc, const char* const* argv) {
     std::string msg = e.what();
     if (argc > 1 && argv[1][0] != '-' && app.get_subcommands().empty()) {
       msg = std::string("unknown subcommand '") + argv[1] +
-            "' (expected: list, run, bench, merge, record, replay, render, perf, "
+            "' (expected: list, run, bench, merge, report, record, replay, render, perf, "
             "kinematics, calibrate-ft, fit-tactile)";
     }
     for (char& c : msg) {
@@ -674,6 +705,7 @@ int RunCli(int argc, const char* const* argv) {
       return CmdBench(ba);
     }
     if (*merge) return CmdMerge(ma);
+    if (*report) return CmdReport(rp);
     if (*record) return CmdRecord(rec);
     if (*replay) return CmdReplay(rep);
   } catch (const core::UserError& e) {

@@ -6,12 +6,18 @@
 #include <cstdlib>
 #include <fstream>
 
+#include <mujoco/mujoco.h>
+
 #include "core/status.h"
 #include "sim/scene.h"
 
 namespace omniumi::app {
 
 namespace fs = std::filesystem;
+
+std::string VersionString() {
+  return std::string("omniumi ") + OMNIUMI_VERSION + " (MuJoCo " + mj_versionString() + ")";
+}
 
 void RequireParentDirectory(const std::string& flag, const std::string& path) {
   const fs::path parent = fs::absolute(fs::path(path)).parent_path();

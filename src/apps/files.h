@@ -8,6 +8,9 @@
 
 namespace omniumi::app {
 
+// "omniumi 0.1.0 (MuJoCo 2.2.2)": --version, and the build recorded with results.
+std::string VersionString();
+
 // core::UserError "<flag>: directory D does not exist" when path's parent directory is missing.
 void RequireParentDirectory(const std::string& flag, const std::string& path);
 

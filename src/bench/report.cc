@@ -73,9 +73,7 @@ nlohmann::json Summarize(const Suite& suite, std::vector<nlohmann::json> episode
           {"rows", rows}};
 }
 
-namespace {
-
-std::string Rate(int k, int n) {
+std::string RateText(int k, int n) {
   if (n == 0) return "-";
   const auto ci = Wilson(k, n);
   char buf[96];
@@ -84,10 +82,12 @@ std::string Rate(int k, int n) {
   return buf;
 }
 
+namespace {
+std::string Rate(int k, int n) { return RateText(k, n); }
 }  // namespace
 
-std::string MarkdownTables(const nlohmann::json& summary) {
-  std::ostringstream os;
+std::vector<TaskTable> PaperTables(const nlohmann::json& summary) {
+  std::vector<TaskTable> out;
   std::vector<std::string> order;
   std::map<std::string, std::vector<const nlohmann::json*>> by_task;
   for (const auto& r : summary.at("rows")) {
@@ -101,36 +101,57 @@ std::string MarkdownTables(const nlohmann::json& summary) {
     for (const auto* r : rows)
       for (const auto& [o, _] : r->at("outcomes").items()) outcome_names.insert(o);
     const auto columns = tasks::MakeTask(t)->table_columns();
-    os << "### " << t << "\n\n| policy | success |";
-    for (const auto& o : outcome_names) os << ' ' << o << " |";
-    for (const auto& c : columns) os << ' ' << c.header << " |";
-    os << "\n| --- | --- |";
-    for (std::size_t i = 0; i < outcome_names.size() + columns.size(); ++i) os << " --- |";
-    os << '\n';
+    TaskTable table;
+    table.task = t;
+    table.headers = {"policy", "success"};
+    for (const auto& o : outcome_names) table.headers.push_back(o);
+    for (const auto& c : columns) table.headers.push_back(c.header);
     for (const auto* r : rows) {
+      TaskTable::Row row;
+      row.key = r->at("key").get<std::string>();
       const int n = r->at("episodes").get<int>();
-      std::string name = r->at("policy").get<std::string>();
+      row.name = r->at("policy").get<std::string>();
       if (!r->at("label").get<std::string>().empty())
-        name += " [" + r->at("label").get<std::string>() + "]";
-      os << "| " << name << " | " << Rate(r->at("successes").get<int>(), n) << " |";
+        row.name += " [" + r->at("label").get<std::string>() + "]";
+      row.successes = r->at("successes").get<int>();
+      row.episodes = n;
+      row.cells = {row.name, Rate(row.successes, n)};
       for (const auto& o : outcome_names)
-        os << ' ' << Rate(r->at("outcomes").value(o, 0), n) << " |";
+        row.cells.push_back(Rate(r->at("outcomes").value(o, 0), n));
       for (const auto& c : columns) {
         const auto& m = r->at("metrics");
         if (!m.contains(c.metric)) {
-          os << " - |";
+          row.cells.emplace_back("-");
           continue;
         }
         const double mean = m.at(c.metric).get<double>();
         if (c.rate) {
           const int cnt = r->at("metric_episodes").at(c.metric).get<int>();
-          os << ' ' << Rate(static_cast<int>(std::lround(mean * cnt)), cnt) << " |";
+          row.cells.push_back(Rate(static_cast<int>(std::lround(mean * cnt)), cnt));
         } else {
           char buf[64];
           std::snprintf(buf, sizeof buf, "%.*f", c.precision, mean * c.scale);
-          os << ' ' << buf << " |";
+          row.cells.emplace_back(buf);
         }
       }
+      table.rows.push_back(std::move(row));
+    }
+    out.push_back(std::move(table));
+  }
+  return out;
+}
+
+std::string MarkdownTables(const nlohmann::json& summary) {
+  std::ostringstream os;
+  for (const auto& t : PaperTables(summary)) {
+    os << "### " << t.task << "\n\n|";
+    for (const auto& h : t.headers) os << ' ' << h << " |";
+    os << "\n|";
+    for (std::size_t i = 0; i < t.headers.size(); ++i) os << " --- |";
+    os << '\n';
+    for (const auto& r : t.rows) {
+      os << '|';
+      for (const auto& c : r.cells) os << ' ' << c << " |";
       os << '\n';
     }
     os << '\n';
@@ -171,6 +192,7 @@ GateResult CheckBaseline(const nlohmann::json& summary, const nlohmann::json& ba
     x.k0 = it->second.first;
     x.n0 = it->second.second;
     x.p = FisherLowerP(x.k, x.n, x.k0, x.n0);
+    g.compared.push_back(x);
     if (x.p < alpha) g.regressions.push_back(x);
   }
   return g;
@@ -190,6 +212,48 @@ nlohmann::json MakeBaseline(const nlohmann::json& summary, double alpha) {
           {"test", "one-sided Fisher exact test per row: fails when p < alpha"},
           {"alpha", alpha},
           {"rows", rows}};
+}
+
+nlohmann::json GateToJson(const GateResult& gate, const std::string& baseline_name) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& r : gate.compared)
+    rows.push_back({{"key", r.key},
+                    {"successes", r.k},
+                    {"episodes", r.n},
+                    {"baseline_successes", r.k0},
+                    {"baseline_episodes", r.n0},
+                    {"p", r.p},
+                    {"regression", r.p < gate.alpha}});
+  return {{"format", "omniumi.bench.gate/1"},
+          {"baseline", baseline_name},
+          {"test", "one-sided Fisher exact test per row: fails when p < alpha"},
+          {"alpha", gate.alpha},
+          {"passed", gate.passed()},
+          {"notes", gate.notes},
+          {"rows", rows}};
+}
+
+GateResult GateFromJson(const nlohmann::json& j, std::string* baseline_name) {
+  GateResult g;
+  try {
+    g.alpha = j.at("alpha").get<double>();
+    if (baseline_name) *baseline_name = j.at("baseline").get<std::string>();
+    g.notes = j.at("notes").get<std::vector<std::string>>();
+    for (const auto& r : j.at("rows")) {
+      Regression x;
+      x.key = r.at("key").get<std::string>();
+      x.k = r.at("successes").get<int>();
+      x.n = r.at("episodes").get<int>();
+      x.k0 = r.at("baseline_successes").get<int>();
+      x.n0 = r.at("baseline_episodes").get<int>();
+      x.p = r.at("p").get<double>();
+      g.compared.push_back(x);
+      if (x.p < g.alpha) g.regressions.push_back(x);
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw UserError(std::string("gate.json: not a gate record (") + e.what() + ")");
+  }
+  return g;
 }
 
 namespace {

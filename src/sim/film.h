@@ -58,8 +58,8 @@ class Film final : public TextureSink {
 struct FilmVideo {
   std::string path;               // .mp4 (H.264: plays in browsers), .webm or .avi
   std::string camera = "third";   // third (the scene's "third" camera) or fisheye (the wrist view)
-  int width = 480, height = 360;  // third only (even, for H.264); fisheye: the profile's size
-  double fps = 30.0;              // frames per second of the video file (the film's rate)
+  int width = 320, height = 240;  // third only (even, for H.264); fisheye: the profile's size
+  double fps = 15.0;              // frames per second of the video file (the film's rate)
   GlBackend backend = GlBackend::kOsmesa;
   FisheyeProfile fisheye;  // lens and size of the fisheye view
   std::string model_name;  // for error messages

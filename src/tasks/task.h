@@ -132,8 +132,8 @@ struct RunOptions {
   // video_path(result, camera) names a file ("" = none). Cameras: third (film_width x
   // film_height) and fisheye (the profile's size).
   std::vector<std::string> film_cameras;  // empty = no film
-  double film_fps = 30.0;
-  int film_width = 480, film_height = 360;
+  double film_fps = 15.0;
+  int film_width = 320, film_height = 240;
   std::function<std::string(const EpisodeResult&, const std::string& camera)> video_path;
 };
 

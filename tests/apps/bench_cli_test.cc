@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -31,6 +32,28 @@ std::string Slurp(const fs::path& p) {
 
 const std::string kSmall =
     std::string(OMNIUMI_SOURCE_DIR) + "/tests/fixtures/suites/cups_small.yaml";
+
+// seed * 10 + row (0: ref-tactile) -> the record's videos object, for the records with videos;
+// each file must exist and be an MP4 (its "ftyp" box).
+std::map<std::uint64_t, nlohmann::json> Videos(const fs::path& dir) {
+  std::map<std::uint64_t, nlohmann::json> out;
+  std::ifstream in(dir / "episodes.jsonl");
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto r = nlohmann::json::parse(line);
+    if (!r.contains("videos")) continue;
+    for (const auto& [camera, rel] : r["videos"].items()) {
+      const fs::path f = dir / rel.get<std::string>();
+      std::ifstream v(f, std::ios::binary);
+      char head[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+      v.read(head, 8);
+      EXPECT_EQ(std::string(head + 4, 4), "ftyp") << f << " is not an MP4 video";
+    }
+    out[r["seed"].get<std::uint64_t>() * 10 +
+        (r["row"] == "nested_cup_release/ref-tactile" ? 0 : 1)] = r["videos"];
+  }
+  return out;
+}
 
 fs::path Dir(const std::string& name) {
   const fs::path d =
@@ -70,6 +93,20 @@ TEST(BenchCli, SummaryIsTheSameForAnyThreadCountAndSharding) {
   r = Cli({"merge", s0.string(), s1.string(), "--out", m.string()});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(summary, Slurp(m / "summary.json"));
+  // The failures' videos (the default --videos failures): the same ones whatever the threads
+  // or shards, and only failures.
+  const auto videos = Videos(one);
+  EXPECT_FALSE(videos.empty()) << "ref-no-tactile fails here, so some episode has a video";
+  EXPECT_EQ(videos, Videos(two));
+  EXPECT_EQ(videos, Videos(m));
+  for (const auto& row : j["rows"]) {
+    const int failures = row["episodes"].get<int>() - row["successes"].get<int>();
+    int filmed = 0;
+    for (const auto& [k, v] : videos)
+      filmed += (k % 10 == 0) == (row["key"] == "nested_cup_release/ref-tactile");
+    EXPECT_EQ(filmed, std::min(failures, 2)) << row["key"];
+  }
+  EXPECT_TRUE(fs::exists(m / "report.html"));
   for (const auto& d : {one, two, s0, s1, m}) fs::remove_all(d);
 }
 
@@ -91,6 +128,61 @@ TEST(BenchCli, TheGateFailsADegradedPolicyAndPassesTheReference) {
   EXPECT_NE(Slurp(bad / "junit.xml").find("significantly below the baseline"), std::string::npos);
   fs::remove_all(ok);
   fs::remove_all(bad);
+}
+
+TEST(BenchCli, VideosAreCappedOptionalAndInTheReport) {
+  const fs::path capped = Dir("v_capped"), none = Dir("v_none"), all = Dir("v_all");
+  CliResult r = Cli({"bench", "--suite", kSmall, "--videos-per-row", "1", "--threads", "2", "--out",
+                     capped.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(Slurp(capped / "summary.json"));
+  const auto videos = Videos(capped);
+  // One per row that failed at all: its first failure.
+  std::ifstream in(capped / "episodes.jsonl");
+  std::map<std::string, int> first_failure;
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto e = nlohmann::json::parse(line);
+    if (e["success"].get<bool>()) {
+      EXPECT_FALSE(e.contains("videos")) << "a successful episode kept a video";
+      continue;
+    }
+    const std::string row = e["row"];
+    if (!first_failure.count(row) || e["index"].get<int>() < first_failure[row])
+      first_failure[row] = e["index"].get<int>();
+  }
+  EXPECT_EQ(videos.size(), first_failure.size());
+  const std::string html = Slurp(capped / "report.html");
+  for (const auto& [k, v] : videos) {
+    const std::string rel = v["third"];
+    EXPECT_NE(html.find("src=\"" + rel + "\""), std::string::npos) << rel;
+  }
+  EXPECT_NE(r.out.find("report.html"), std::string::npos);
+  // omniumi report rebuilds the same page from the directory.
+  fs::remove(capped / "report.html");
+  r = Cli({"report", capped.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(Slurp(capped / "report.html"), html);
+
+  r = Cli({"bench", "--suite", kSmall, "--videos", "none", "--out", none.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(Videos(none).empty());
+  EXPECT_FALSE(fs::exists(none / "videos"));
+  EXPECT_NE(Slurp(none / "report.html").find("No videos in this run"), std::string::npos);
+  EXPECT_EQ(Slurp(none / "summary.json"), Slurp(capped / "summary.json"));
+
+  r = Cli({"bench", "--suite", kSmall, "--videos", "all", "--videos-per-row", "1", "--only",
+           "ref-tactile", "--out", all.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto every = Videos(all);
+  ASSERT_EQ(every.size(), 1u);  // index 0 (seed 7) of the one row
+  EXPECT_EQ(every.begin()->first, 70u);
+
+  testing::ExpectOneLineUserError(
+      Cli({"bench", "--suite", kSmall, "--video-size", "10x", "--out", Dir("bad").string()}),
+      "--video-size");
+  testing::ExpectOneLineUserError(Cli({"report", Dir("missing").string()}), "run.json");
+  for (const auto& d : {capped, none, all}) fs::remove_all(d);
 }
 
 TEST(BenchCli, BadInputIsAOneLineErrorAndKeepsResults) {
