@@ -121,6 +121,20 @@ if(OMNIUMI_WITH_PYTHON)
     ENVIRONMENT "${omniumi_pyenv}" PASS_REGULAR_EXPRESSION "python.env: ok")
 endif()
 
+# report.html in headless Chromium (Debian's chromium + chromium-driver + python3-selenium):
+# renders without console errors, holds summary.json's numbers, a failure video plays. The
+# screenshot stays in test-artifacts/report.png. Skipped (77) where the browser is missing; not
+# in the sanitizer build (the browser is the subject, not our code).
+if(NOT OMNIUMI_SANITIZE)
+  add_test(NAME bench.report_in_chromium
+    COMMAND ${omniumi_py} ${CMAKE_CURRENT_SOURCE_DIR}/bench/report_browser_test.py
+            $<TARGET_FILE:omniumi> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/suites/cups_small.yaml
+            ${PROJECT_BINARY_DIR}/test-artifacts)
+  set_tests_properties(bench.report_in_chromium PROPERTIES LABELS integration
+    ENVIRONMENT "OMNIUMI_DATA_DIR=${PROJECT_SOURCE_DIR}" SKIP_RETURN_CODE 77
+    PASS_REGULAR_EXPRESSION "report browser test: [0-9]+ rows checked, 0 problems")
+endif()
+
 # The CLI binary itself: help, version, and exit code 2 on a bad flag.
 add_test(NAME cli.binary.version COMMAND omniumi --version)
 set_tests_properties(cli.binary.version PROPERTIES LABELS integration

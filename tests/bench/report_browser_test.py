@@ -1,0 +1,186 @@
+#!/usr/bin/python3
+"""report.html in a real browser: runs a small benchmark (the nested-cup rows, whose
+modality-free policy fails), opens its report in headless Chromium through chromedriver and checks
+that the page renders without console errors, that the paper tables hold summary.json's numbers,
+and that a failure video loads and plays. Keeps a screenshot as a test artifact.
+
+usage: report_browser_test.py OMNIUMI SUITE.yaml ARTIFACT_DIR
+       report_browser_test.py --shot RUN_DIR OUT.png [WIDTHxHEIGHT]   (a picture of a run's report)
+Exit 77 (ctest: skipped) with one line saying what is missing when Chromium, chromedriver or
+Selenium is not installed (scripts/install-deps installs all three).
+"""
+
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+CHROMIUM = "/usr/bin/chromium"
+CHROMEDRIVER = "/usr/bin/chromedriver"
+
+
+def skip(why):
+    print(f"SKIP: {why} (scripts/install-deps installs chromium, chromium-driver and "
+          "python3-selenium)")
+    sys.exit(77)
+
+
+def wilson(k, n, z=1.959963984540054):
+    if n == 0:
+        return 0.0, 0.0
+    p = k / n
+    d = 1 + z * z / n
+    c = (p + z * z / (2 * n)) / d
+    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
+    return max(0.0, c - h), min(1.0, c + h)
+
+
+def require():
+    """Skips (77) unless Chromium, chromedriver and Selenium are here."""
+    for path, what in ((CHROMIUM, "Chromium"), (CHROMEDRIVER, "chromedriver")):
+        if not os.access(path, os.X_OK):
+            skip(f"{what} is not installed ({path})")
+    try:
+        import selenium
+        del selenium
+    except ImportError:
+        skip("Selenium for /usr/bin/python3 is not installed")
+
+
+def browser(work, size="1280,2400"):
+    """Headless Chromium through chromedriver, with the console log kept."""
+    from selenium import webdriver
+    from selenium.webdriver.chrome.service import Service
+    opts = webdriver.ChromeOptions()
+    opts.binary_location = CHROMIUM
+    # As root on a closed network: no sandbox, no GPU, nothing that phones home.
+    for a in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+              "--disable-quic", "--no-first-run", "--disable-background-networking",
+              "--disable-component-update", "--disable-sync", "--mute-audio",
+              "--autoplay-policy=no-user-gesture-required", f"--window-size={size}",
+              f"--user-data-dir={os.path.join(work, 'profile')}"):
+        opts.add_argument(a)
+    opts.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    return webdriver.Chrome(service=Service(executable_path=CHROMEDRIVER), options=opts)
+
+
+def shot(run, out, size):
+    work = tempfile.mkdtemp(prefix="omniumi_report_shot_")
+    try:
+        driver = browser(work, size.replace("x", ","))
+        try:
+            driver.get("file://" + os.path.abspath(os.path.join(run, "report.html")))
+            time.sleep(1.0)
+            driver.save_screenshot(out)
+        finally:
+            driver.quit()
+        print("screenshot:", out)
+        return 0
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+def main():
+    require()
+    if len(sys.argv) in (4, 5) and sys.argv[1] == "--shot":
+        return shot(sys.argv[2], sys.argv[3], sys.argv[4] if len(sys.argv) == 5 else "1280x1800")
+    if len(sys.argv) != 4:
+        print(__doc__)
+        return 2
+    omniumi, suite, artifacts = sys.argv[1:]
+    work = tempfile.mkdtemp(prefix="omniumi_report_browser_")
+    try:
+        run = os.path.join(work, "run")
+        res = subprocess.run([omniumi, "bench", "--suite", suite, "--threads", "2", "--out", run],
+                             capture_output=True, text=True)
+        if res.returncode != 0:
+            print(res.stdout, res.stderr)
+            print("FAIL: omniumi bench exited", res.returncode)
+            return 1
+        with open(os.path.join(run, "summary.json")) as f:
+            summary = json.load(f)
+
+        driver = browser(work)
+        from selenium.webdriver.common.by import By
+        failures = []
+        try:
+            driver.set_script_timeout(30)
+            driver.get("file://" + os.path.join(run, "report.html"))
+            # Tables: every summary row's counts and its rate text with the Wilson interval.
+            for row in summary["rows"]:
+                sel = f'table.paper tr[data-key="{row["key"]}"]'
+                trs = driver.find_elements(By.CSS_SELECTOR, sel)
+                if len(trs) != 1:
+                    failures.append(f"{row['key']}: {len(trs)} table rows")
+                    continue
+                tr = trs[0]
+                k, n = row["successes"], row["episodes"]
+                if (tr.get_attribute("data-successes"), tr.get_attribute("data-episodes")) != (
+                        str(k), str(n)):
+                    failures.append(f"{row['key']}: data attributes differ from summary.json")
+                lo, hi = row["ci95"]
+                want = f"{100.0 * k / n:.0f} % [{100 * lo:.0f}, {100 * hi:.0f}] ({k}/{n})"
+                lo2, hi2 = wilson(k, n)
+                if abs(lo - lo2) > 1e-9 or abs(hi - hi2) > 1e-9:
+                    failures.append(f"{row['key']}: summary's interval is not Wilson's")
+                got = tr.find_element(By.CSS_SELECTOR, "td.success").text
+                if got != want:
+                    failures.append(f"{row['key']}: success cell '{got}', summary says '{want}'")
+            # A failure video: loads, decodes and plays.
+            videos = driver.find_elements(By.CSS_SELECTOR, "#videos ~ .videos video")
+            if not videos:
+                failures.append("the report has no video although a row fails")
+            else:
+                state = driver.execute_async_script("""
+                    const v = arguments[0], done = arguments[arguments.length - 1];
+                    const t0 = performance.now();
+                    const report = (why) => done({why, readyState: v.readyState,
+                        duration: v.duration, currentTime: v.currentTime,
+                        width: v.videoWidth, height: v.videoHeight,
+                        error: v.error ? v.error.code : null});
+                    v.muted = true;
+                    v.play().catch((e) => report('play() rejected: ' + e));
+                    const poll = () => {
+                      if (v.error) return report('error');
+                      if (v.currentTime > 0.3) return report('playing');
+                      if (performance.now() - t0 > 20000) return report('timeout');
+                      setTimeout(poll, 50);
+                    };
+                    poll();
+                """, videos[0])
+                print("video:", videos[0].get_attribute("src"), state)
+                if state["why"] != "playing" or state["error"] is not None:
+                    failures.append(f"the failure video does not play: {state}")
+                elif not (state["width"] > 0 and state["duration"] > 1.0):
+                    failures.append(f"the failure video has no picture: {state}")
+            svgs = driver.find_elements(By.CSS_SELECTOR, "svg.chart")
+            if len(svgs) < 2:
+                failures.append(f"{len(svgs)} plots rendered")
+            verdict = driver.find_element(By.ID, "verdict").text
+            driver.execute_script("window.scrollTo(0, 0)")
+            time.sleep(0.2)
+            os.makedirs(artifacts, exist_ok=True)
+            png = os.path.join(artifacts, "report.png")
+            driver.save_screenshot(png)
+            print("screenshot:", png, "| verdict:", verdict, "| plots:", len(svgs))
+            # Console: nothing at error level (a missing file, a bad tag, a script error).
+            for entry in driver.get_log("browser"):
+                if entry.get("level") == "SEVERE":
+                    failures.append("console: " + entry.get("message", ""))
+        finally:
+            driver.quit()
+        for f in failures:
+            print("FAIL:", f)
+        print(f"report browser test: {len(summary['rows'])} rows checked, "
+              f"{len(failures)} problems")
+        return 1 if failures else 0
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
