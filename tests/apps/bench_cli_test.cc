@@ -113,19 +113,29 @@ TEST(BenchCli, SummaryIsTheSameForAnyThreadCountAndSharding) {
 TEST(BenchCli, TheGateFailsADegradedPolicyAndPassesTheReference) {
   const std::string baseline = std::string(OMNIUMI_SOURCE_DIR) + "/benchmarks/baselines/ci.json";
   const fs::path ok = Dir("gate_ok"), bad = Dir("gate_bad");
-  CliResult r = Cli({"bench", "--suite", "ci", "--only", "bottle_pick_place/ref-grasp-force",
-                     "--episodes", "4", "--baseline", baseline, "--out", ok.string()});
+  CliResult r =
+      Cli({"bench", "--suite", "ci", "--only", "bottle_pick_place/ref-grasp-force", "--episodes",
+           "4", "--baseline", baseline, "--videos", "none", "--out", ok.string()});
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("gate against"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("passed"), std::string::npos) << r.out;
   // A quarter of the grasp-force target (2.5 N, under the ~4 N slip limit): the bottle slips.
   // (Half, 5 N, slips in about half the episodes: 2/4 vs 6/6 is p = 0.13, not significant.)
   r = Cli({"bench", "--suite", "ci", "--only", "bottle_pick_place/ref-grasp-force", "--episodes",
-           "4", "--param", "grasp_force_N=2.5", "--baseline", baseline, "--out", bad.string()});
+           "4", "--param", "grasp_force_N=2.5", "--baseline", baseline, "--videos", "none", "--out",
+           bad.string()});
   EXPECT_EQ(r.code, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("REGRESSION: bottle_pick_place/ref-grasp-force"), std::string::npos)
       << r.out;
   EXPECT_NE(Slurp(bad / "junit.xml").find("significantly below the baseline"), std::string::npos);
+  // gate.json and the report carry the verdict with the counts.
+  const auto gate = nlohmann::json::parse(Slurp(bad / "gate.json"));
+  EXPECT_FALSE(gate["passed"].get<bool>());
+  ASSERT_EQ(gate["rows"].size(), 1u);
+  EXPECT_TRUE(gate["rows"][0]["regression"].get<bool>());
+  EXPECT_EQ(gate["rows"][0]["baseline_episodes"], 6);
+  EXPECT_NE(Slurp(bad / "report.html").find(">FAILED</span>"), std::string::npos);
+  EXPECT_NE(Slurp(ok / "report.html").find(">passed</span>"), std::string::npos);
   fs::remove_all(ok);
   fs::remove_all(bad);
 }
