@@ -5,7 +5,8 @@ that the page renders without console errors, that the paper tables hold summary
 and that a failure video loads and plays. Keeps a screenshot as a test artifact.
 
 usage: report_browser_test.py OMNIUMI SUITE.yaml ARTIFACT_DIR
-       report_browser_test.py --shot RUN_DIR OUT.png [WIDTHxHEIGHT]   (a picture of a run's report)
+       report_browser_test.py --shot RUN_DIR[#SECTION] OUT.png [WIDTHxHEIGHT]   (a picture of a
+       run's report, e.g. #videos or #metrics)
 Exit 77 (ctest: skipped) with one line saying what is missing when Chromium, chromedriver or
 Selenium is not installed (scripts/install-deps installs all three).
 """
@@ -69,12 +70,14 @@ def browser(work, size="1280,2400"):
 
 
 def shot(run, out, size):
+    run, _, anchor = run.partition("#")  # RUN_DIR#videos: scrolled to that section
     work = tempfile.mkdtemp(prefix="omniumi_report_shot_")
     try:
         driver = browser(work, size.replace("x", ","))
         try:
-            driver.get("file://" + os.path.abspath(os.path.join(run, "report.html")))
-            time.sleep(1.0)
+            driver.get("file://" + os.path.abspath(os.path.join(run, "report.html")) +
+                       ("#" + anchor if anchor else ""))
+            time.sleep(1.5)
             driver.save_screenshot(out)
         finally:
             driver.quit()
