@@ -15,6 +15,7 @@ import json
 import math
 import os
 import shutil
+import socket
 import subprocess
 import sys
 import tempfile
@@ -52,35 +53,95 @@ def require():
         skip("Selenium for /usr/bin/python3 is not installed")
 
 
-def browser(work, size="1280,2400"):
-    """Headless Chromium through chromedriver, with the console log kept."""
-    from selenium import webdriver
-    from selenium.webdriver.chrome.service import Service
-    opts = webdriver.ChromeOptions()
-    opts.binary_location = CHROMIUM
-    # As root on a closed network: no sandbox, no GPU, nothing that phones home.
-    for a in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
-              "--disable-quic", "--no-first-run", "--disable-background-networking",
-              "--disable-component-update", "--disable-sync", "--mute-audio",
-              "--autoplay-policy=no-user-gesture-required", f"--window-size={size}",
-              f"--user-data-dir={os.path.join(work, 'profile')}"):
-        opts.add_argument(a)
-    opts.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-    return webdriver.Chrome(service=Service(executable_path=CHROMEDRIVER), options=opts)
+def free_port():
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class Browser:
+    """Headless Chromium driven through chromedriver, with the console log kept. Both are started
+    here and joined over 127.0.0.1: chromedriver's own launch and Selenium's service connect to
+    "localhost", which a minimal Debian without /etc/hosts cannot resolve."""
+
+    def __init__(self, work, size="1280,2400"):
+        from selenium import webdriver
+        self.procs = []
+        self.driver = None
+        self.log_path = os.path.join(work, "browser.log")
+        self.log = open(self.log_path, "w")
+        devtools, port = free_port(), free_port()
+        # As root on a closed network: no sandbox, no GPU, nothing that phones home.
+        self.spawn([CHROMIUM, "--headless=new", "--no-sandbox", "--disable-gpu",
+                    "--disable-dev-shm-usage", "--disable-quic", "--no-first-run",
+                    "--disable-background-networking", "--disable-component-update",
+                    "--disable-sync", "--mute-audio", "--autoplay-policy=no-user-gesture-required",
+                    f"--window-size={size}", f"--user-data-dir={os.path.join(work, 'profile')}",
+                    "--remote-debugging-address=127.0.0.1", f"--remote-debugging-port={devtools}",
+                    "about:blank"], devtools)
+        self.spawn([CHROMEDRIVER, f"--port={port}"], port)
+        opts = webdriver.ChromeOptions()
+        opts.debugger_address = f"127.0.0.1:{devtools}"
+        opts.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+        try:
+            self.driver = webdriver.Remote(command_executor=f"http://127.0.0.1:{port}",
+                                           options=opts)
+        except Exception:
+            print("browser log:", self.tail())
+            self.close()
+            raise
+
+    def spawn(self, argv, port):
+        """Starts argv and waits until it listens on 127.0.0.1:port."""
+        proc = subprocess.Popen(argv, stdout=self.log, stderr=subprocess.STDOUT)
+        self.procs.append(proc)
+        deadline = time.time() + 30
+        while True:
+            try:
+                socket.create_connection(("127.0.0.1", port), timeout=0.5).close()
+                return
+            except OSError:
+                if proc.poll() is not None or time.time() > deadline:
+                    why = self.tail()
+                    self.close()
+                    raise RuntimeError(f"{argv[0]} did not start: {why}")
+                time.sleep(0.1)
+
+    def tail(self):
+        if not self.log.closed:
+            self.log.flush()
+        with open(self.log_path) as f:
+            return f.read()[-2000:]
+
+    def close(self):
+        if self.driver is not None:
+            self.driver.quit()
+            self.driver = None
+        for proc in reversed(self.procs):
+            if proc.poll() is None:
+                proc.terminate()
+                try:
+                    proc.wait(timeout=10)
+                except subprocess.TimeoutExpired:
+                    proc.kill()
+        self.procs = []
+        if not self.log.closed:
+            self.log.close()
 
 
 def shot(run, out, size):
     run, _, anchor = run.partition("#")  # RUN_DIR#videos: scrolled to that section
     work = tempfile.mkdtemp(prefix="omniumi_report_shot_")
     try:
-        driver = browser(work, size.replace("x", ","))
+        b = Browser(work, size.replace("x", ","))
+        driver = b.driver
         try:
             driver.get("file://" + os.path.abspath(os.path.join(run, "report.html")) +
                        ("#" + anchor if anchor else ""))
             time.sleep(1.5)
             driver.save_screenshot(out)
         finally:
-            driver.quit()
+            b.close()
         print("screenshot:", out)
         return 0
     finally:
@@ -107,7 +168,8 @@ def main():
         with open(os.path.join(run, "summary.json")) as f:
             summary = json.load(f)
 
-        driver = browser(work)
+        b = Browser(work)
+        driver = b.driver
         from selenium.webdriver.common.by import By
         failures = []
         try:
@@ -175,7 +237,7 @@ def main():
                 if entry.get("level") == "SEVERE":
                     failures.append("console: " + entry.get("message", ""))
         finally:
-            driver.quit()
+            b.close()
         for f in failures:
             print("FAIL:", f)
         print(f"report browser test: {len(summary['rows'])} rows checked, "
