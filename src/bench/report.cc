@@ -256,8 +256,7 @@ GateResult GateFromJson(const nlohmann::json& j, std::string* baseline_name) {
   return g;
 }
 
-namespace {
-std::string XmlEscape(const std::string& s) {
+std::string MarkupEscape(const std::string& s) {
   std::string o;
   for (char c : s) {
     switch (c) {
@@ -279,7 +278,6 @@ std::string XmlEscape(const std::string& s) {
   }
   return o;
 }
-}  // namespace
 
 std::string JUnitXml(const nlohmann::json& summary, const GateResult* gate, double wall_seconds) {
   std::map<std::string, const Regression*> flagged;
@@ -297,8 +295,8 @@ std::string JUnitXml(const nlohmann::json& summary, const GateResult* gate, doub
     std::string name = r.at("policy").get<std::string>();
     if (const auto label = r.at("label").get<std::string>(); !label.empty())
       name.append("[").append(label).append("]");
-    cases << "    <testcase classname=\"omniumi." << XmlEscape(r.at("task").get<std::string>())
-          << "\" name=\"" << XmlEscape(name) << "\">\n";
+    cases << "    <testcase classname=\"omniumi." << MarkupEscape(r.at("task").get<std::string>())
+          << "\" name=\"" << MarkupEscape(name) << "\">\n";
     std::vector<std::string> why;
     char buf[256];
     if (rate < min) {
@@ -318,13 +316,13 @@ std::string JUnitXml(const nlohmann::json& summary, const GateResult* gate, doub
       ++failures;
       std::string msg;
       for (const auto& w : why) msg += (msg.empty() ? "" : "; ") + w;
-      cases << "      <failure message=\"" << XmlEscape(msg) << "\"/>\n";
+      cases << "      <failure message=\"" << MarkupEscape(msg) << "\"/>\n";
     }
-    cases << "      <system-out>" << XmlEscape(Rate(k, n)) << "</system-out>\n";
+    cases << "      <system-out>" << MarkupEscape(Rate(k, n)) << "</system-out>\n";
     cases << "    </testcase>\n";
   }
   std::ostringstream os;
-  const auto suite = XmlEscape(summary.at("suite").get<std::string>());
+  const auto suite = MarkupEscape(summary.at("suite").get<std::string>());
   os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"omniumi bench\" tests=\""
      << tests << "\" failures=\"" << failures << "\" time=\"" << wall_seconds << "\">\n"
      << "  <testsuite name=\"omniumi.bench." << suite << "\" tests=\"" << tests << "\" failures=\""

@@ -56,6 +56,9 @@ nlohmann::json MakeBaseline(const nlohmann::json& summary, double alpha);
 nlohmann::json GateToJson(const GateResult& gate, const std::string& baseline_name);
 GateResult GateFromJson(const nlohmann::json& j, std::string* baseline_name);
 
+// Text for XML and HTML content and double-quoted attributes: & < > " escaped.
+std::string MarkupEscape(const std::string& s);
+
 // One testcase per row; failing below the row's min_success or when the gate flags it.
 std::string JUnitXml(const nlohmann::json& summary, const GateResult* gate, double wall_seconds);
 
