@@ -4,8 +4,11 @@
 #include <benchmark/benchmark.h>
 
 #include <numbers>
+#include <vector>
 
+#include "core/rng.h"
 #include "core/rotation.h"
+#include "sensors/depth_camera.h"
 #include "sensors/grasp_force.h"
 #include "sensors/tactile.h"
 #include "sensors/wrench.h"
@@ -97,6 +100,37 @@ void BM_SensorTickAmortized(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_SensorTickAmortized);
+
+// The depth noise of one 320 x 240 frame (the default profile's), against its baseline in the
+// same run: the Box-Muller draws over mt19937_64 (core::Rng::Normal) the model used before, one
+// per pixel, with the same range and edge logic left out (they cost the same in both).
+constexpr int kDepthW = 320, kDepthH = 240;
+
+void BM_DepthNoiseFrame(benchmark::State& st) {
+  sensors::DepthNoiseModel model(sensors::DepthNoiseSpec{}, 1, 0);
+  std::vector<float> in(kDepthW * kDepthH, 1.2f), out(in.size());
+  for (int i = 0; i < kDepthW; ++i) in[static_cast<std::size_t>(i)] = 1.5f;  // an edge row
+  for (auto _ : st) {
+    model.Apply(in.data(), out.data(), kDepthW, kDepthH);
+    benchmark::DoNotOptimize(out.data());
+  }
+  st.SetItemsProcessed(st.iterations() * kDepthW * kDepthH);
+}
+BENCHMARK(BM_DepthNoiseFrame);
+
+void BM_DepthNoiseFrameBaselineBoxMuller(benchmark::State& st) {
+  core::Rng rng(1, 0, "depth_noise");
+  std::vector<float> in(kDepthW * kDepthH, 1.2f), out(in.size());
+  for (auto _ : st) {
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      const double z = in[i];
+      out[i] = static_cast<float>(z + rng.Normal(0.0, 0.0036 * z * z));
+    }
+    benchmark::DoNotOptimize(out.data());
+  }
+  st.SetItemsProcessed(st.iterations() * kDepthW * kDepthH);
+}
+BENCHMARK(BM_DepthNoiseFrameBaselineBoxMuller);
 
 }  // namespace
 }  // namespace omniumi

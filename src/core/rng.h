@@ -12,8 +12,28 @@ namespace omniumi::core {
 // 64-bit FNV-1a over bytes; also used to hash state trajectories for determinism checks.
 std::uint64_t Fnv1a(const void* data, std::size_t size, std::uint64_t h = 14695981039346656037ULL);
 
-// SplitMix64 finaliser: a bijective mixer of 64-bit values.
-std::uint64_t SplitMix64(std::uint64_t x);
+// SplitMix64 finaliser: a bijective mixer of 64-bit values. Over a counter (key + i) it is a
+// counter-based generator (Java's SplittableRandom): value i needs no other.
+constexpr std::uint64_t SplitMix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+
+// Standard normal draws for bulk use (per-pixel image noise): 64 random bits through a table of
+// the inverse normal CDF at 2^16 + 1 quantiles, linear between them. Branch-free and a few ns a
+// draw; the distribution matches N(0, 1) to a CDF error below 2^-16 with tails cut at
+// +-4.4 sigma (tested: moments and a Kolmogorov-Smirnov bound).
+const float* NormalQuantileTable();  // 2^16 + 1 entries
+inline float NormalFromBits(std::uint64_t bits) {
+  const float* t = NormalQuantileTable();
+  const auto i = static_cast<std::uint32_t>(bits >> 48);
+  const float frac = static_cast<float>((bits >> 24) & 0xFFFFFFu) * 0x1.0p-24f;
+  return t[i] + frac * (t[i + 1] - t[i]);
+}
+// Inverse of the standard normal CDF, p in (0, 1) (Acklam's approximation, one Halley step).
+double InverseNormalCdf(double p);
 
 std::uint64_t DeriveSeed(std::uint64_t seed, std::uint64_t episode, std::string_view stream);
 

@@ -4,8 +4,6 @@
 
 #include <cstdint>
 
-#include "core/rng.h"
-
 namespace omniumi::sensors {
 
 // Square pixels; pixel centres at integer coordinates (OpenCV).
@@ -23,17 +21,26 @@ struct DepthNoiseSpec {
   double max_range = 3.0;        // m
 };
 
+// Pixel i of frame n draws core::NormalFromBits(SplitMix64(key(seed, episode, n) + i)): a frame's
+// noise does not depend on which earlier frames were rendered (a twin renders only the frames
+// that are read), nor a pixel's on the others. A few ns a pixel, against ~50 ns for Box-Muller
+// over mt19937_64 (benchmarks/sensing_benchmark.cc).
 class DepthNoiseModel {
  public:
   DepthNoiseModel(const DepthNoiseSpec& spec, std::uint64_t seed, std::uint64_t episode);
   // in: ideal z-depth (m, row-major w x h); out: measured depth, 0 where invalid. in != out.
-  // Allocation-free.
-  void Apply(const float* in, float* out, int width, int height);
+  // `frame`: the frame's index in the camera's stream. Allocation-free.
+  void Apply(const float* in, float* out, int width, int height, std::uint64_t frame);
+  // The next frame of the stream (0, 1, 2, ... over calls).
+  void Apply(const float* in, float* out, int width, int height) {
+    Apply(in, out, width, height, next_frame_);
+  }
   [[nodiscard]] const DepthNoiseSpec& spec() const { return spec_; }
 
  private:
   DepthNoiseSpec spec_;
-  core::Rng rng_;
+  std::uint64_t stream_;
+  std::uint64_t next_frame_ = 0;
 };
 
 }  // namespace omniumi::sensors

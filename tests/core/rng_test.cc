@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace omniumi::core {
@@ -46,6 +48,60 @@ TEST(Rng, UniformRange) {
     ASSERT_GE(u, -1.0);
     ASSERT_LT(u, 2.0);
   }
+}
+
+double NormalCdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
+
+TEST(InverseNormalCdf, InvertsTheCdfToDoublePrecision) {
+  for (double p : {1e-12, 1e-6, 0.001, 0.02425, 0.1, 0.5, 0.7, 0.97575, 0.999, 1 - 1e-9}) {
+    const double x = InverseNormalCdf(p);
+    EXPECT_NEAR(NormalCdf(x), p, 1e-13 + 1e-10 * p) << "p = " << p;
+  }
+  EXPECT_NEAR(InverseNormalCdf(0.975), 1.959963984540054, 1e-12);
+}
+
+// A million draws over the SplitMix64 counter: moments of N(0, 1) and a Kolmogorov-Smirnov
+// distance below the 0.1 % critical value.
+TEST(NormalFromBits, MomentsAndKolmogorovSmirnov) {
+  const int n = 1000000;
+  std::vector<double> x(n);
+  double s1 = 0, s2 = 0, s3 = 0, s4 = 0;
+  for (int i = 0; i < n; ++i) {
+    const double v =
+        NormalFromBits(SplitMix64(std::uint64_t{0x1234567} + static_cast<std::uint64_t>(i)));
+    x[static_cast<std::size_t>(i)] = v;
+    s1 += v, s2 += v * v, s3 += v * v * v, s4 += v * v * v * v;
+  }
+  const double mean = s1 / n, var = s2 / n - mean * mean;
+  EXPECT_NEAR(mean, 0.0, 4.0 / std::sqrt(n));
+  EXPECT_NEAR(var, 1.0, 0.005);
+  EXPECT_NEAR(s3 / n, 0.0, 0.012);  // skewness: sd sqrt(6/n) = 0.0024
+  EXPECT_NEAR(s4 / n, 3.0, 0.03);   // kurtosis: sd sqrt(24/n) = 0.005; tails cut at 4.4 sigma
+  std::sort(x.begin(), x.end());
+  double ks = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double f = NormalCdf(x[static_cast<std::size_t>(i)]);
+    ks = std::max({ks, std::abs(f - static_cast<double>(i) / n),
+                   std::abs(f - static_cast<double>(i + 1) / n)});
+  }
+  EXPECT_LT(ks, 1.95 / std::sqrt(n)) << "KS distance " << ks;
+  EXPECT_GT(x.front(), -4.5);
+  EXPECT_LT(x.back(), 4.5);
+}
+
+TEST(NormalFromBits, ABadTableWouldFail) {
+  // The test above can fail: a uniform in place of the normal is far outside its KS bound.
+  const int n = 10000;
+  double ks = 0.0;
+  std::vector<double> u(n);
+  for (int i = 0; i < n; ++i)
+    u[static_cast<std::size_t>(i)] =
+        2.0 * static_cast<double>(SplitMix64(static_cast<std::uint64_t>(i)) >> 11) * 0x1.0p-53 - 1;
+  std::sort(u.begin(), u.end());
+  for (int i = 0; i < n; ++i)
+    ks = std::max(ks,
+                  std::abs(NormalCdf(u[static_cast<std::size_t>(i)]) - static_cast<double>(i) / n));
+  EXPECT_GT(ks, 1.95 / std::sqrt(n));
 }
 
 }  // namespace

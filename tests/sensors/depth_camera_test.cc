@@ -1,5 +1,6 @@
 #include "sensors/depth_camera.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -73,6 +74,49 @@ TEST(DepthNoise, SeededAndAllocationFree) {
   c.Apply(in.data(), oc.data(), 64, 48);
   EXPECT_EQ(oa, ob);
   EXPECT_NE(oa, oc);
+}
+
+// The noise residuals of a flat 1 m image, over four frames, are N(0, sigma^2): moments and a
+// Kolmogorov-Smirnov distance below the 0.1 % critical value.
+TEST(DepthNoise, ResidualsAreNormalWithTheModelsSigma) {
+  DepthNoiseSpec spec;
+  DepthNoiseModel model(spec, 11, 2);
+  const int w = 320, h = 240;
+  const auto in = Flat(w, h, 1.0f);
+  std::vector<float> out(in.size());
+  std::vector<double> r;
+  for (int f = 0; f < 4; ++f) {
+    model.Apply(in.data(), out.data(), w, h);
+    for (float v : out) r.push_back((v - 1.0) / spec.sigma_at_1m);
+  }
+  const auto n = static_cast<double>(r.size());
+  double s1 = 0, s2 = 0, s3 = 0, s4 = 0;
+  for (double v : r) s1 += v, s2 += v * v, s3 += v * v * v, s4 += v * v * v * v;
+  EXPECT_NEAR(s1 / n, 0.0, 4.0 / std::sqrt(n));
+  EXPECT_NEAR(s2 / n, 1.0, 0.015);
+  EXPECT_NEAR(s3 / n, 0.0, 0.03);
+  EXPECT_NEAR(s4 / n, 3.0, 0.08);
+  std::sort(r.begin(), r.end());
+  double ks = 0.0;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    const double f = 0.5 * std::erfc(-r[i] / std::sqrt(2.0));
+    ks = std::max({ks, std::abs(f - static_cast<double>(i) / n),
+                   std::abs(f - static_cast<double>(i + 1) / n)});
+  }
+  EXPECT_LT(ks, 1.95 / std::sqrt(n)) << "KS distance " << ks;
+}
+
+// Frame n's noise is frame n's whichever frames were drawn before it (lazy rendering).
+TEST(DepthNoise, EachFrameHasItsOwnStream) {
+  DepthNoiseSpec spec;
+  const auto in = Flat(40, 30, 1.5f);
+  std::vector<float> seq(in.size()), direct(in.size()), other(in.size());
+  DepthNoiseModel a(spec, 5, 0), b(spec, 5, 0);
+  for (int f = 0; f <= 6; ++f) a.Apply(in.data(), seq.data(), 40, 30);
+  b.Apply(in.data(), direct.data(), 40, 30, 6);
+  EXPECT_EQ(seq, direct);
+  b.Apply(in.data(), other.data(), 40, 30, 5);
+  EXPECT_NE(other, direct);
 }
 
 }  // namespace
