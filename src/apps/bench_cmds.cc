@@ -24,6 +24,7 @@
 #include "bench/suite.h"
 #include "core/status.h"
 #include "sim/model.h"
+#include "sim/physics_state.h"
 #include "sim/scene.h"
 #include "sim/sensing.h"
 #include "sim/sensor_models.h"
@@ -635,35 +636,6 @@ struct TwinUnderTest {
   sim::SensingStack sensing;
 };
 
-// A physics state of the twin's run (what mj_step reads), to step the bare model from.
-struct Snapshot {
-  std::vector<mjtNum> qpos, qvel, act, ctrl, warm, mocap_pos, mocap_quat;
-  mjtNum time = 0;
-};
-
-Snapshot Take(const mjModel* m, const mjData* d) {
-  const auto v = [](const mjtNum* p, int n) { return std::vector<mjtNum>(p, p + n); };
-  return {v(d->qpos, m->nq),
-          v(d->qvel, m->nv),
-          v(d->act, m->na),
-          v(d->ctrl, m->nu),
-          v(d->qacc_warmstart, m->nv),
-          v(d->mocap_pos, 3 * m->nmocap),
-          v(d->mocap_quat, 4 * m->nmocap),
-          d->time};
-}
-
-void Restore(const Snapshot& s, mjData* d) {
-  std::copy(s.qpos.begin(), s.qpos.end(), d->qpos);
-  std::copy(s.qvel.begin(), s.qvel.end(), d->qvel);
-  std::copy(s.act.begin(), s.act.end(), d->act);
-  std::copy(s.ctrl.begin(), s.ctrl.end(), d->ctrl);
-  std::copy(s.warm.begin(), s.warm.end(), d->qacc_warmstart);
-  std::copy(s.mocap_pos.begin(), s.mocap_pos.end(), d->mocap_pos);
-  std::copy(s.mocap_quat.begin(), s.mocap_quat.end(), d->mocap_quat);
-  d->time = s.time;
-}
-
 struct StepRates {
   double raw = 0.0, twin = 0.0;
 };
@@ -672,13 +644,14 @@ struct StepRates {
 // states: from a snapshot of the twin's run every 0.1 s, 0.1 s of steps with its controls held.
 StepRates MeasureSteps(const sim::SceneConfig& cfg, double seconds) {
   StepRates r;
-  std::vector<Snapshot> snaps;
+  std::vector<sim::PhysicsState> snaps;
   {
     TwinUnderTest t(cfg);
     const long every = std::max(1L, std::lround(0.1 / t.twin.model()->opt.timestep));
     long tick = 0;
     t.twin.Run(seconds, [&] {
-      if (tick++ % every == 0) snaps.push_back(Take(t.twin.model(), t.twin.data()));
+      if (tick++ % every == 0)
+        snaps.push_back(sim::PhysicsState::Take(t.twin.model(), t.twin.data()));
     });
   }
   {
@@ -695,8 +668,8 @@ StepRates MeasureSteps(const sim::SceneConfig& cfg, double seconds) {
   const long per = std::max(1L, std::lround(0.1 / m->opt.timestep));
   long steps = 0;
   const auto t0 = Clock::now();
-  for (const Snapshot& s : snaps) {
-    Restore(s, d.get());
+  for (const sim::PhysicsState& s : snaps) {
+    s.Restore(m.get(), d.get());
     for (long i = 0; i < per; ++i) mj_step(m.get(), d.get());
     steps += per;
   }

@@ -467,6 +467,22 @@ int RunCli(int argc, const char* const* argv) {
       ->check(CLI::Range(1, 100000));
   perf_step->add_flag("--no-suite", ps.no_suite, "Only the stepping rates");
 
+  PerfEpisodeArgs pe;
+  auto* perf_episode = perf->add_subcommand(
+      "episode",
+      "Whole reference-policy episodes against their bare physics (the same states through raw "
+      "mj_step), with where the wall time goes");
+  perf_episode->add_option("--task", pe.task, "One task (default: every task)");
+  perf_episode->add_option("--policy", pe.policy, "One reference policy of --task (default: all)");
+  perf_episode->add_option("--seed", pe.seed, "Episode seed")->default_val(3);
+  perf_episode->add_option("--json", pe.json, "Write the results as JSON");
+  perf_episode->add_option("--gl", pe.gl, "osmesa or egl")->default_val("osmesa");
+  perf_episode->add_flag("--render-every-frame", pe.every_frame,
+                         "Render every camera frame at its tick, read or not (the old way)");
+  perf_episode->add_flag("--read-images", pe.read_images,
+                         "The policy also reads fisheye and depth every control period, as a "
+                         "learned policy with both images does");
+
   BenchArgs ba;
   auto* bench = app.add_subcommand(
       "bench",
@@ -700,6 +716,7 @@ int RunCli(int argc, const char* const* argv) {
     if (*render) return CmdRender(rn);
     if (*perf_render) return CmdPerfRender(pr);
     if (*perf_step) return CmdPerfStep(ps);
+    if (*perf_episode) return CmdPerfEpisode(pe);
     if (*bench) {
       ba.has_seed = seed_opt->count() > 0;
       return CmdBench(ba);

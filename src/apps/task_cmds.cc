@@ -1,8 +1,11 @@
 #include "apps/task_cmds.h"
 
 #include <cstdio>
+#include <map>
 #include <optional>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -10,6 +13,7 @@
 #include "core/status.h"
 #include "policy/remote_policy.h"
 #include "sim/gains.h"
+#include "tasks/episode_perf.h"
 #include "tasks/ref_policies.h"
 #include "tasks/registry.h"
 
@@ -101,6 +105,78 @@ int CmdRunTask(const TaskRunArgs& a) {
     j["policy_params"] = policy_params;
     if (gains) j["gains"] = a.gains;
     WriteFileAtomically("--json", a.json, j.dump(2) + "\n");
+  }
+  return 0;
+}
+
+int CmdPerfEpisode(const PerfEpisodeArgs& a) {
+  if (!a.json.empty()) RequireParentDirectory("--json", a.json);
+  std::vector<std::pair<std::string, std::string>> runs;  // task, policy
+  if (!a.task.empty()) tasks::MakeTask(a.task);           // an unknown task names the known ones
+  if (!a.policy.empty()) {
+    if (a.task.empty()) throw UserError("--policy needs --task");
+    tasks::RequirePolicyOfTask(a.policy, a.task);
+    runs.emplace_back(a.task, a.policy);
+  } else {
+    for (const auto& p : tasks::ReferencePolicies())
+      if (a.task.empty() || p.task == a.task) runs.emplace_back(p.task, p.name);
+  }
+  tasks::RunOptions opt;
+  opt.gl = sim::ParseGlBackend(a.gl);
+  opt.render_every_frame = a.every_frame;
+  static const char* kStages[] = {"physics", "sensing", "control", "rendering", "image_noise",
+                                  "monitor", "policy",  "setup",   "video",     "other"};
+  std::printf("%-18s %-20s %6s %7s %7s %6s |", "task", "policy", "sim s", "wall s", "bare s",
+              "ratio");
+  for (const char* st : kStages) std::printf(" %7.7s", st);
+  std::printf(" | frames\n");
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& [task_name, policy_name] : runs) {
+    std::fprintf(stderr, "perf episode: %s, %s, seed %llu...\n", task_name.c_str(),
+                 policy_name.c_str(), static_cast<unsigned long long>(a.seed));
+    auto task = tasks::MakeTask(task_name);
+    auto policy = tasks::MakeReferencePolicy(policy_name);
+    const tasks::EpisodePerf p = tasks::MeasureEpisode(*task, *policy, a.seed, opt, a.read_images);
+    const tasks::EpisodeStages& s = p.stages;
+    const std::map<std::string, double> by = {{"physics", s.physics},
+                                              {"sensing", s.sensing},
+                                              {"control", s.control},
+                                              {"rendering", s.rendering},
+                                              {"image_noise", s.image_noise},
+                                              {"monitor", s.monitor},
+                                              {"policy", s.policy},
+                                              {"setup", s.setup},
+                                              {"video", s.video},
+                                              {"other", s.other}};
+    std::printf("%-18s %-20s %6.1f %7.2f %7.2f %5.2fx |", task_name.c_str(), policy_name.c_str(),
+                p.result.sim_seconds, s.wall, p.bare_physics_s, p.ratio());
+    for (const char* st : kStages) std::printf(" %6.1f%%", 100.0 * by.at(st) / s.wall);
+    std::printf(" | %ld/%ld\n", s.frames_rendered, s.frames_taken);
+    nlohmann::json stages = nlohmann::json::object();
+    for (const auto& [k, v] : by) stages[k] = v;
+    rows.push_back({{"task", task_name},
+                    {"policy", policy_name},
+                    {"seed", a.seed},
+                    {"success", p.result.success},
+                    {"sim_seconds", p.result.sim_seconds},
+                    {"wall_seconds", s.wall},
+                    {"ticks", p.ticks},
+                    {"bare_physics_seconds", p.bare_physics_s},
+                    {"ratio", p.ratio()},
+                    {"stage_seconds", stages},
+                    {"frames_taken", s.frames_taken},
+                    {"frames_rendered", s.frames_rendered}});
+  }
+  std::printf(
+      "ratio = wall / bare physics (the episode's recorded states through raw mj_step); "
+      "stages in %% of wall; frames rendered/taken\n");
+  if (!a.json.empty()) {
+    const nlohmann::json out = {{"build", VersionString()},
+                                {"render_every_frame", a.every_frame},
+                                {"read_images", a.read_images},
+                                {"gl", a.gl},
+                                {"episodes", rows}};
+    WriteFileAtomically("--json", a.json, out.dump(2) + "\n");
   }
   return 0;
 }

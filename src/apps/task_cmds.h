@@ -14,6 +14,14 @@ struct TaskRunArgs {
   std::vector<std::string> params;  // key=value
 };
 int CmdRunTask(const TaskRunArgs& a);
+// `omniumi perf episode`: whole episodes against their bare physics, with the stage breakdown.
+struct PerfEpisodeArgs {
+  std::string task, policy, json, gl = "osmesa";  // task/policy "": every task, every reference
+  std::uint64_t seed = 3;
+  bool every_frame = false;  // render every camera frame at its tick (the old way), to compare
+  bool read_images = false;  // the policy also reads fisheye and depth every control period
+};
+int CmdPerfEpisode(const PerfEpisodeArgs& a);
 // Lines for `omniumi list`.
 std::string DescribeTasks();
 

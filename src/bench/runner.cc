@@ -118,7 +118,7 @@ bool PruneVideos(const std::string& dir, const std::string& mode, int per_row,
 }
 
 nlohmann::json RunEpisode(const Suite& suite, const EpisodeJob& job, sim::ModelCache* models,
-                          sim::GlBackend gl, VideoPicker* videos) {
+                          sim::GlBackend gl, VideoPicker* videos, sim::RendererPool* renderers) {
   const SuiteRow& row = suite.rows.at(static_cast<std::size_t>(job.row));
   nlohmann::json j = {{"row", row.key()},      {"task", row.task},   {"policy", row.policy},
                       {"label", row.label},    {"index", job.index}, {"seed", job.seed},
@@ -131,6 +131,7 @@ nlohmann::json RunEpisode(const Suite& suite, const EpisodeJob& job, sim::ModelC
     tasks::RunOptions opt;
     opt.gl = gl;
     opt.models = models;
+    opt.renderers = renderers;
     if (videos != nullptr && videos->enabled()) {
       opt.film_cameras = videos->spec().cameras;
       opt.film_fps = videos->spec().fps;
@@ -210,8 +211,9 @@ void RunJobs(const Suite& suite, const std::vector<EpisodeJob>& jobs, int thread
   std::deque<nlohmann::json> finished;
   std::size_t received = 0;
   const auto worker = [&] {
+    sim::RendererPool renderers;  // this worker's GL contexts, reused across its episodes
     for (std::size_t i = next++; i < jobs.size(); i = next++) {
-      nlohmann::json rec = RunEpisode(suite, jobs[i], &models, gl, videos);
+      nlohmann::json rec = RunEpisode(suite, jobs[i], &models, gl, videos, &renderers);
       std::lock_guard<std::mutex> lock(mutex);
       finished.push_back(std::move(rec));
       cv.notify_one();

@@ -16,6 +16,7 @@
 #include "bench/suite.h"
 #include "sim/gl_context.h"
 #include "sim/model.h"
+#include "sim/renderer.h"
 
 namespace omniumi::tasks {
 struct EpisodeResult;
@@ -70,8 +71,10 @@ bool PruneVideos(const std::string& dir, const std::string& mode, int per_row,
 // metrics (non-finite values as null), sim_seconds, wall_seconds. An episode that cannot run
 // (an exception) is a failure with outcome "error" and the message as its reason.
 // `videos` (may be null) films the episode and adds "videos" (and "video_error") to the record.
+// `renderers` (may be null): the calling thread's kept renderers.
 nlohmann::json RunEpisode(const Suite& suite, const EpisodeJob& job, sim::ModelCache* models,
-                          sim::GlBackend gl, VideoPicker* videos = nullptr);
+                          sim::GlBackend gl, VideoPicker* videos = nullptr,
+                          sim::RendererPool* renderers = nullptr);
 
 // The jobs reordered longest task first (by time limit; ties in suite order), so that a long
 // episode does not start last and run alone.

@@ -209,11 +209,11 @@ void ObsHistory::Push(const tasks::TaskObservation& o) {
       // The latest image, or zeros before the first (or at a size the spec does not expect).
       const sim::CameraFrame* f = k.name == "rgb" ? o.fisheye : o.depth;
       const bool have = f != nullptr && f->count > 0;
-      if (have && k.name == "rgb" && f->rgb.size() == a.data.size()) {
-        std::memcpy(a.data.data(), f->rgb.data(), a.data.size());
+      if (have && k.name == "rgb" && f->rgb().size() == a.data.size()) {
+        std::memcpy(a.data.data(), f->rgb().data(), a.data.size());
       } else if (have && k.name == "depth" &&
-                 f->depth.size() == static_cast<std::size_t>(a.count())) {
-        Fill(&a, f->depth.data(), f->depth.size());
+                 f->depth().size() == static_cast<std::size_t>(a.count())) {
+        Fill(&a, f->depth().data(), f->depth().size());
       } else {
         std::fill(a.data.begin(), a.data.end(), 0);
       }
@@ -368,8 +368,9 @@ void ObservationView::Set(const ArrayMap& obs, const ArrayMap& context) {
   if (const unsigned char* d = newest("depth", DType::kF32, {s.depth_h, s.depth_w}, false)) {
     depth_.width = s.depth_w;
     depth_.height = s.depth_h;
-    depth_.depth.resize(static_cast<std::size_t>(s.depth_w * s.depth_h));
-    std::memcpy(depth_.depth.data(), d, depth_.depth.size() * sizeof(float));
+    std::vector<float>& px = depth_.mutable_depth();
+    px.resize(static_cast<std::size_t>(s.depth_w * s.depth_h));
+    std::memcpy(px.data(), d, px.size() * sizeof(float));
     depth_.stamp = f64(newest("depth_stamp", DType::kF64, {}, true), 0);
     depth_.count = std::isfinite(depth_.stamp) ? 1 : 0;
     obs_.depth = &depth_;
@@ -378,7 +379,7 @@ void ObservationView::Set(const ArrayMap& obs, const ArrayMap& context) {
   if (const unsigned char* c = newest("rgb", DType::kU8, {s.rgb_h, s.rgb_w, 3}, false)) {
     rgb_.width = s.rgb_w;
     rgb_.height = s.rgb_h;
-    rgb_.rgb.assign(c, c + static_cast<std::size_t>(s.rgb_w * s.rgb_h * 3));
+    rgb_.mutable_rgb().assign(c, c + static_cast<std::size_t>(s.rgb_w * s.rgb_h * 3));
     rgb_.stamp = f64(newest("rgb_stamp", DType::kF64, {}, true), 0);
     rgb_.count = std::isfinite(rgb_.stamp) ? 1 : 0;
     obs_.fisheye = &rgb_;

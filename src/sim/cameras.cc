@@ -1,5 +1,6 @@
 #include "sim/cameras.h"
 
+#include <chrono>
 #include <cstring>
 
 #include <opencv2/imgproc.hpp>
@@ -102,7 +103,9 @@ Status SimDepthCamera::Grab(double, hal::ImageView* depth) {
     float* dst = ideal_.ptr<float>(r);
     for (int c = 0; c < in.width; ++c) dst[c] = LinearDepth(src[c], kZNear, kZFar);
   }
-  noise_.Apply(ideal_.ptr<float>(), depth->depth, in.width, in.height);
+  const auto t0 = std::chrono::steady_clock::now();
+  noise_.Apply(ideal_.ptr<float>(), depth->depth, in.width, in.height, frame_++);
+  noise_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return Status::Ok();
 }
 

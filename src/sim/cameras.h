@@ -52,8 +52,13 @@ class SimDepthCamera final : public hal::DepthCamera {
                  const std::string& model_name);
   [[nodiscard]] int width() const override { return p_.intrinsics.width; }
   [[nodiscard]] int height() const override { return p_.intrinsics.height; }
-  // depth: width x height metres along the optical axis, top-down; 0 = invalid.
+  // depth: width x height metres along the optical axis, top-down; 0 = invalid. The noise is
+  // the next frame's of the stream (frames 0, 1, 2, ... over grabs; SetFrame moves it).
   hal::Status Grab(double t, hal::ImageView* depth) override;
+  // The stream index of the next grab's noise (a frame taken at tick n and rendered later).
+  void SetFrame(std::uint64_t frame) { frame_ = frame; }
+  // Wall time spent in the noise model (s), for the episode's stage timers.
+  [[nodiscard]] double noise_seconds() const { return noise_s_; }
   // The ideal image of the last Grab (before noise and range limits).
   [[nodiscard]] const cv::Mat& ideal() const { return ideal_; }
   [[nodiscard]] const DepthProfile& profile() const { return p_; }
@@ -66,6 +71,8 @@ class SimDepthCamera final : public hal::DepthCamera {
   DepthProfile p_;
   sensors::DepthNoiseModel noise_;
   cv::Mat raw_, ideal_;
+  std::uint64_t frame_ = 0;
+  double noise_s_ = 0.0;
 };
 
 // A view for videos and figures: the model's camera named "third" if it has one, else MuJoCo's

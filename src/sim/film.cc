@@ -10,49 +10,15 @@
 
 namespace omniumi::sim {
 
-namespace {
-
-// The mjData arrays mjv_updateScene reads to place what it draws, with their lengths: bodies
-// (frames, inertia boxes, tracking cameras, skins), geoms, sites, cameras, lights, joints
-// and tendon paths.
-template <typename F>
-void ForEachArray(const mjModel* m, const mjData* d, F&& f) {
-  const int nb = m->nbody, ng = m->ngeom, ns = m->nsite, nc = m->ncam, nl = m->nlight, nj = m->njnt;
-  f(d->xpos, 3 * nb);
-  f(d->xquat, 4 * nb);
-  f(d->xmat, 9 * nb);
-  f(d->xipos, 3 * nb);
-  f(d->ximat, 9 * nb);
-  f(d->subtree_com, 3 * nb);
-  f(d->geom_xpos, 3 * ng);
-  f(d->geom_xmat, 9 * ng);
-  f(d->site_xpos, 3 * ns);
-  f(d->site_xmat, 9 * ns);
-  f(d->cam_xpos, 3 * nc);
-  f(d->cam_xmat, 9 * nc);
-  f(d->light_xpos, 3 * nl);
-  f(d->light_xdir, 3 * nl);
-  f(d->xanchor, 3 * nj);
-  f(d->xaxis, 3 * nj);
-  f(d->ten_length, m->ntendon);
-  f(d->wrap_xpos, 6 * m->nwrap);
-}
-
-}  // namespace
-
 Film::Film(const mjModel* m) : m_(m) {}
 
 void Film::Capture(double t, const mjData* d) {
   Frame f;
   f.t = t;
-  f.state.reserve(frames_.empty() ? 0 : frames_.front().state.size());
-  ForEachArray(m_, d, [&](const mjtNum* p, int len) { f.state.insert(f.state.end(), p, p + len); });
-  f.wraps.insert(f.wraps.end(), d->ten_wrapadr, d->ten_wrapadr + m_->ntendon);
-  f.wraps.insert(f.wraps.end(), d->ten_wrapnum, d->ten_wrapnum + m_->ntendon);
-  f.wraps.insert(f.wraps.end(), d->wrap_obj, d->wrap_obj + 2 * m_->nwrap);
+  f.state.Capture(m_, d);
   f.textures = std::move(pending_);
   pending_.clear();
-  bytes_ += f.state.size() * sizeof(mjtNum) + f.wraps.size() * sizeof(int);
+  bytes_ += f.state.bytes();
   for (const auto& tex : f.textures) bytes_ += tex.rle.size();
   frames_.push_back(std::move(f));
 }
@@ -80,16 +46,7 @@ double Film::time(int frame) const { return frames_.at(static_cast<std::size_t>(
 
 void Film::Apply(int frame, mjData* d, TextureSink* sink) const {
   const Frame& f = frames_.at(static_cast<std::size_t>(frame));
-  std::size_t at = 0;
-  ForEachArray(m_, d, [&](const mjtNum* p, int len) {
-    std::copy(f.state.begin() + static_cast<std::ptrdiff_t>(at),
-              f.state.begin() + static_cast<std::ptrdiff_t>(at) + len, const_cast<mjtNum*>(p));
-    at += static_cast<std::size_t>(len);
-  });
-  const int nt = m_->ntendon, nw = m_->nwrap;
-  std::copy(f.wraps.begin(), f.wraps.begin() + nt, d->ten_wrapadr);
-  std::copy(f.wraps.begin() + nt, f.wraps.begin() + 2 * nt, d->ten_wrapnum);
-  std::copy(f.wraps.begin() + 2 * nt, f.wraps.begin() + 2 * nt + 2 * nw, d->wrap_obj);
+  f.state.Apply(m_, d);
   if (sink == nullptr) return;
   for (const auto& tex : f.textures) {
     const int n = m_->tex_width[tex.id] * m_->tex_height[tex.id];

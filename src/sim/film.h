@@ -15,6 +15,7 @@
 #include <mujoco/mujoco.h>
 
 #include "sim/gl_context.h"
+#include "sim/render_state.h"
 #include "sim/renderer.h"
 #include "sim/sensor_models.h"
 
@@ -45,8 +46,7 @@ class Film final : public TextureSink {
   };
   struct Frame {
     double t = 0.0;
-    std::vector<mjtNum> state;
-    std::vector<int> wraps;  // ten_wrapadr, ten_wrapnum, wrap_obj
+    RenderState state;
     std::vector<Texture> textures;
   };
   const mjModel* m_;

@@ -1,10 +1,16 @@
 #include "sim/loop.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <string>
 
 namespace omniumi::sim {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+}  // namespace
 
 Loop::Loop(const mjModel* m, mjData* d) : m_(m), d_(d), clock_(d), dt_(m->opt.timestep) {}
 
@@ -32,13 +38,26 @@ void Loop::Tick() {
     const bool due = ticks_ == 0 || std::floor(k * task.ticks_per_tick + 1e-9) !=
                                         std::floor((k - 1.0) * task.ticks_per_tick + 1e-9);
     if (!due) continue;
+    const auto t0 = Clock::now();
     const core::Status s = task.fn(t, task.period_s);
+    task.seconds += Seconds(Clock::now() - t0);
+    ++task.calls;
     if (!s.ok()) {
       if (faults_++ == 0) first_fault_ = task.name + ": " + s.message();
     }
   }
+  if (before_step_) before_step_(m_, d_);
+  const auto t0 = Clock::now();
   mj_step(m_, d_);
+  physics_s_ += Seconds(Clock::now() - t0);
   ++ticks_;
+}
+
+std::vector<Loop::TaskTime> Loop::task_times() const {
+  std::vector<TaskTime> out;
+  out.reserve(tasks_.size());
+  for (const auto& t : tasks_) out.push_back({t.name, t.seconds, t.calls});
+  return out;
 }
 
 void Loop::Run(double seconds, const std::function<void()>& after_tick) {

@@ -50,6 +50,21 @@ class Loop {
   [[nodiscard]] long faults() const { return faults_; }
   [[nodiscard]] const std::string& first_fault() const { return first_fault_; }
 
+  // Wall time per task and in mj_step, from the loop's own timers (two steady_clock reads per
+  // call: ~1 % of a tick), for the stage breakdown of `omniumi perf episode`.
+  struct TaskTime {
+    std::string name;
+    double seconds = 0.0;
+    long calls = 0;
+  };
+  [[nodiscard]] std::vector<TaskTime> task_times() const;
+  [[nodiscard]] double physics_seconds() const { return physics_s_; }
+  // Called on every tick just before mj_step, after the tasks wrote their controls (e.g. to
+  // record the states and controls the physics steps from). Empty = none.
+  void SetBeforeStep(std::function<void(const mjModel*, const mjData*)> fn) {
+    before_step_ = std::move(fn);
+  }
+
  private:
   struct Task {
     std::string name;
@@ -57,6 +72,8 @@ class Loop {
     double ticks_per_tick;  // task periods per physics tick (rate * dt), <= 1
     double period_s;
     TaskFn fn;
+    double seconds = 0.0;
+    long calls = 0;
   };
   const mjModel* m_;
   mjData* d_;
@@ -66,6 +83,8 @@ class Loop {
   long ticks_ = 0;
   long faults_ = 0;
   std::string first_fault_;
+  double physics_s_ = 0.0;
+  std::function<void(const mjModel*, const mjData*)> before_step_;
 };
 
 }  // namespace omniumi::sim

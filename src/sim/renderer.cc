@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/rng.h"
 #include "core/status.h"
 #include "sim/mujoco_errors.h"
 
@@ -21,8 +22,52 @@ RenderSettings RenderSettings::Preset(const std::string& name) {
   throw UserError("--quality: unknown preset '" + name + "' (expected fast or quality)");
 }
 
+namespace {
+
+// What mjr_makeContext uploads or sizes from the model, besides texture pixels (Rebind uploads
+// those): the offscreen buffer, meshes, height fields, skins, texture sizes, and the settings.
+std::uint64_t ContextSignature(const mjModel* m, GlBackend backend, const RenderSettings& s) {
+  std::uint64_t h = 14695981039346656037ULL;
+  const auto mix = [&h](const void* p, std::size_t n) { h = core::Fnv1a(p, n, h); };
+  const auto ints = [&](const int* p, int n) { mix(p, sizeof(int) * static_cast<std::size_t>(n)); };
+  const auto floats = [&](const float* p, int n) {
+    mix(p, sizeof(float) * static_cast<std::size_t>(n));
+  };
+  const int head[] = {static_cast<int>(backend),
+                      s.shadows,
+                      s.reflections,
+                      s.multisamples,
+                      m->vis.global.offwidth,
+                      m->vis.global.offheight,
+                      m->vis.quality.shadowsize,
+                      m->nmesh,
+                      m->nmeshvert,
+                      m->nmeshface,
+                      m->nhfield,
+                      m->nhfielddata,
+                      m->nskin,
+                      m->nskinvert,
+                      m->nskinface,
+                      m->ntex,
+                      m->ntexdata};
+  ints(head, static_cast<int>(sizeof head / sizeof head[0]));
+  floats(m->mesh_vert, 3 * m->nmeshvert);
+  ints(m->mesh_face, 3 * m->nmeshface);
+  floats(m->hfield_data, m->nhfielddata);
+  mix(m->hfield_size, sizeof(mjtNum) * 4 * static_cast<std::size_t>(m->nhfield));
+  floats(m->skin_vert, 3 * m->nskinvert);
+  ints(m->tex_width, m->ntex);
+  ints(m->tex_height, m->ntex);
+  ints(m->tex_type, m->ntex);
+  for (int g = 0; g < m->ngeom; ++g)  // plane grids are built at their size
+    if (m->geom_type[g] == mjGEOM_PLANE) mix(m->geom_size + 3 * g, 3 * sizeof(mjtNum));
+  return h;
+}
+
+}  // namespace
+
 Renderer::Renderer(const mjModel* m, GlBackend backend, const RenderSettings& settings)
-    : settings_(settings) {
+    : signature_(ContextSignature(m, backend, settings)), settings_(settings) {
   InstallMujocoHandlers();
   model_.reset(mj_copyModel(nullptr, m));
   model_->vis.quality.offsamples = settings.multisamples;
@@ -118,6 +163,38 @@ void Renderer::DrawMujocoCamera(mjData* d, int camera_id, int width, int height)
 
 void Renderer::Read(int width, int height, unsigned char* rgb, float* depth) {
   mjr_readPixels(rgb, depth, mjrRect{0, 0, width, height}, &con_);
+}
+
+bool Renderer::Serves(const mjModel* m, GlBackend backend, const RenderSettings& settings) const {
+  return ContextSignature(m, backend, settings) == signature_;
+}
+
+void Renderer::Rebind(const mjModel* m) {
+  model_.reset(mj_copyModel(nullptr, m));
+  model_->vis.quality.offsamples = settings_.multisamples;
+  Begin();
+  for (int i = 0; i < model_->ntex; ++i) mjr_uploadTexture(model_.get(), &con_, i);
+}
+
+std::unique_ptr<Renderer> RendererPool::Take(const mjModel* m, GlBackend backend,
+                                             const RenderSettings& settings) {
+  for (auto it = kept_.begin(); it != kept_.end(); ++it) {
+    if (!(*it)->Serves(m, backend, settings)) continue;
+    std::unique_ptr<Renderer> r = std::move(*it);
+    kept_.erase(it);
+    r->Rebind(m);
+    ++reused_;
+    return r;
+  }
+  ++made_;
+  return std::make_unique<Renderer>(m, backend, settings);
+}
+
+void RendererPool::Give(std::unique_ptr<Renderer> renderer) {
+  // One per scene is what a worker needs; beyond a few, the oldest goes.
+  constexpr std::size_t kKeep = 4;
+  if (kept_.size() >= kKeep) kept_.erase(kept_.begin());
+  kept_.push_back(std::move(renderer));
 }
 
 }  // namespace omniumi::sim

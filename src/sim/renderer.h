@@ -3,8 +3,10 @@
 // mjrContext, owned by the thread that made them. A frame is UpdateScene (geometry from mjData,
 // once) -> one or more views drawn into the offscreen buffer -> one Read.
 
+#include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <mujoco/mujoco.h>
 #include <Eigen/Core>
@@ -76,8 +78,17 @@ class Renderer final : public TextureSink {
   // Reads the w x h rectangle at the origin; rows bottom-up (OpenGL). Either pointer may be null.
   void Read(int width, int height, unsigned char* rgb, float* depth);
 
+  // Whether the GPU-side context (meshes, height fields, skins, texture sizes, buffer size) made
+  // for this renderer's model serves m too, e.g. another episode's randomisation of one scene.
+  [[nodiscard]] bool Serves(const mjModel* m, GlBackend backend,
+                            const RenderSettings& settings) const;
+  // Takes m's copy in place of the model and uploads all of m's textures (resetting what a task
+  // painted); the GL context and mjr context stay. Requires Serves(m, ...).
+  void Rebind(const mjModel* m);
+
  private:
   void Begin();
+  std::uint64_t signature_ = 0;
   ModelPtr model_;
   RenderSettings settings_;
   std::unique_ptr<GlContext> gl_;
@@ -86,6 +97,23 @@ class Renderer final : public TextureSink {
   mjvOption opt_{};
   mjvCamera cam_{};
   bool ready_ = false;
+};
+
+// Renderers kept for reuse on one thread (a benchmark worker's): making one costs ~0.2 s on
+// OSMesa, nearly all of it mjr_makeContext's uploads, while an episode reads a few frames. Take
+// gives a kept renderer that Serves the model (rebound to it), else a new one; Give keeps one
+// for later. Not thread-safe: one pool per thread, destroyed on that thread.
+class RendererPool {
+ public:
+  std::unique_ptr<Renderer> Take(const mjModel* m, GlBackend backend,
+                                 const RenderSettings& settings);
+  void Give(std::unique_ptr<Renderer> renderer);
+  [[nodiscard]] long made() const { return made_; }
+  [[nodiscard]] long reused() const { return reused_; }
+
+ private:
+  std::vector<std::unique_ptr<Renderer>> kept_;
+  long made_ = 0, reused_ = 0;
 };
 
 // z-buffer value (0..1) -> metric depth along the optical axis for a perspective projection.

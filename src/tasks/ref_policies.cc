@@ -78,7 +78,7 @@ class BottlePolicy final : public Policy {
       case Phase::kLocate: {
         move_.Start(tcp.translation());
         if (o.depth == nullptr || o.depth->count == 0) return {ActionAt(o, move_.command(), kOpen)};
-        const auto obj = sensors::LocateSupportedObject(o.depth->depth.data(), o.depth_intrinsics,
+        const auto obj = sensors::LocateSupportedObject(o.depth->depth().data(), o.depth_intrinsics,
                                                         tcp * o.T_tcp_depth, {0, 0, -1}, 0.04, 0.01,
                                                         kFingerRange);
         if (!obj.found) return {};  // nothing on the table: give up
@@ -296,7 +296,7 @@ class WhiteboardPolicy final : public Policy {
         break;
       case Phase::kLocateEraser: {
         if (o.depth == nullptr || o.depth->count == 0 || o.depth->stamp < o.frame.t - 0.2) break;
-        const auto obj = sensors::LocateSupportedObject(o.depth->depth.data(), o.depth_intrinsics,
+        const auto obj = sensors::LocateSupportedObject(o.depth->depth().data(), o.depth_intrinsics,
                                                         tcp * o.T_tcp_depth, {0, 0, -1}, 0.04,
                                                         0.005, kFingerRange);
         if (!obj.found) return {};  // no eraser: give up
@@ -337,7 +337,7 @@ class WhiteboardPolicy final : public Policy {
         Regulate(f_int);
         if (o.depth == nullptr || o.depth->stamp < o.frame.t - 0.2) break;
         const auto plane =
-            sensors::FitPlane(o.depth->depth.data(), o.depth_intrinsics, tcp * o.T_tcp_depth,
+            sensors::FitPlane(o.depth->depth().data(), o.depth_intrinsics, tcp * o.T_tcp_depth,
                               {0, 0, -1}, kBoardCenter, {0.15, 0.1}, 0.003, kFingerRange);
         if (!plane.found) return {};  // no board: give up
         plane_ = plane;

@@ -84,6 +84,9 @@ void Task::ScaleLights(core::Rng& rng, mjModel* m, double spread) {
 
 namespace {
 
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
 // Payload beyond the F/T sensor on the arm as `omniumi calibrate-ft` identifies it (seed 0,
 // README "Sensing"): mass and centre of mass in the sensor frame. The bias is re-tared per
 // episode.
@@ -107,7 +110,7 @@ Eigen::Isometry3d Interpolate(const Eigen::Isometry3d& a, const Eigen::Isometry3
 }  // namespace
 
 Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const RunOptions& options)
-    : task_(task), wall0_(std::chrono::steady_clock::now()), options_(options) {
+    : task_(task), wall0_(Clock::now()), options_(options) {
   result_.task = task.name();
   result_.policy = policy.name();
   result_.seed = seed;
@@ -162,6 +165,8 @@ Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const Run
     cs.fisheye_profile = profile.fisheye;
     cs.depth_profile = profile.depth;
     cs.seed = seed;
+    cs.render_every_frame = options.render_every_frame;
+    cs.renderers = options.renderers;
     rig_ = std::make_unique<sim::CameraRig>(m, d, &twin_->loop(), cs, cfg.mjcf_path);
   }
   if (!options.video.empty()) {
@@ -169,7 +174,7 @@ Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const Run
     video_ = std::make_unique<sim::VideoRecorder>(options.video, 30.0, 640, 480);
     frame_.resize(640 * 480 * 3);
     twin_->loop().Add("task.video", sim::Stage::kRead, 30.0, [this](double t, double) {
-      Paint(&rig_->renderer(), &rig_drawn_);
+      Paint(rig_.get(), &rig_drawn_);
       hal::ImageView v{640, 480, 3, frame_.data(), nullptr};
       const core::Status st = third_->Grab(t, &v);
       if (st.ok()) video_->Write(frame_.data());
@@ -209,6 +214,8 @@ Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const Run
 
   gripper_command_ = task.hold_width() >= 0.0 ? task.hold_width() : cfg.gripper->params.width_open;
   twin_->SetGripperWidth(gripper_command_);
+  if (options.before_physics_step) twin_->loop().SetBeforeStep(options.before_physics_step);
+  setup_s_ = Seconds(Clock::now() - wall0_);
   twin_->Run(task.settle_seconds_);
   task.Start(m, d);
   T_start_ = *twin_->TcpPose();
@@ -254,16 +261,27 @@ bool Episode::timed_out() const {
   return !task_.Done(t) && t >= task_.time_limit();
 }
 
+double Episode::image_seconds() const {
+  if (!rig_) return 0.0;
+  const sim::CameraRig::Timing t = rig_->timing();
+  return t.render_s + t.noise_s;
+}
+
 const TaskObservation& Episode::Observe() {
   const mjData* d = twin_->data();
+  const auto t0 = Clock::now();
+  const double img0 = image_seconds();
   obs_.t = time();
-  if (rig_) Paint(&rig_->renderer(), &rig_drawn_);
+  if (rig_) Paint(rig_.get(), &rig_drawn_);  // may draw a fisheye frame taken before
+  const auto t1 = Clock::now();
+  paint_s_ += Seconds(t1 - t0) - (image_seconds() - img0);
   sensing_->Assemble(d->time, &obs_.frame);
   obs_.tcp = T_start_.inverse() * *twin_->TcpPose();
   obs_.gripper_width = twin_->gripper_state().width;
   obs_.gripper_command = gripper_command_;
   obs_.fisheye = rig_ && wants_fisheye_ ? &rig_->fisheye() : nullptr;
   obs_.depth = rig_ && wants_depth_ ? &rig_->depth() : nullptr;
+  observe_s_ += Seconds(Clock::now() - t1);
   return obs_;
 }
 
@@ -297,7 +315,11 @@ std::string Episode::Step(const Action& a) {
   twin_->SetGripperWidth(a.w_g);
   gripper_command_ = a.w_g;
   const mjModel* m = twin_->model();
-  twin_->Run(period_, [this, m, d] { task_.Monitor(d->time - t0_, m, d); });
+  twin_->Run(period_, [this, m, d] {
+    const auto t0 = Clock::now();
+    task_.Monitor(d->time - t0_, m, d);
+    monitor_s_ += Seconds(Clock::now() - t0);
+  });
   return "";
 }
 
@@ -313,6 +335,7 @@ EpisodeResult Episode::Finish(const std::string& policy_error) {
   result.metrics["controller_faults"] = static_cast<double>(twin_->loop().faults());
   result.metrics["torque_saturation_max_s"] = twin_->longest_saturation_s();
   result.sim_seconds = time();
+  const auto video0 = Clock::now();
   if (video_) video_->Commit();
   if (film_ && options_.video_path) {
     // A video that cannot be written is reported, never a reason to lose the result.
@@ -336,8 +359,46 @@ EpisodeResult Episode::Finish(const std::string& policy_error) {
       }
     }
   }
-  result.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0_).count();
+  const auto end = Clock::now();
+  result.wall_seconds = Seconds(end - wall0_);
+  if (options_.stages != nullptr) {
+    EpisodeStages& st = *options_.stages;
+    st = EpisodeStages{};
+    st.wall = result.wall_seconds;
+    st.setup = setup_s_;
+    st.physics = twin_->loop().physics_seconds();
+    st.monitor = monitor_s_;
+    st.policy = policy_s_;
+    st.sensing = observe_s_;
+    st.rendering = paint_s_;
+    st.video = Seconds(end - video0);
+    for (const auto& t : twin_->loop().task_times()) {
+      const auto starts = [&](const char* p) { return t.name.rfind(p, 0) == 0; };
+      if (starts("sensing.")) {
+        st.sensing += t.seconds;
+      } else if (starts("camera.") || t.name == "task.video") {
+        st.rendering += t.seconds;
+      } else if (t.name == "task.film") {
+        st.video += t.seconds;
+      } else {
+        st.control += t.seconds;  // arm.*, gripper.*, hand.*, task.target
+      }
+    }
+    if (rig_) {
+      // Frames drawn when read were drawn inside Observe or the policy, already counted there
+      // less image_seconds(); frames drawn at their ticks are inside the camera tasks.
+      const sim::CameraRig::Timing t = rig_->timing();
+      st.image_noise = t.noise_s;
+      st.frames_taken = t.taken;
+      st.frames_rendered = t.rendered;
+      if (!options_.render_every_frame)
+        st.rendering += t.render_s;
+      else
+        st.rendering -= t.noise_s;
+    }
+    st.other = st.wall - (st.setup + st.physics + st.sensing + st.control + st.rendering +
+                          st.image_noise + st.monitor + st.policy + st.video);
+  }
   return result;
 }
 
@@ -346,9 +407,17 @@ EpisodeResult Task::Run(Policy& policy, std::uint64_t seed, const RunOptions& op
   policy.Reset(seed);
   std::string policy_error;
   const bool every_step = policy.observes_every_step() || options.on_step;
+  // The policy's own time, less the camera frames its reading drew (counted as rendering).
+  const auto timed = [&episode](auto&& fn) {
+    const double img0 = episode.image_seconds();
+    const auto t0 = Clock::now();
+    fn();
+    episode.AddPolicySeconds(Seconds(Clock::now() - t0) - (episode.image_seconds() - img0));
+  };
   while (policy_error.empty() && !episode.done()) {
     const TaskObservation* obs = &episode.Observe();
-    const ActionChunk chunk = policy.Act(*obs);
+    ActionChunk chunk;
+    timed([&] { chunk = policy.Act(*obs); });
     episode.Trace(chunk);
     if (chunk.empty())
       policy_error = policy.failure().empty() ? "the policy returned no actions" : policy.failure();
@@ -358,7 +427,7 @@ EpisodeResult Task::Run(Policy& policy, std::uint64_t seed, const RunOptions& op
       if (!policy_error.empty() || episode.done()) break;
       if (i + 1 < chunk.size() && every_step) {
         obs = &episode.Observe();
-        if (policy.observes_every_step()) policy.See(*obs);
+        if (policy.observes_every_step()) timed([&] { policy.See(*obs); });
       }
     }
   }

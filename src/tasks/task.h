@@ -115,11 +115,29 @@ struct EpisodeResult {
   std::string video_error;          // why one could not be written ("" = none)
 };
 
+// Where an episode's wall time went (s), from the loop's and the episode's own timers
+// (`omniumi perf episode`). Stages do not overlap; other = wall - the rest (loop bookkeeping).
+struct EpisodeStages {
+  double wall = 0.0;
+  double setup = 0.0;      // scene load, randomisation, sensors, renderer (not the settle physics)
+  double physics = 0.0;    // mj_step
+  double sensing = 0.0;    // sensor ticks and assembling observations
+  double control = 0.0;    // arm and gripper controllers, target interpolation
+  double rendering = 0.0;  // camera frames (taking, drawing when read), live video, textures
+  double image_noise = 0.0;  // the depth noise model
+  double monitor = 0.0;      // the task's privileged monitor (ink, contacts, metrics)
+  double policy = 0.0;       // the policy's Act and See, less the images it caused to render
+  double video = 0.0;        // filming and rendering the videos at the end
+  double other = 0.0;
+  long frames_taken = 0, frames_rendered = 0;
+};
+
 struct RunOptions {
   sim::GlBackend gl = sim::GlBackend::kOsmesa;
   std::string video;   // "" = none; else .mp4/.avi of the third-person view at 30 fps
   bool trace = false;  // one stderr line per control period: time, TCP, action, gripper, wrench
   sim::ModelCache* models = nullptr;       // shared compiled scene models (the benchmark's workers)
+  sim::RendererPool* renderers = nullptr;  // this thread's kept renderers (a benchmark worker's)
   const sim::Gains* gains = nullptr;       // controller gains overriding the defaults (--gains)
   bool fisheye = false, depth = false;     // render these even when the policy does not want them
   sim::SensingLog* sensing_log = nullptr;  // every device reading, from the start (recording)
@@ -135,6 +153,14 @@ struct RunOptions {
   double film_fps = 15.0;
   int film_width = 320, film_height = 240;
   std::function<std::string(const EpisodeResult&, const std::string& camera)> video_path;
+  // Filled by Finish with where the wall time went (null = not wanted; the timers run anyway).
+  EpisodeStages* stages = nullptr;
+  // Every physics tick just before mj_step (sim::Loop::SetBeforeStep), e.g. to record the
+  // states the bare physics of the episode steps from.
+  std::function<void(const mjModel*, const mjData*)> before_physics_step;
+  // Render every camera frame at its tick, read or not (the reference lazy rendering is compared
+  // to; slower).
+  bool render_every_frame = false;
 };
 
 // A column of the task's table in the paper's layout (benchmark summaries): the mean of a
@@ -225,6 +251,10 @@ class Episode {
   [[nodiscard]] const sim::SensingStack& sensing() const { return *sensing_; }
   // --trace: one stderr line for the chunk about to be executed.
   void Trace(const ActionChunk& chunk) const;
+  // Wall seconds spent drawing and noising camera frames so far (a policy's Act can cause it).
+  [[nodiscard]] double image_seconds() const;
+  // Wall seconds a policy took (its Act and See, less image_seconds() they caused).
+  void AddPolicySeconds(double s) { policy_s_ += s; }
   // Metrics, success and outcome; a non-empty policy_error makes it a policy_error failure.
   EpisodeResult Finish(const std::string& policy_error = "");
 
@@ -248,6 +278,7 @@ class Episode {
   std::string model_name_;
   std::unique_ptr<control::StiffnessSchedule> schedule_;
   bool active_ = false;
+  double setup_s_ = 0.0, monitor_s_ = 0.0, policy_s_ = 0.0, observe_s_ = 0.0, paint_s_ = 0.0;
   Eigen::Isometry3d from_ = Eigen::Isometry3d::Identity(), to_ = from_, T_start_ = from_;
   Eigen::Vector3d k_from_ = Eigen::Vector3d::Zero(), k_to_ = k_from_;
   double seg_t0_ = 0.0, period_ = 0.1, t0_ = 0.0, gripper_command_ = 0.0;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <memory>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -21,7 +22,9 @@
 #include "sim/model.h"
 #include "sim/mujoco_errors.h"
 #include "sim/renderer.h"
+#include "sim/scene.h"
 #include "sim/sensor_models.h"
+#include "sim/twin.h"
 
 namespace omniumi::sim {
 namespace {
@@ -264,6 +267,116 @@ TEST(CameraRig, RendersAtTheCameraRatesNotPerPhysicsStep) {
   EXPECT_EQ(rig.fisheye().count, 30);
   EXPECT_EQ(rig.depth().count, 15);
   EXPECT_NEAR(rig.fisheye().stamp, 29.0 / 30.0, 1e-3);
+}
+
+// Frames rendered when read equal frames rendered at their ticks, bit for bit, on both cameras:
+// the whiteboard scene moving, its ink texture repainted while frames are pending, pixels read
+// at a few ticks only.
+TEST(CameraRig, FramesRenderedWhenReadEqualThoseRenderedAtTheirTicks) {
+  const SceneConfig cfg = ResolveScene("whiteboard_erase");
+  const SensorProfile profile = LoadSensorProfile(DefaultSensorProfilePath());
+  struct Side {
+    std::unique_ptr<Twin> twin;
+    std::unique_ptr<CameraRig> rig;
+  };
+  const auto make = [&](bool eager) {
+    Side s;
+    s.twin = std::make_unique<Twin>(cfg, Twin::Options::WithSeed(3));
+    mjData* d = s.twin->data();
+    for (int i = 0; i < s.twin->model()->nv; ++i) d->qvel[i] = 0.3 * ((i % 3) - 1.0);
+    CameraRig::Spec spec;
+    spec.fisheye_profile = profile.fisheye;
+    spec.depth_profile = profile.depth;
+    spec.seed = 3;
+    spec.render_every_frame = eager;
+    s.rig = std::make_unique<CameraRig>(s.twin->model(), d, &s.twin->loop(), spec, cfg.mjcf_path);
+    return s;
+  };
+  Side eager = make(true), lazy = make(false);
+  const int tex = mj_name2id(eager.twin->model(), mjOBJ_TEXTURE, "ink");
+  ASSERT_GE(tex, 0);
+  const mjModel* m = eager.twin->model();
+  std::vector<unsigned char> ink(
+      static_cast<std::size_t>(3 * m->tex_width[tex] * m->tex_height[tex]));
+  int compared = 0;
+  std::vector<float> first;
+  const auto step = [&](Side& side, long tick) {
+    // Repaint at tick 120 + 200 k (fisheye frames are pending then), read at 95 + 170 k.
+    if (tick % 200 == 120) {
+      for (std::size_t i = 0; i < ink.size(); ++i)
+        ink[i] = static_cast<unsigned char>((i / 3 + 40 * static_cast<std::size_t>(tick)) % 251);
+      side.rig->UploadTexture(tex, ink.data());
+    }
+  };
+  long tick = 0;
+  const auto run = [&](long ticks) {
+    for (long i = 0; i < ticks; ++i, ++tick) {
+      eager.twin->Run(0.001);
+      lazy.twin->Run(0.001);
+      step(eager, tick);
+      step(lazy, tick);
+      if (tick % 170 != 95) continue;
+      ASSERT_EQ(lazy.rig->fisheye().count, eager.rig->fisheye().count);
+      ASSERT_EQ(lazy.rig->depth().stamp, eager.rig->depth().stamp);
+      EXPECT_TRUE(lazy.rig->fisheye().pending());
+      EXPECT_EQ(lazy.rig->fisheye().rgb(), eager.rig->fisheye().rgb()) << "tick " << tick;
+      EXPECT_EQ(lazy.rig->depth().depth(), eager.rig->depth().depth()) << "tick " << tick;
+      if (compared == 0) first = lazy.rig->depth().depth();
+      ++compared;
+    }
+  };
+  run(1200);
+  EXPECT_EQ(compared, 7);
+  const CameraRig::Timing te = eager.rig->timing(), tl = lazy.rig->timing();
+  EXPECT_EQ(tl.taken, te.taken);
+  EXPECT_EQ(te.rendered, te.taken);
+  // 7 reads of each camera, plus the fisheye frames pending at the 6 repaints.
+  EXPECT_LE(tl.rendered, 2 * 7 + 6);
+  EXPECT_GT(te.taken, 50);
+  EXPECT_NE(lazy.rig->depth().depth(), first) << "the scene should move";
+}
+
+// A renderer kept from another episode of the scene (its own randomisation, the ink painted)
+// draws what a new one does: the pool is invisible in the pixels.
+TEST(RendererPool, AKeptRendererDrawsWhatANewOneDoes) {
+  const SceneConfig cfg = ResolveScene("whiteboard_erase");
+  const SensorProfile profile = LoadSensorProfile(DefaultSensorProfilePath());
+  Twin first(cfg, Twin::Options::WithSeed(1)), second(cfg, Twin::Options::WithSeed(2));
+  // Randomise the second as a task does: lights, colours, sizes of primitive geoms.
+  mjModel* m2 = second.mutable_model();
+  for (int i = 0; i < m2->nlight; ++i) m2->light_diffuse[3 * i] *= 0.7f;
+  for (int g = 0; g < m2->ngeom; ++g) {
+    m2->geom_rgba[4 * g + 1] *= 0.8f;
+    if (m2->geom_type[g] == mjGEOM_BOX) m2->geom_size[3 * g] *= 1.1;
+  }
+  mj_forward(m2, second.data());
+  const int tex = mj_name2id(m2, mjOBJ_TEXTURE, "ink");
+  ASSERT_GE(tex, 0);
+  RendererPool pool;
+  const auto grab = [&](Twin& twin, RendererPool* p, bool paint) {
+    Loop loop(twin.model(), twin.data());
+    CameraRig::Spec spec;
+    spec.fisheye_profile = profile.fisheye;
+    spec.depth_profile = profile.depth;
+    spec.renderers = p;
+    CameraRig rig(twin.model(), twin.data(), &loop, spec, cfg.mjcf_path);
+    if (paint) {
+      std::vector<unsigned char> ink(
+          static_cast<std::size_t>(3 * m2->tex_width[tex] * m2->tex_height[tex]), 20);
+      rig.UploadTexture(tex, ink.data());
+    }
+    loop.Tick();
+    return std::make_pair(rig.fisheye().rgb(), rig.depth().depth());
+  };
+  grab(first, &pool, true);  // leaves a renderer with the first model and black ink
+  EXPECT_EQ(pool.made(), 1);
+  const auto kept = grab(second, &pool, false);
+  EXPECT_EQ(pool.reused(), 1);
+  const auto fresh = grab(second, nullptr, false);
+  EXPECT_EQ(kept.first, fresh.first);
+  EXPECT_EQ(kept.second, fresh.second);
+  const auto other = grab(first, nullptr, false);
+  EXPECT_NE(other.first, fresh.first) << "the randomisation should show";
 }
 
 }  // namespace
