@@ -44,6 +44,52 @@ TEST(TaskCli, WritesTheEpisodeJson) {
   fs::remove(out);
 }
 
+// perf episode: the JSON contract; frames rendered only when read unless asked for every frame.
+TEST(TaskCli, PerfEpisodeTimesStagesAgainstTheBarePhysics) {
+  const std::string out = ::testing::TempDir() + "/perf_" + std::to_string(::getpid()) + ".json";
+  for (const bool every : {false, true}) {
+    std::vector<std::string> args = {
+        "perf",   "episode", "--task", "bottle_pick_place", "--policy", "ref-no-grasp-force",
+        "--json", out};
+    if (every) args.emplace_back("--render-every-frame");
+    const Result r = Cli(args);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("ratio = wall / bare physics"), std::string::npos) << r.out;
+    std::ifstream in(out);
+    const auto j = nlohmann::json::parse(in);
+    ASSERT_EQ(j["episodes"].size(), 1u);
+    const auto& e = j["episodes"][0];
+    EXPECT_EQ(e["policy"], "ref-no-grasp-force");
+    EXPECT_EQ(j["render_every_frame"], every);
+    const double sim = e["sim_seconds"], wall = e["wall_seconds"];
+    EXPECT_NEAR(e["ticks"].get<double>(), 1000.0 * (sim + 0.5), 2.0);  // settling included
+    EXPECT_GT(e["bare_physics_seconds"].get<double>(), 0.0);
+    double sum = 0.0;
+    for (const char* k : {"physics", "sensing", "control", "rendering", "image_noise", "monitor",
+                          "policy", "setup", "video"}) {
+      EXPECT_GE(e["stage_seconds"][k].get<double>(), 0.0) << k;
+      sum += e["stage_seconds"][k].get<double>();
+    }
+    EXPECT_GT(e["stage_seconds"]["physics"].get<double>(), 0.0);
+    EXPECT_LE(sum, wall * 1.001);
+    EXPECT_NEAR(sum + e["stage_seconds"]["other"].get<double>(), wall, 1e-6);
+    const long taken = e["frames_taken"], rendered = e["frames_rendered"];
+    EXPECT_NEAR(static_cast<double>(taken), 30.0 * (sim + 0.5), 3.0);  // the depth camera, 30 Hz
+    if (every) {
+      EXPECT_EQ(rendered, taken);
+    } else {
+      EXPECT_GE(rendered, 1);  // the policy locates the bottle in one depth frame
+      EXPECT_LT(rendered, 5);
+    }
+  }
+  fs::remove(out);
+  ExpectUserError(Cli({"perf", "episode", "--policy", "ref-grasp-force"}), "--task");
+  ExpectUserError(Cli({"perf", "episode", "--task", "juggle"}), "juggle");
+  ExpectUserError(
+      Cli({"perf", "episode", "--task", "whiteboard_erase", "--policy", "ref-grasp-force"}),
+      "ref-grasp-force");
+}
+
 TEST(TaskCli, BadNamesAndParamsAreOneLineErrors) {
   ExpectUserError(Cli({"run", "--task", "juggle", "--policy", "ref-grasp-force"}), "juggle");
   ExpectUserError(Cli({"run", "--task", "bottle_pick_place", "--policy", "ref-x"}), "ref-x");
