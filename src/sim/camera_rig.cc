@@ -27,13 +27,7 @@ CameraRig::CameraRig(const mjModel* m, mjData* d, Loop* loop, const Spec& spec,
     fisheye_frame_.develop_ = [this] { DevelopFisheye(); };
     loop->Add("camera.fisheye", Stage::kRead, spec.fisheye_profile.rate_hz,
               [this](double t, double) {
-                const auto t0 = Clock::now();
-                fisheye_t_ = t;
-                if (!eager_) fisheye_state_.Capture(m_, live_);
-                fisheye_frame_.stamp = t, ++fisheye_frame_.count, ++taken_;
-                fisheye_frame_.pending_ = true;
-                take_s_ += Since(t0);
-                if (eager_) fisheye_frame_.Develop();
+                Take(t, &fisheye_frame_, &fisheye_state_, &fisheye_t_);
                 return core::Status::Ok();
               });
   }
@@ -46,16 +40,20 @@ CameraRig::CameraRig(const mjModel* m, mjData* d, Loop* loop, const Spec& spec,
     depth_frame_.depth_.resize(static_cast<size_t>(depth_->width() * depth_->height()));
     depth_frame_.develop_ = [this] { DevelopDepth(); };
     loop->Add("camera.depth", Stage::kRead, spec.depth_profile.rate_hz, [this](double t, double) {
-      const auto t0 = Clock::now();
-      depth_t_ = t;
-      if (!eager_) depth_state_.Capture(m_, live_);
-      depth_frame_.stamp = t, ++depth_frame_.count, ++taken_;
-      depth_frame_.pending_ = true;
-      take_s_ += Since(t0);
-      if (eager_) depth_frame_.Develop();
+      Take(t, &depth_frame_, &depth_state_, &depth_t_);
       return core::Status::Ok();
     });
   }
+}
+
+void CameraRig::Take(double t, CameraFrame* frame, RenderState* state, double* taken_at) {
+  const auto t0 = Clock::now();
+  *taken_at = t;
+  if (!eager_) state->Capture(m_, live_);
+  frame->stamp = t, ++frame->count, ++taken_;
+  frame->pending_ = true;
+  take_s_ += Since(t0);
+  if (eager_) frame->Develop();
 }
 
 CameraRig::~CameraRig() {

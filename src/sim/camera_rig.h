@@ -97,6 +97,8 @@ class CameraRig final : public TextureSink {
   [[nodiscard]] Timing timing() const;
 
  private:
+  // A tick: stamp and count the frame, keep its render state (or draw it now when eager).
+  void Take(double t, CameraFrame* frame, RenderState* state, double* taken_at);
   void DevelopFisheye();
   void DevelopDepth();
   const mjModel* m_;
