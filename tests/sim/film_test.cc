@@ -1,9 +1,9 @@
 // A film rendered after the run gives the same pixels as the cameras grabbed live at the same
-// ticks: third-person and fisheye, with a task texture repainted while it runs.
+// ticks: third-person and fisheye, with a task texture repainted while it runs. Writing a film
+// as a video: film_video_test.cc.
 
 #include <algorithm>
 #include <cstdint>
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -121,30 +121,6 @@ void ExpectSamePixels(const std::string& camera) {
 TEST(Film, ThirdPersonFramesEqualTheLiveOnes) { ExpectSamePixels("third"); }
 
 TEST(Film, FisheyeFramesEqualTheLiveOnes) { ExpectSamePixels("fisheye"); }
-
-TEST(Film, WritesAWebmVideoAtomically) {
-  Live live;
-  Film* film = nullptr;
-  std::unique_ptr<Twin> twin;
-  std::unique_ptr<Film> hold;
-  RunBoth("third", 0.3, &live, &film, &twin, &hold);
-  const auto dir = std::filesystem::temp_directory_path() / "omniumi_film_test";
-  std::filesystem::create_directories(dir);
-  FilmVideo v;
-  v.path = (dir / "clip.webm").string();
-  v.width = 320;
-  v.height = 240;
-  RenderFilm(twin->model(), *film, v);
-  EXPECT_GT(std::filesystem::file_size(v.path), 1000u);
-  for (const auto& e : std::filesystem::directory_iterator(dir))
-    EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos);
-  v.camera = "sideways";
-  EXPECT_THROW(RenderFilm(twin->model(), *film, v), core::UserError);
-  const Film empty(twin->model());
-  v.camera = "third";
-  EXPECT_THROW(RenderFilm(twin->model(), empty, v), core::UserError);
-  std::filesystem::remove_all(dir);
-}
 
 }  // namespace
 }  // namespace omniumi::sim
