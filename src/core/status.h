@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace omniumi::core {
 
@@ -34,5 +35,10 @@ class UserError : public std::runtime_error {
  public:
   explicit UserError(const std::string& what) : std::runtime_error(what) {}
 };
+
+// Text from outside (a policy server's error, a file's field) made safe for a one-line message
+// and the JSON records: valid UTF-8 is kept, control characters and bytes that are not UTF-8
+// become \xNN, and more than `max_chars` characters are cut with "...".
+std::string PrintableText(std::string_view text, std::size_t max_chars = 300);
 
 }  // namespace omniumi::core

@@ -63,6 +63,17 @@ std::int64_t Array::count() const {
   return n;
 }
 
+bool Array::Fits(std::size_t bytes) const {
+  std::size_t n = DTypeSize(dtype);
+  for (const auto d : shape) {
+    if (d < 0) return false;
+    const auto u = static_cast<std::size_t>(d);
+    if (u != 0 && n > std::numeric_limits<std::size_t>::max() / u) return false;
+    n *= u;
+  }
+  return n == bytes;
+}
+
 nlohmann::json ObsSpec::ToJson() const {
   return {{"version", kSpecVersion},
           {"horizon", horizon},
@@ -293,7 +304,7 @@ std::string CheckArray(const std::string& name, const Array& a, DType dtype,
     for (std::size_t i = 0; i < lead_n; ++i) w.replace(w.find("-1"), 2, "N");
     return name + ": shape " + ShapeText(a.shape) + ", expected " + w;
   }
-  if (static_cast<std::size_t>(a.count()) * DTypeSize(a.dtype) != a.data.size())
+  if (!a.Fits(a.data.size()))
     return name + ": " + std::to_string(a.data.size()) + " bytes for shape " + ShapeText(a.shape);
   return "";
 }
@@ -392,7 +403,10 @@ std::string ActionsFromArray(const Array& a, tasks::ActionChunk* chunk) {
     return std::string("actions: dtype ") + DTypeName(a.dtype) + ", expected float32 or float64";
   if (a.shape.size() != 2 || a.shape[1] != tasks::kActionDim || a.shape[0] < 1)
     return "actions: shape " + ShapeText(a.shape) + ", expected [N,13] with N >= 1";
-  if (static_cast<std::size_t>(a.count()) * DTypeSize(a.dtype) != a.data.size())
+  if (a.shape[0] > kMaxActionRows)
+    return "actions: " + std::to_string(a.shape[0]) + " rows, at most " +
+           std::to_string(kMaxActionRows) + " per chunk";
+  if (!a.Fits(a.data.size()))
     return "actions: " + std::to_string(a.data.size()) + " bytes for shape " + ShapeText(a.shape);
   double row[tasks::kActionDim];
   for (std::int64_t i = 0; i < a.shape[0]; ++i) {

@@ -34,6 +34,9 @@ struct Array {
   Array() = default;
   Array(DType t, std::vector<std::int64_t> s);
   [[nodiscard]] std::int64_t count() const;
+  // Whether shape and dtype describe exactly `bytes` bytes: false for a negative dimension or a
+  // product that overflows (a peer's declared shape is checked before anything is indexed).
+  [[nodiscard]] bool Fits(std::size_t bytes) const;
   template <typename T>
   T* as() {
     return reinterpret_cast<T*>(data.data());
@@ -116,7 +119,11 @@ class ObservationView {
 std::string CheckArray(const std::string& name, const Array& a, DType dtype,
                        const std::vector<std::int64_t>& shape, int lead);
 
-// Action chunk from an [N, 13] float32/float64 array; "" or what is wrong (shape, dtype).
+// The most rows an action chunk may have (the protocol's limit; UMI-style chunks have 16).
+constexpr std::int64_t kMaxActionRows = 1024;
+
+// Action chunk from an [N, 13] float32/float64 array, N <= kMaxActionRows; "" or what is wrong
+// (shape, dtype, a byte count that does not fit the shape).
 std::string ActionsFromArray(const Array& a, tasks::ActionChunk* chunk);
 Array ActionsToArray(const tasks::ActionChunk& chunk);
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 #include <msgpack.hpp>
 #include <nlohmann/json.hpp>
@@ -60,6 +61,8 @@ const msgpack::object* Find(const msgpack::object& map, const std::string& key) 
   return nullptr;
 }
 
+constexpr std::size_t kMaxDepth = 32;  // nested maps/arrays; the protocol's deepest is 4
+
 bool BinsByReference(msgpack::type::object_type type, std::size_t, void*) {
   return type == msgpack::type::BIN;
 }
@@ -88,7 +91,7 @@ Array UnpackArray(const std::string& name, const msgpack::object& o) {
   }
   const char* p = da->type == msgpack::type::BIN ? da->via.bin.ptr : da->via.str.ptr;
   const std::size_t n = da->type == msgpack::type::BIN ? da->via.bin.size : da->via.str.size;
-  if (static_cast<std::size_t>(a.count()) * DTypeSize(a.dtype) != n)
+  if (!a.Fits(n))
     throw ProtocolError(name + ": " + std::to_string(n) + " bytes do not fit its shape and dtype");
   a.data.assign(reinterpret_cast<const unsigned char*>(p),
                 reinterpret_cast<const unsigned char*>(p) + n);
@@ -113,6 +116,9 @@ const char* MessageWriter::data() const { return impl_->buf.data(); }
 std::size_t MessageWriter::size() const { return impl_->buf.size(); }
 
 struct Message::Impl {
+  // The message's own copy of the bytes: binary fields are decoded by reference into it, so
+  // they stay valid however long the caller's buffer (a zmq::message_t) lives.
+  std::vector<char> bytes;
   msgpack::object_handle handle;
   msgpack::object root;
   const msgpack::object& Need(const std::string& key) const {
@@ -124,7 +130,12 @@ struct Message::Impl {
 
 Message::Message(const void* data, std::size_t size) : impl_(new Impl) {
   try {
-    impl_->handle = msgpack::unpack(static_cast<const char*>(data), size, BinsByReference);
+    const char* p = static_cast<const char*>(data);
+    impl_->bytes.assign(p, p + size);
+    // No container can declare more entries than there are bytes left: without the limits a
+    // 5-byte header declaring 2^32 entries makes the decoder allocate ~100 GB up front.
+    const msgpack::unpack_limit limit(size, size, size, size, size, kMaxDepth);
+    impl_->handle = msgpack::unpack(impl_->bytes.data(), size, BinsByReference, nullptr, limit);
   } catch (const std::exception& e) {
     delete impl_;
     impl_ = nullptr;

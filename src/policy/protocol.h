@@ -15,6 +15,10 @@ namespace omniumi::policy {
 
 constexpr int kProtocolVersion = 1;
 
+// The largest reply the twin accepts (ZMQ_MAXMSGSIZE on its socket): a chunk of the most rows
+// (kMaxActionRows x 13 float64 = 104 KiB) with room for an error text or extra keys.
+constexpr std::int64_t kMaxReplyBytes = 1 << 20;
+
 // A message that is not a map, lacks a key or has a value of the wrong type.
 class ProtocolError : public std::runtime_error {
  public:

@@ -98,6 +98,9 @@ void RemotePolicy::Reset(std::uint64_t seed) {
   socket_ = std::make_unique<zmq::socket_t>(Context(), zmq::socket_type::req);
   const int ms = static_cast<int>(std::ceil(timeout_s_ * 1000.0));
   socket_->set(zmq::sockopt::linger, 0);
+  // A longer reply is dropped by libzmq before it is read into memory (the peer is
+  // disconnected, so the call ends as a timeout that says so).
+  socket_->set(zmq::sockopt::maxmsgsize, kMaxReplyBytes);
   socket_->set(zmq::sockopt::rcvtimeo, ms);
   socket_->set(zmq::sockopt::sndtimeo, ms);
   try {
@@ -113,7 +116,8 @@ std::string RemotePolicy::Call(const MessageWriter& request, std::unique_ptr<Mes
   char secs[32];
   std::snprintf(secs, sizeof secs, "%g", timeout_s_);
   const std::string timeout = "policy timeout: no reply from " + endpoint_ + " within " + secs +
-                              " s (request " + std::to_string(step_) + ")";
+                              " s (request " + std::to_string(step_) + "; a reply over " +
+                              std::to_string(kMaxReplyBytes) + " bytes is dropped unread)";
   try {
     if (!socket_->send(zmq::const_buffer(request.data(), request.size()), zmq::send_flags::none)) {
       socket_.reset();
@@ -129,13 +133,13 @@ std::string RemotePolicy::Call(const MessageWriter& request, std::unique_ptr<Mes
     socket_.reset();
     return "policy connection: " + endpoint_ + ": " + e.what();
   } catch (const ProtocolError& e) {
-    return std::string("policy reply: ") + e.what();
+    return "policy reply: " + core::PrintableText(e.what());
   }
   if ((*reply)->Has("error")) {
     try {
-      return "policy error: " + (*reply)->Str("error");
+      return "policy error: " + core::PrintableText((*reply)->Str("error"));
     } catch (const ProtocolError& e) {
-      return std::string("policy reply: ") + e.what();
+      return "policy reply: " + core::PrintableText(e.what());
     }
   }
   return "";
@@ -186,9 +190,9 @@ tasks::ActionChunk RemotePolicy::Act(const tasks::TaskObservation& obs) {
   tasks::ActionChunk chunk;
   try {
     const std::string why = ActionsFromArray(reply->OneArray("actions"), &chunk);
-    if (!why.empty()) failure_ = "policy reply: " + why;
+    if (!why.empty()) failure_ = "policy reply: " + core::PrintableText(why);
   } catch (const ProtocolError& e) {
-    failure_ = std::string("policy reply: ") + e.what();
+    failure_ = "policy reply: " + core::PrintableText(e.what());
   }
   if (!failure_.empty()) return {};
   // Inference latency: while the server "thinks", the robot holds the last command; the rows

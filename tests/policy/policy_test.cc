@@ -1,6 +1,9 @@
 // The policy spec's arrays, the wire format and the remote client's failure paths.
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
+#include <functional>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -93,6 +96,71 @@ TEST(Protocol, ArraysSurviveTheWire) {
   EXPECT_THROW(Message("\x01\x02", 2), ProtocolError);
 }
 
+// A message whose bytes are written by hand: {"actions": {"dtype": "float64", "shape": [rows, 13],
+// "data": <empty bin>}}.
+std::string ActionsDeclaring(std::uint64_t rows) {
+  std::string m =
+      "\x81\xa7"
+      "actions"
+      "\x83\xa5"
+      "dtype"
+      "\xa7"
+      "float64"
+      "\xa5"
+      "shape"
+      "\x92\xcf";
+  for (int b = 7; b >= 0; --b) m += static_cast<char>((rows >> (8 * b)) & 0xff);
+  m += "\x0d\xa4"
+       "data"
+       "\xc4";
+  m += '\0';
+  return m;
+}
+
+TEST(Protocol, DeclaredSizesAreCheckedBeforeAnythingIsRead) {
+  // 2^61 x 13 x 8 bytes overflows 64 bits to 0, the size of the empty data (was a SIGSEGV).
+  for (const std::uint64_t rows :
+       {std::uint64_t{1} << 61, std::uint64_t{1} << 62, ~std::uint64_t{0}}) {
+    const std::string bytes = ActionsDeclaring(rows);
+    const Message msg(bytes.data(), bytes.size());
+    EXPECT_THROW((void)msg.OneArray("actions"), ProtocolError) << rows;
+  }
+  Array huge;
+  huge.shape = {std::int64_t{1} << 61, 13};
+  tasks::ActionChunk c;
+  EXPECT_NE(ActionsFromArray(huge, &c).find("rows, at most 1024"), std::string::npos);
+  huge.shape = {2, 13};
+  EXPECT_NE(ActionsFromArray(huge, &c).find("0 bytes for shape [2,13]"), std::string::npos);
+  // A header declaring 2^32 - 1 entries with nothing after it: refused, not allocated.
+  const std::string big_array = std::string(
+      "\x81\xa1"
+      "a"
+      "\xdd\xff\xff\xff\xff");
+  EXPECT_THROW(Message(big_array.data(), big_array.size()), ProtocolError);
+  const std::string big_map = std::string("\xdf\xff\xff\xff\xff");
+  EXPECT_THROW(Message(big_map.data(), big_map.size()), ProtocolError);
+  // 100 000 nested arrays: refused at the depth limit.
+  const std::string deep =
+      "\x81\xa1"
+      "a" +
+      std::string(100000, '\x91') + "\xc0";
+  EXPECT_THROW(Message(deep.data(), deep.size()), ProtocolError);
+  EXPECT_THROW(Message("", 0), ProtocolError);
+}
+
+TEST(Protocol, DecodedArraysOutliveTheReceivedBuffer) {
+  Array a(DType::kF64, {3, 13});
+  for (int i = 0; i < 39; ++i) a.as<double>()[i] = 0.25 * i;
+  MessageWriter w(1);
+  w.OneArray("actions", a);
+  std::string buffer(w.data(), w.size());
+  const Message msg(buffer.data(), buffer.size());
+  std::fill(buffer.begin(), buffer.end(), '\xff');  // what a freed zmq::message_t may hold
+  buffer = std::string();
+  const Array back = msg.OneArray("actions");
+  EXPECT_EQ(back.data, a.data);
+}
+
 TEST(Actions, ShapeAndDtypeAreChecked) {
   tasks::ActionChunk c;
   EXPECT_NE(ActionsFromArray(Array(DType::kF64, {4, 12}), &c).find("expected [N,13]"),
@@ -171,6 +239,23 @@ TEST(RemotePolicy, BadRepliesEndTheEpisodeWithTheReason) {
        },
        "policy reply: actions: expected an array map"},
       {"garbage", [] { return std::string("\xc1"); }, "policy reply: not a MessagePack"},
+      {"error text that is not UTF-8",
+       [] {
+         MessageWriter w(1);
+         w.Str("error", "\xff\xfe boom\n");
+         return Bytes(w);
+       },
+       "policy error: \\xff\\xfe boom\\x0a"},
+      {"2^61 rows and no data", [] { return ActionsDeclaring(std::uint64_t{1} << 61); },
+       "policy reply: actions: 0 bytes do not fit its shape and dtype"},
+      {"a valid chunk and 2 MB more",
+       [] {
+         MessageWriter w(2);
+         w.OneArray("actions", Array(DType::kF64, {16, 13}));
+         w.Str("padding", std::string(2 << 20, 'x'));
+         return Bytes(w);
+       },
+       "policy timeout: no reply from"},
   };
   zmq::context_t ctx(1);
   for (const auto& c : cases) {
@@ -190,9 +275,14 @@ TEST(RemotePolicy, BadRepliesEndTheEpisodeWithTheReason) {
     RemotePolicy p(url, "nested_cup_release");
     p.params().Set("rgb", 0);
     p.params().Set("depth", 0);
+    p.params().Set("timeout_s", 1.0);
     p.Reset(0);
     EXPECT_TRUE(p.Act(Obs(0.0)).empty()) << c.name;
     EXPECT_EQ(p.failure().rfind(c.expect, 0), 0u) << c.name << ": " << p.failure();
+    if (c.name == "a valid chunk and 2 MB more") {
+      EXPECT_NE(p.failure().find("a reply over 1048576 bytes is dropped unread"),
+                std::string::npos);
+    }
     server.join();
   }
 }
