@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -66,9 +67,15 @@ std::string Duration(double s) {
 std::pair<int, int> ParseShard(const std::string& s) {
   if (s.empty()) return {0, 1};
   int i = -1, n = 0;
-  char extra = 0;
-  if (std::sscanf(s.c_str(), "%d/%d%c", &i, &n, &extra) != 2 || n < 1 || i < 0 || i >= n)
-    throw UserError("--shard " + s + ": expected i/n with 0 <= i < n (e.g. 0/4)");
+  const auto slash = s.find('/');
+  const char* end = s.data() + s.size();
+  const bool ok = slash != std::string::npos &&
+                  std::from_chars(s.data(), s.data() + slash, i).ptr == s.data() + slash &&
+                  std::from_chars(s.data() + slash + 1, end, n).ptr == end && slash > 0 &&
+                  slash + 1 < s.size();
+  // n is bounded by what a run could ever be split into: one episode a shard.
+  if (!ok || n < 1 || n > 1000000 || i < 0 || i >= n)
+    throw UserError("--shard " + s + ": expected i/n with 0 <= i < n <= 1000000 (e.g. 0/4)");
   return {i, n};
 }
 
@@ -304,7 +311,7 @@ int CmdBench(const BenchArgs& a) {
   const bool root = cluster->rank() == 0;
   if (a.update_baseline && a.baseline.empty())
     throw UserError("--update-baseline needs --baseline FILE (the file to write)");
-  if (a.alpha <= 0.0 || a.alpha >= 0.5) throw UserError("--alpha must be in (0, 0.5)");
+  if (!(a.alpha > 0.0 && a.alpha < 0.5)) throw UserError("--alpha must be in (0, 0.5)");
   bench::Suite suite = bench::LoadSuite(a.suite);
   bench::SuiteOverrides ov;
   ov.episodes = a.episodes;
@@ -490,7 +497,7 @@ int CmdReport(const ReportArgs& a) {
   std::string baseline;
   bool gated = false;
   if (!a.baseline.empty()) {
-    if (a.alpha <= 0.0 || a.alpha >= 0.5) throw UserError("--alpha must be in (0, 0.5)");
+    if (!(a.alpha > 0.0 && a.alpha < 0.5)) throw UserError("--alpha must be in (0, 0.5)");
     gate =
         bench::CheckBaseline(summary, ReadJsonFile(a.baseline, "--baseline"), a.baseline, a.alpha);
     baseline = a.baseline;
@@ -511,6 +518,8 @@ int CmdReport(const ReportArgs& a) {
 
 int CmdMerge(const MergeArgs& a) {
   if (a.dirs.empty()) throw UserError("merge: give the shard directories to merge");
+  // Before anything is read or written (a bad --alpha used to fail after the outputs).
+  if (!(a.alpha > 0.0 && a.alpha < 0.5)) throw UserError("--alpha must be in (0, 0.5)");
   json suite_json;
   std::vector<json> recs;
   std::set<int> shards_seen;

@@ -2,8 +2,10 @@
 
 #include <unistd.h>
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +13,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <system_error>
 
 #include <mujoco/mujoco.h>
 #include <CLI/CLI.hpp>
@@ -40,6 +43,49 @@ namespace omniumi::app {
 namespace {
 
 namespace fs = std::filesystem;
+
+// Every numeric flag of every subcommand, checked where CLI11's own conversion is lenient:
+// floating-point values must be finite (CLI11 takes "nan" and "inf", and NaN passes its range
+// checks), integers must be written out and fit their type (strtoll saturates silently). Added
+// as transforms, which run before a flag's own range check, so the message says what is wrong.
+void RequireNumbersInRange(CLI::App* app) {
+  const CLI::Validator finite(
+      [](std::string& v) -> std::string {
+        char* end = nullptr;
+        const double x = std::strtod(v.c_str(), &end);
+        if (end != v.c_str() && *end == '\0' && !std::isfinite(x))
+          return "'" + v + "' is not a finite number";
+        return "";
+      },
+      "", "FINITE");
+  const auto whole = [](bool is_unsigned) {
+    return CLI::Validator(
+        [is_unsigned](std::string& v) -> std::string {
+          if (v.empty()) return "an empty value is not an integer";
+          std::string digits = v[0] == '+' ? v.substr(1) : v;
+          std::from_chars_result r{};
+          if (is_unsigned) {
+            if (!digits.empty() && digits[0] == '-') return "'" + v + "' is negative";
+            std::uint64_t u = 0;
+            r = std::from_chars(digits.data(), digits.data() + digits.size(), u);
+          } else {
+            std::int64_t i = 0;
+            r = std::from_chars(digits.data(), digits.data() + digits.size(), i);
+          }
+          if (r.ec == std::errc::result_out_of_range) return "'" + v + "' is out of range";
+          return "";
+        },
+        "", is_unsigned ? "WHOLE_UNSIGNED" : "WHOLE");
+  };
+  for (CLI::Option* opt : app->get_options()) {
+    const std::string type = opt->get_type_name().substr(0, opt->get_type_name().find(':'));
+    if (type == "FLOAT") opt->transform(finite);
+    if (type == "INT") opt->transform(whole(false));
+    if (type == "UINT") opt->transform(whole(true));
+  }
+  for (CLI::App* sub : app->get_subcommands([](CLI::App*) { return true; }))
+    RequireNumbersInRange(sub);
+}
 
 // Writes a file through a temporary sibling renamed into place on Commit(), so that a failed run
 // leaves no partial output.
@@ -668,6 +714,7 @@ int RunCli(int argc, const char* const* argv) {
       ->check(CLI::NonNegativeNumber);
   replay->add_option("--csv", rep.csv, "Write t, recomputed and recorded wrench per reading");
 
+  RequireNumbersInRange(&app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

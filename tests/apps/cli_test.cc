@@ -154,6 +154,32 @@ TEST_F(Cli, NonNumericDuration) {
       "--seconds");
 }
 
+TEST_F(Cli, NumericFlagsRejectNanInfinityAndOverflow) {
+  using Args = std::vector<std::string>;
+  const std::vector<std::pair<Args, std::string>> cases = {
+      {{"run", "--scene", "arm_home", "--seconds", "nan"}, "'nan' is not a finite number"},
+      {{"run", "--scene", "arm_home", "--seconds", "inf"}, "'inf' is not a finite number"},
+      {{"run", "--scene", "arm_home", "--seconds", "1", "--seed", "99999999999999999999"},
+       "out of range"},
+      {{"run", "--scene", "arm_home", "--seconds", "1", "--seed", ""}, "empty value"},
+      {{"run", "--scene", "arm_home", "--seconds", "1", "--seed", "-3"}, "negative"},
+      {{"bench", "--suite", "ci", "--alpha", "nan"}, "--alpha"},
+      {{"bench", "--suite", "ci", "--episodes", "9999999999"}, "--episodes"},
+      {{"bench", "--suite", "ci", "--shard", "1/99999999999"}, "--shard"},
+      {{"bench", "--suite", "ci", "--shard", "1/"}, "--shard"},
+      {{"merge", "--alpha", "inf", "--out", (dir_ / "m").string(), (dir_ / "a").string()},
+       "--alpha"},
+      {{"merge", "--alpha", "2", "--out", (dir_ / "m").string(), (dir_ / "a").string()},
+       "--alpha must be in (0, 0.5)"},
+      {{"perf", "episode", "--seed", "1e999"}, "--seed"},
+  };
+  for (const auto& [args, needle] : cases) {
+    SCOPED_TRACE(::testing::PrintToString(args));
+    ExpectUserError(RunCliCaptured(args), needle);
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "m"));
+}
+
 TEST_F(Cli, MissingRequiredFlag) {
   ExpectUserError(RunCliCaptured({"run", "--scene", "arm_home"}), "--seconds");
 }
