@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <utility>
 
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
@@ -30,6 +33,99 @@ class CaptureHandler : public console_bridge::OutputHandler {
   }
   std::string first_error;
 };
+
+constexpr std::uintmax_t kMaxUrdfBytes = 64u << 20;
+// Real robot descriptions nest a handful of levels; TinyXML's parser walks to the document root
+// for every element it opens, so 10^5 nested elements take minutes.
+constexpr int kMaxXmlDepth = 64;
+
+// The deepest element nesting of `xml`, counted on the tags alone (comments, declarations,
+// CDATA and self-closing tags skipped; quoted attribute values may hold '>').
+int XmlDepth(const std::string& xml) {
+  int depth = 0, deepest = 0;
+  for (std::size_t i = xml.find('<'); i != std::string::npos; i = xml.find('<', i)) {
+    if (xml.compare(i, 4, "<!--") == 0) {
+      const auto e = xml.find("-->", i + 4);
+      if (e == std::string::npos) break;
+      i = e + 3;
+      continue;
+    }
+    if (xml.compare(i, 9, "<![CDATA[") == 0) {
+      const auto e = xml.find("]]>", i + 9);
+      if (e == std::string::npos) break;
+      i = e + 3;
+      continue;
+    }
+    std::size_t e = i + 1;
+    char quote = 0;
+    for (; e < xml.size(); ++e) {
+      const char c = xml[e];
+      if (quote != 0) {
+        if (c == quote) quote = 0;
+      } else if (c == '"' || c == '\'') {
+        quote = c;
+      } else if (c == '>') {
+        break;
+      }
+    }
+    if (e >= xml.size()) break;
+    const char first = i + 1 < xml.size() ? xml[i + 1] : ' ';
+    if (first == '/') {
+      --depth;
+    } else if (first != '?' && first != '!' && xml[e - 1] != '/') {
+      deepest = std::max(deepest, ++depth);
+    }
+    i = e + 1;
+  }
+  return deepest;
+}
+
+std::string Num(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+// Values urdfdom parses but does not check: masses, inertias, poses, axes and limits must be
+// finite (a NaN mass would silently change g(q)), masses and principal moments >= 0.
+void CheckValues(const urdf::ModelInterface& urdf, const std::string& source) {
+  const auto pose_ok = [](const urdf::Pose& p) {
+    return std::isfinite(p.position.x) && std::isfinite(p.position.y) &&
+           std::isfinite(p.position.z) && std::isfinite(p.rotation.x) &&
+           std::isfinite(p.rotation.y) && std::isfinite(p.rotation.z) &&
+           std::isfinite(p.rotation.w);
+  };
+  for (const auto& [name, link] : urdf.links_) {
+    if (!link || !link->inertial) continue;
+    const urdf::Inertial& in = *link->inertial;
+    const std::string where = source + ": link '" + name + "': ";
+    if (!std::isfinite(in.mass) || in.mass < 0.0)
+      throw UserError(where + "mass " + Num(in.mass) + " (expected a finite value >= 0)");
+    for (const double v : {in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz})
+      if (!std::isfinite(v)) throw UserError(where + "inertia entry " + Num(v) + " is not finite");
+    if (in.ixx < 0.0 || in.iyy < 0.0 || in.izz < 0.0)
+      throw UserError(where + "a negative principal inertia (ixx, iyy, izz must be >= 0)");
+    if (!pose_ok(in.origin)) throw UserError(where + "inertial origin is not finite");
+  }
+  for (const auto& [name, joint] : urdf.joints_) {
+    if (!joint) continue;
+    const std::string where = source + ": joint '" + name + "': ";
+    if (!pose_ok(joint->parent_to_joint_origin_transform))
+      throw UserError(where + "origin is not finite");
+    if (!std::isfinite(joint->axis.x) || !std::isfinite(joint->axis.y) ||
+        !std::isfinite(joint->axis.z))
+      throw UserError(where + "axis is not finite");
+    if (joint->limits) {
+      const auto& l = *joint->limits;
+      if (std::isnan(l.lower) || std::isnan(l.upper) || std::isnan(l.effort) ||
+          std::isnan(l.velocity))
+        throw UserError(where + "a limit is NaN");
+    }
+    if (joint->mimic &&
+        (!std::isfinite(joint->mimic->multiplier) || !std::isfinite(joint->mimic->offset)))
+      throw UserError(where + "mimic multiplier or offset is not finite");
+  }
+}
 
 std::mutex& ParseMutex() {
   static std::mutex m;
@@ -107,6 +203,14 @@ double RobotModel::moving_mass() const {
 
 RobotModel RobotModel::FromUrdfFile(const std::string& urdf_path, const std::string& base_link,
                                     const std::string& tip_link) {
+  // Not a FIFO (blocks forever), a device (/dev/zero reads until memory runs out) or a directory.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(urdf_path, ec))
+    throw UserError(urdf_path + ": cannot open URDF file (not found or not a regular file)");
+  const auto size = std::filesystem::file_size(urdf_path, ec);
+  if (!ec && size > kMaxUrdfBytes)
+    throw UserError(urdf_path + ": URDF file of " + std::to_string(size) + " bytes (at most " +
+                    std::to_string(kMaxUrdfBytes) + ")");
   std::ifstream in(urdf_path);
   if (!in) throw UserError(urdf_path + ": cannot open URDF file");
   std::stringstream ss;
@@ -116,6 +220,10 @@ RobotModel RobotModel::FromUrdfFile(const std::string& urdf_path, const std::str
 
 RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string& base_link,
                                       const std::string& tip_link, const std::string& source) {
+  const int depth = XmlDepth(xml);
+  if (depth > kMaxXmlDepth)
+    throw UserError(source + ": invalid URDF: elements nested " + std::to_string(depth) +
+                    " deep (at most " + std::to_string(kMaxXmlDepth) + ")");
   urdf::ModelInterfaceSharedPtr urdf;
   {
     std::lock_guard<std::mutex> lock(ParseMutex());
@@ -127,16 +235,23 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
       throw UserError(source + ": invalid URDF" +
                       (handler.first_error.empty() ? std::string() : ": " + handler.first_error));
     }
+    // urdfdom drops an element it cannot parse (a mass of "abc": the link loses its inertial)
+    // and only logs it; what it logged as an error is one here.
+    if (!handler.first_error.empty())
+      throw UserError(source + ": invalid URDF: " + handler.first_error);
   }
+  CheckValues(*urdf, source);
   const auto base = urdf->getLink(base_link);
   if (!base) throw UserError(source + ": no link named '" + base_link + "' (base link)");
   const auto tip = urdf->getLink(tip_link);
   if (!tip) throw UserError(source + ": no link named '" + tip_link + "' (tip link)");
 
-  // Path of joints from base down to tip.
+  // Path of joints from base down to tip; longer than the number of links is a loop.
   std::vector<urdf::JointSharedPtr> path;
   for (auto link = tip; link->name != base_link;) {
     const auto pj = link->parent_joint;
+    if (path.size() > urdf->links_.size())
+      throw UserError(source + ": the joints above link '" + tip_link + "' form a kinematic loop");
     if (!pj) {
       throw UserError(source + ": link '" + tip_link + "' is not below link '" + base_link +
                       "' in the kinematic tree");
@@ -240,19 +355,27 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
   // zero position (mimic joints at their offset).
   for (size_t i = 0; i < model.joints_.size(); ++i) {
     const std::string next = i + 1 < model.joints_.size() ? model.joints_[i + 1].name : "";
+    // Depth first with an explicit stack: a chain of 10^5 links must not exhaust the C stack.
     SpatialInertia lump;
-    std::function<void(const urdf::LinkConstSharedPtr&, const Eigen::Isometry3d&)> visit =
-        [&](const urdf::LinkConstSharedPtr& link, const Eigen::Isometry3d& T) {
-          if (link->inertial) lump.Add(ToInertia(*link->inertial).Transformed(T));
-          for (const auto& cj : link->child_joints) {
-            if (cj->name == next) continue;
-            const double x = cj->mimic ? cj->mimic->offset : 0.0;
-            const Eigen::Isometry3d Tc =
-                T * ToIsometry(cj->parent_to_joint_origin_transform) * JointMotion(*cj, x);
-            visit(urdf->getLink(cj->child_link_name), Tc);
-          }
-        };
-    visit(urdf->getLink(model.joints_[i].child_link), Eigen::Isometry3d::Identity());
+    std::vector<std::pair<urdf::LinkConstSharedPtr, Eigen::Isometry3d>> todo;
+    todo.emplace_back(urdf->getLink(model.joints_[i].child_link), Eigen::Isometry3d::Identity());
+    std::size_t visited = 0;
+    while (!todo.empty()) {
+      const auto [link, T] = todo.back();
+      todo.pop_back();
+      if (++visited > urdf->links_.size())
+        throw UserError(source + ": the links below joint '" + model.joints_[i].name +
+                        "' form a kinematic loop");
+      if (link->inertial) lump.Add(ToInertia(*link->inertial).Transformed(T));
+      for (auto it = link->child_joints.rbegin(); it != link->child_joints.rend(); ++it) {
+        const auto& cj = *it;
+        if (cj->name == next) continue;
+        const double x = cj->mimic ? cj->mimic->offset : 0.0;
+        todo.emplace_back(
+            urdf->getLink(cj->child_link_name),
+            T * ToIsometry(cj->parent_to_joint_origin_transform) * JointMotion(*cj, x));
+      }
+    }
     model.joints_[i].body = lump;
   }
   return model;

@@ -1,7 +1,11 @@
 #include "control/robot_model.h"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -153,6 +157,110 @@ TEST_F(BadUrdf, UnknownLinkAndWrongDirection) {
   } catch (const core::UserError& e) {
     EXPECT_NE(std::string(e.what()).find("not below"), std::string::npos);
   }
+}
+
+// The message of the UserError `f` throws ("" if it throws none).
+template <typename F>
+std::string ErrorOf(F f) {
+  try {
+    f();
+  } catch (const core::UserError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string OneLink(const std::string& inertial) {
+  return "<robot name='x'><link name='a'/><link name='b'><inertial>" + inertial +
+         "</inertial></link><joint name='j' type='revolute'><parent link='a'/><child link='b'/>"
+         "<axis xyz='0 1 0'/><limit lower='-1' upper='1' effort='1' velocity='1'/></joint>"
+         "</robot>";
+}
+
+TEST_F(BadUrdf, MassesAndInertiasAreCheckedWhereTheyAreRead) {
+  const std::string inertia = "<inertia ixx='0.01' ixy='0' ixz='0' iyy='0.01' iyz='0' izz='0.01'/>";
+  const auto at = [&](const std::string& mass, const std::string& in = "") {
+    return "<origin xyz='0.1 0 0'/><mass value='" + mass + "'/>" + (in.empty() ? inertia : in);
+  };
+  const RobotModel ok = RobotModel::FromUrdfString(OneLink(at("1")), "a", "b");
+  EXPECT_NEAR(ok.moving_mass(), 1.0, 1e-12);
+  // urdfdom drops what it cannot parse (the link lost its mass and g(q) changed); now an error.
+  for (const std::string m : {"abc", "nan", "1e400", "inf"})
+    EXPECT_NE(ErrorOf([&] {
+                (void)RobotModel::FromUrdfString(OneLink(at(m)), "a", "b");
+              }).find("mass [" + m + "] is not a float"),
+              std::string::npos)
+        << m;
+  EXPECT_NE(ErrorOf([&] {
+              (void)RobotModel::FromUrdfString(OneLink(at("-1")), "a", "b");
+            }).find("link 'b': mass -1 (expected a finite value >= 0)"),
+            std::string::npos);
+  const std::string bad_inertia =
+      "<inertia ixx='-0.01' ixy='0' ixz='0' iyy='0.01' iyz='0' izz='0.01'/>";
+  EXPECT_NE(ErrorOf([&] {
+              (void)RobotModel::FromUrdfString(OneLink(at("1", bad_inertia)), "a", "b");
+            }).find("negative principal inertia"),
+            std::string::npos);
+}
+
+TEST_F(BadUrdf, WhatIsNotARegularFileIsRefusedBeforeItIsRead) {
+  const std::string fifo = ::testing::TempDir() + "/urdf_fifo_" + std::to_string(::getpid());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);  // opening it would block until a writer came
+  EXPECT_NE(
+      ErrorOf([&] { (void)RobotModel::FromUrdfFile(fifo, "a", "b"); }).find("not a regular file"),
+      std::string::npos);
+  std::remove(fifo.c_str());
+  EXPECT_NE(ErrorOf([&] {
+              (void)RobotModel::FromUrdfFile("/dev/zero", "a", "b");
+            }).find("not a regular file"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([&] {
+              (void)RobotModel::FromUrdfFile(::testing::TempDir(), "a", "b");
+            }).find("not a regular file"),
+            std::string::npos);
+}
+
+TEST_F(BadUrdf, DeepNestingLongChainsAndLoopsEndWithAnswers) {
+  // 10^5 nested elements: TinyXML took minutes; refused by depth.
+  std::string deep = "<robot name='x'><link name='a'/>";
+  for (int i = 0; i < 100000; ++i) deep += "<x>";
+  for (int i = 0; i < 100000; ++i) deep += "</x>";
+  deep += "</robot>";
+  EXPECT_NE(ErrorOf([&] {
+              (void)RobotModel::FromUrdfString(deep, "a", "a");
+            }).find("elements nested 100001 deep (at most 64)"),
+            std::string::npos);
+  // A chain of 20 000 links hanging below the chain's only joint: lumped without recursion
+  // (the recursive walk overflowed the stack).
+  std::string chain = "<robot name='x'><link name='base'/>";
+  std::string parent = "base";
+  for (int i = 0; i < 20000; ++i) {
+    const std::string link = "l" + std::to_string(i);
+    chain +=
+        "<link name='" + link +
+        "'><inertial><mass value='0.001'/><inertia ixx='1e-6' ixy='0' ixz='0' iyy='1e-6' "
+        "iyz='0' izz='1e-6'/></inertial></link><joint name='j" +
+        std::to_string(i) + "' type='" + (i == 0 ? "revolute" : "fixed") + "'><parent link='" +
+        parent + "'/><child link='" + link + "'/><origin xyz='0.0001 0 0'/>" +
+        (i == 0 ? "<axis xyz='0 1 0'/><limit lower='-1' upper='1' effort='1' velocity='1'/>" : "") +
+        "</joint>";
+    parent = link;
+  }
+  chain += "</robot>";
+  const RobotModel long_chain = RobotModel::FromUrdfString(chain, "base", "l0");
+  EXPECT_NEAR(long_chain.moving_mass(), 20.0, 1e-9);
+  // A joint loop above the tip (b -> a -> b ...) never reaches the base.
+  const std::string loop =
+      "<robot name='x'><link name='base'/><link name='a'/><link name='b'/>"
+      "<joint name='j0' type='revolute'><parent link='base'/><child link='a'/><axis xyz='0 0 1'/>"
+      "<limit lower='-1' upper='1' effort='1' velocity='1'/></joint>"
+      "<joint name='j1' type='revolute'><parent link='a'/><child link='b'/><axis xyz='0 0 1'/>"
+      "<limit lower='-1' upper='1' effort='1' velocity='1'/></joint>"
+      "<joint name='j2' type='revolute'><parent link='b'/><child link='a'/><axis xyz='0 0 1'/>"
+      "<limit lower='-1' upper='1' effort='1' velocity='1'/></joint></robot>";
+  EXPECT_NE(
+      ErrorOf([&] { (void)RobotModel::FromUrdfString(loop, "base", "b"); }).find("kinematic loop"),
+      std::string::npos);
 }
 
 }  // namespace
