@@ -238,7 +238,19 @@ ReplayLog LoadReplayLog(const std::string& path, int demo) {
       throw UserError(path + ": " + raw.path() + "/" + ds + ": shape does not match ft_stamp");
     return v;
   };
+  // Replay looks readings up by time: stamps must be finite and never go back.
+  auto check_stamps = [&](const std::vector<double>& t, const std::string& ds) {
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (!std::isfinite(t[i]))
+        throw UserError(path + ": " + raw.path() + "/" + ds + ": reading " + std::to_string(i) +
+                        " has a non-finite stamp");
+      if (i > 0 && t[i] < t[i - 1])
+        throw UserError(path + ": " + raw.path() + "/" + ds + ": reading " + std::to_string(i) +
+                        " goes back in time (stamps must not decrease)");
+    }
+  };
   const std::vector<double> ft_t = raw.Read("ft_stamp", &shape);
+  check_stamps(ft_t, "ft_stamp");
   const auto n = static_cast<std::int64_t>(ft_t.size());
   const std::vector<double> ft = need("ft", n, 6), pose = need("ft_pose", n, 16),
                             wee = need("ft_wrench_ee", n, 6);
@@ -260,6 +272,7 @@ ReplayLog LoadReplayLog(const std::string& path, int demo) {
     out.wrench_ee.push_back(e);
   }
   const std::vector<double> g_t = raw.Read("gripper_stamp", &shape);
+  check_stamps(g_t, "gripper_stamp");
   const auto m = static_cast<std::int64_t>(g_t.size());
   auto need_g = [&](const std::string& ds) {
     std::vector<double> v = raw.Read(ds, &shape);

@@ -4,6 +4,7 @@
 // sensor models (wrench compensation, grasp force) run on it without MuJoCo. Read(t) returns
 // the latest sample stamped at or before t; before the first it returns kUnavailable.
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -19,12 +20,21 @@ struct DeviceLog {
 };
 
 // The sample index for time t in stamps that only grow, moving a cursor forward (time never
-// goes back in a replay; an earlier t restarts the search). -1 before the first sample.
+// goes back in a replay). An earlier t, or a jump far ahead, is found by bisection, so the cost
+// stays O(log n) a call whatever order t comes in. -1 before the first sample.
 template <typename Sample>
 long LatestAtOrBefore(const std::vector<Sample>& s, double t, std::size_t* cursor) {
   if (s.empty() || t < s.front().stamp) return -1;
   if (*cursor >= s.size() || s[*cursor].stamp > t) *cursor = 0;
-  while (*cursor + 1 < s.size() && s[*cursor + 1].stamp <= t) ++*cursor;
+  for (int steps = 0; *cursor + 1 < s.size() && s[*cursor + 1].stamp <= t; ++steps) {
+    if (steps == 8) {
+      const auto it = std::upper_bound(s.begin() + static_cast<long>(*cursor), s.end(), t,
+                                       [](double v, const Sample& x) { return v < x.stamp; });
+      *cursor = static_cast<std::size_t>(it - s.begin()) - 1;
+      break;
+    }
+    ++*cursor;
+  }
   return static_cast<long>(*cursor);
 }
 

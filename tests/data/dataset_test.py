@@ -10,6 +10,7 @@ import os
 import shutil
 import subprocess
 import sys
+import tempfile
 
 import h5py
 import numpy as np
@@ -100,6 +101,24 @@ def main(omniumi, repo, outdir):
         p = run(cmd, expect=2)
         assert what in p.stderr and p.stderr.count("\n") == 1, (cmd, p.stderr)
     assert sorted(os.listdir(outdir)) == ["cups.hdf5", "cups.zarr", "replay.csv"], os.listdir(outdir)
+
+    # A log whose stamps go back, or are not finite, is refused when it is read (a replay of
+    # stamps 0, 1, 0, 1, ... went quadratic).
+    with tempfile.TemporaryDirectory() as tmp:
+        for ds, edit, what in [("ft_stamp", "swap", "raw/ft_stamp: reading 1 goes back in time"),
+                               ("gripper_stamp", "nan", "raw/gripper_stamp: reading 3 has a non-finite stamp")]:
+            f = os.path.join(tmp, ds + ".hdf5")
+            shutil.copy(h5, f)
+            with h5py.File(f, "r+") as h:
+                t = h["data/demo_1/raw/" + ds]
+                v = t[:]
+                if edit == "swap":
+                    v[0], v[1] = v[1], v[0]
+                else:
+                    v[3] = np.nan
+                t[...] = v
+            p = run([omniumi, "replay", "--log", f, "--demo", "1"], expect=2)
+            assert what in p.stderr and p.stderr.count("\n") == 1, (ds, p.stderr)
     print("datasets: ok")
 
 

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/rng.h"
+
 namespace omniumi::hal {
 namespace {
 
@@ -39,6 +41,31 @@ TEST(Replay, LatestSampleAtOrBefore) {
   EXPECT_EQ(w.w[2], 4.0);
   ASSERT_TRUE(ft.Read(0.15, &w).ok());  // back in time: searched again
   EXPECT_EQ(w.w[2], 1.0);
+}
+
+TEST(Replay, ReadsInAnyOrderMatchASearchOfTheWholeLog) {
+  DeviceLog log;
+  for (int i = 0; i < 30000; ++i) {
+    WrenchSample w;
+    w.stamp = 1e-3 * (i / 3);  // runs of equal stamps: the last of a run is the latest
+    w.w[0] = i;
+    log.ft.push_back(w);
+  }
+  ReplayForceTorqueSensor ft(log);
+  core::Rng rng(5);
+  for (int k = 0; k < 3000; ++k) {
+    // Mostly forward in small steps, sometimes a jump either way.
+    const double t = k % 10 == 0 ? rng.Uniform(-0.01, 11.0) : 1e-3 * (k % 997) * 3;
+    long want = -1;
+    for (std::size_t i = 0; i < log.ft.size() && log.ft[i].stamp <= t; ++i)
+      want = static_cast<long>(i);
+    WrenchSample w;
+    const bool ok = ft.Read(t, &w).ok();
+    ASSERT_EQ(ok, want >= 0) << t;
+    if (ok) {
+      ASSERT_EQ(w.w[0], static_cast<double>(want)) << t;
+    }
+  }
 }
 
 TEST(Replay, PoseAndGripper) {
