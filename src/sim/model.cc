@@ -1,6 +1,8 @@
 #include "sim/model.h"
 
 #include <array>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <sstream>
 
@@ -23,6 +25,37 @@ std::string OneLine(std::string s) {
   return out;
 }
 
+// What MuJoCo compiles with at most a warning but cannot simulate: a timestep that is not a
+// finite positive number ran "0 steps"; a NaN anywhere in the XML (MuJoCo warns "XML contains a
+// 'NaN'" and goes on), a NaN mass or gravity poisons every state. `warnings_before`: the
+// thread's MuJoCo warning count before the load. Frees `m` and throws.
+void CheckModelValues(mjModel* m, const std::string& name, int warnings_before) {
+  std::string why;
+  char buf[160];
+  const WarningReport& w = PeekMujocoWarnings();
+  if (w.count > warnings_before && w.last.find("'NaN'") != std::string::npos)
+    why = "the XML contains a NaN (a number attribute reads 'nan')";
+  if (why.empty() && (!std::isfinite(m->opt.timestep) || m->opt.timestep <= 0.0)) {
+    std::snprintf(buf, sizeof buf, "option timestep %g (expected a finite value > 0)",
+                  m->opt.timestep);
+    why = buf;
+  }
+  for (int k = 0; why.empty() && k < 3; ++k)
+    if (!std::isfinite(m->opt.gravity[k])) why = "option gravity is not finite";
+  for (int b = 0; why.empty() && b < m->nbody; ++b) {
+    bool ok = std::isfinite(m->body_mass[b]) && m->body_mass[b] >= 0.0;
+    for (int k = 0; k < 3; ++k) ok = ok && std::isfinite(m->body_inertia[3 * b + k]);
+    if (!ok) {
+      const char* body = mj_id2name(m, mjOBJ_BODY, b);
+      why = std::string("body '") + (body != nullptr ? body : std::to_string(b).c_str()) +
+            "': mass or inertia is not a finite value >= 0";
+    }
+  }
+  if (why.empty()) return;
+  mj_deleteModel(m);
+  throw core::UserError(name + ": " + why);
+}
+
 }  // namespace
 
 ModelPtr LoadModel(const std::string& path) {
@@ -32,15 +65,18 @@ ModelPtr LoadModel(const std::string& path) {
     throw core::UserError(path + ": model file not found");
   }
   ScopedMujocoContext ctx(path);
+  const int warnings = PeekMujocoWarnings().count;
   std::array<char, 1024> err{};
   mjModel* m = mj_loadXML(path.c_str(), nullptr, err.data(), static_cast<int>(err.size()));
   if (!m) throw core::UserError(path + ": " + OneLine(err.data()));
+  CheckModelValues(m, path, warnings);
   return ModelPtr(m);
 }
 
 ModelPtr LoadModelFromString(const std::string& xml, const std::string& name) {
   InstallMujocoHandlers();
   ScopedMujocoContext ctx(name);
+  const int warnings = PeekMujocoWarnings().count;
   mjVFS vfs;
   mj_defaultVFS(&vfs);
   if (mj_makeEmptyFileVFS(&vfs, name.c_str(), static_cast<int>(xml.size())) != 0) {
@@ -53,6 +89,7 @@ ModelPtr LoadModelFromString(const std::string& xml, const std::string& name) {
   mjModel* m = mj_loadXML(name.c_str(), &vfs, err.data(), static_cast<int>(err.size()));
   mj_deleteVFS(&vfs);
   if (!m) throw core::UserError(name + ": " + OneLine(err.data()));
+  CheckModelValues(m, name, warnings);
   return ModelPtr(m);
 }
 

@@ -37,6 +37,8 @@ ScopedMujocoContext::ScopedMujocoContext(std::string source) : previous_(std::mo
 
 ScopedMujocoContext::~ScopedMujocoContext() { tls_source = std::move(previous_); }
 
+const WarningReport& PeekMujocoWarnings() { return tls_warnings; }
+
 WarningReport TakeMujocoWarnings() {
   WarningReport r = std::move(tls_warnings);
   tls_warnings = {};

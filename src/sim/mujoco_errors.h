@@ -36,5 +36,7 @@ struct WarningReport {
   std::string last;  // "source: message" of the last one
 };
 WarningReport TakeMujocoWarnings();
+// The same, left in place (for a check that must not swallow what a later report shows).
+const WarningReport& PeekMujocoWarnings();
 
 }  // namespace omniumi::sim

@@ -1,5 +1,7 @@
 #include "sim/model.h"
 
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "core/status.h"
@@ -28,6 +30,33 @@ TEST(Model, MalformedMjcfIsAOneLineUserError) {
     const std::string msg = e.what();
     EXPECT_EQ(msg.rfind("broken.xml: ", 0), 0u);
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  }
+}
+
+TEST(Model, ValuesMujocoCannotSimulateAreRefusedNamingThem) {
+  for (const std::string ts : {"0", "-0.001", "nan", "inf"}) {
+    try {
+      (void)LoadModelFromString("<mujoco><option timestep='" + ts +
+                                    "'/><worldbody><body><freejoint/><geom size='0.1'/></body>"
+                                    "</worldbody></mujoco>",
+                                "ts.xml");
+      ADD_FAILURE() << "timestep " << ts << " was accepted";
+    } catch (const core::UserError& e) {
+      const std::string want =
+          ts == "nan" ? "ts.xml: the XML contains a NaN" : "ts.xml: option timestep";
+      EXPECT_NE(std::string(e.what()).find(want), std::string::npos) << e.what();
+    }
+  }
+  try {
+    (void)LoadModelFromString(
+        "<mujoco><worldbody><body name='b'><inertial pos='0 0 0' mass='nan' "
+        "diaginertia='1 1 1'/></body><body><freejoint/><geom size='0.1'/></body></worldbody>"
+        "</mujoco>",
+        "mass.xml");
+    ADD_FAILURE() << "a NaN mass was accepted";  // MuJoCo refuses it on moving bodies only
+  } catch (const core::UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("mass.xml: the XML contains a NaN"), std::string::npos)
+        << e.what();
   }
 }
 
