@@ -87,6 +87,12 @@ add_test(NAME bench.resume_after_kill
           ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/suites/cups_small.yaml ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(bench.resume_after_kill PROPERTIES LABELS integration
   ENVIRONMENT "OMNIUMI_DATA_DIR=${PROJECT_SOURCE_DIR}" PASS_REGULAR_EXPRESSION "resume: ok")
+add_test(NAME bench.random_kills
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/apps/bench_random_kill_test.py
+          $<TARGET_FILE:omniumi> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/suites/cups_small.yaml
+          ${CMAKE_CURRENT_BINARY_DIR} --kills 10 --seed 1 --episodes 2)
+set_tests_properties(bench.random_kills PROPERTIES LABELS integration
+  ENVIRONMENT "OMNIUMI_DATA_DIR=${PROJECT_SOURCE_DIR}" PASS_REGULAR_EXPRESSION "random kills: ok")
 if(OMNIUMI_WITH_MPI)
   add_test(NAME bench.mpirun_2_ranks
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/bench_mpi_test.sh ${MPIEXEC_EXECUTABLE}
