@@ -9,7 +9,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "policy/observation.h"
+#include "policy/wire.h"
 
 namespace omniumi::policy {
 
