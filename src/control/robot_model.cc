@@ -240,6 +240,19 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
     if (!handler.first_error.empty())
       throw UserError(source + ": invalid URDF: " + handler.first_error);
   }
+  // urdfdom holds its tree with shared_ptrs from parent to children (child_links,
+  // child_joints), so a joint loop is a reference cycle that is never freed: cut the child lists
+  // on the way out (the model is not used after this function).
+  struct CutTree {
+    urdf::ModelInterface* model;
+    ~CutTree() {
+      for (auto& [name, link] : model->links_) {
+        if (!link) continue;
+        link->child_links.clear();
+        link->child_joints.clear();
+      }
+    }
+  } cut_tree{urdf.get()};
   CheckValues(*urdf, source);
   const auto base = urdf->getLink(base_link);
   if (!base) throw UserError(source + ": no link named '" + base_link + "' (base link)");
