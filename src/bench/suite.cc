@@ -11,6 +11,7 @@
 #include "policy/remote_policy.h"
 #include "sim/gains.h"
 #include "sim/scene.h"
+#include "sim/yaml_node.h"
 #include "tasks/ref_policies.h"
 #include "tasks/registry.h"
 
@@ -116,7 +117,7 @@ Suite LoadSuite(const std::string& name_or_file) {
   if (!root.IsMap()) throw UserError(where + ": expected a mapping with name, seed and rows");
   static const std::set<std::string> kTop = {"name", "description", "seed", "episodes", "rows"};
   for (const auto& kv : root) {
-    const auto k = kv.first.as<std::string>();
+    const auto k = sim::KeyText(kv.first, where);
     if (!kTop.count(k))
       throw UserError(where + ": unknown key '" + k + "' (known: name, description, seed, " +
                       "episodes, rows)");
@@ -141,7 +142,7 @@ Suite LoadSuite(const std::string& name_or_file) {
     const YAML::Node r = rows[i];
     if (!r.IsMap()) throw UserError(at + ": expected a mapping");
     for (const auto& kv : r) {
-      const auto k = kv.first.as<std::string>();
+      const auto k = sim::KeyText(kv.first, at);
       if (!kRow.count(k))
         throw UserError(at + ": unknown key '" + k +
                         "' (known: task, policy, policies, label, params, episodes, " +
@@ -161,7 +162,7 @@ Suite LoadSuite(const std::string& name_or_file) {
     if (r["params"]) {
       if (!r["params"].IsMap()) throw UserError(at + ": params: expected a mapping key: value");
       for (const auto& kv : r["params"])
-        base.params.push_back(kv.first.as<std::string>() + "=" +
+        base.params.push_back(sim::KeyText(kv.first, at + ": params") + "=" +
                               Scalar<std::string>(kv.second, at + ": params"));
     }
     base.episodes =

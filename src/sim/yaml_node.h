@@ -106,7 +106,8 @@ class YamlNode {
   // Call after reading every field: unknown keys are errors (they are usually typos).
   void Finish() const {
     for (const auto& kv : node_) {
-      const auto key = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) Fail("", "a key that is a list or a mapping (keys are names)");
+      const auto key = kv.first.Scalar();
       if (!used_.count(key)) Fail(key, "unknown key");
     }
   }
@@ -116,6 +117,14 @@ class YamlNode {
   std::string file_, path_;
   std::set<std::string> used_;
 };
+
+// A mapping key as text; a complex key (`? [a, b]`, which yaml-cpp cannot convert: it made an
+// "internal error") is a core::UserError naming `where`.
+inline std::string KeyText(const YAML::Node& key, const std::string& where) {
+  if (!key.IsScalar())
+    throw core::UserError(where + ": a key that is a list or a mapping (keys are names)");
+  return key.Scalar();
+}
 
 // Parses a YAML file; missing file or syntax error -> core::UserError with the line.
 inline YAML::Node ParseYamlFile(const std::string& path) {

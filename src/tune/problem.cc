@@ -60,7 +60,9 @@ std::map<std::string, double> NumberMap(sim::YamlNode& parent, const std::string
   const YAML::Node node = parent.Get(key, true);
   if (!node.IsMap()) parent.Fail(key, "expected a mapping of names to numbers");
   for (const auto& kv : node) {
-    const std::string k = kv.first.as<std::string>();
+    if (!kv.first.IsScalar())
+      parent.Fail(key, "a key that is a list or a mapping (keys are names)");
+    const std::string k = kv.first.Scalar();
     if (std::find(known.begin(), known.end(), k) == known.end()) {
       std::string list;
       for (const auto& s : known) list += (list.empty() ? "" : ", ") + s;

@@ -81,6 +81,17 @@ TEST(Suite, BadFilesNameTheProblem) {
       "min_success: 2}\n",
       "min_success");
   ExpectError("episodes: [\n", "line");
+  // Complex keys (yaml-cpp could not convert them: "internal error ... bad conversion").
+  ExpectError("? [a, b]\n: 1\nrows:\n  - {task: nested_cup_release, policy: ref-tactile}\n",
+              "a key that is a list or a mapping");
+  ExpectError(
+      "episodes: 2\nrows:\n  - {task: nested_cup_release, policy: ref-tactile, "
+      "? {x: 1} : 2}\n",
+      "rows[0]: a key that is a list or a mapping");
+  ExpectError(
+      "episodes: 2\nrows:\n  - {task: nested_cup_release, policy: ref-tactile, "
+      "params: {? [k] : 1}}\n",
+      "params: a key that is a list or a mapping");
   EXPECT_THROW(LoadSuite("no_such_suite"), core::UserError);
 }
 

@@ -63,6 +63,13 @@ TEST_F(BadSceneConfig, UnknownKeyIsNamed) {
   EXPECT_NE(msg.find("variant.yaml: arm.stifness: unknown key"), std::string::npos) << msg;
 }
 
+TEST_F(BadSceneConfig, ComplexKeyIsNamed) {
+  const auto msg = ErrorOf(Replace("  rate_hz: 1000\n  flange_site",
+                                   "  rate_hz: 1000\n  ? [a, b]\n  : 3\n  flange_site"));
+  EXPECT_NE(msg.find("variant.yaml: arm: a key that is a list or a mapping"), std::string::npos)
+      << msg;
+}
+
 TEST_F(BadSceneConfig, MissingFieldIsNamed) {
   const auto msg = ErrorOf(Replace("  base_link: fr3_link0\n", ""));
   EXPECT_NE(msg.find("arm.base_link: missing required field"), std::string::npos) << msg;
