@@ -127,16 +127,25 @@ void H5Group::Write(const std::string& name, H5Type type, const std::vector<std:
     Fail("cannot write dataset " + name + " (disk full?)");
 }
 
+constexpr std::size_t kMaxReadNumbers = std::size_t{1} << 27;
+
 std::vector<double> H5Group::Read(const std::string& name, std::vector<std::int64_t>* shape) const {
   H5Id ds(H5Dopen2(id_.get(), name.c_str(), H5P_DEFAULT));
   if (ds.get() < 0) Fail("no dataset " + name);
   H5Id space(H5Dget_space(ds.get()));
   const int rank = H5Sget_simple_extent_ndims(space.get());
-  std::vector<hsize_t> dims(static_cast<std::size_t>(std::max(rank, 0)));
+  if (rank < 0) Fail("cannot read the shape of dataset " + name);
+  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
   H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
-  shape->assign(dims.begin(), dims.end());
+  // Checked before anything is allocated: a file can declare 2^40 readings in a few bytes.
   std::size_t n = 1;
-  for (const auto d : dims) n *= d;
+  for (const auto d : dims) {
+    if (d != 0 && n > kMaxReadNumbers / d)
+      Fail("dataset " + name + " declares more than " + std::to_string(kMaxReadNumbers) +
+           " numbers (the most read at once, 1 GiB)");
+    n *= d;
+  }
+  shape->assign(dims.begin(), dims.end());
   std::vector<double> out(n);
   if (n > 0 && H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
     Fail("cannot read dataset " + name + " as numbers");

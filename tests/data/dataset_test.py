@@ -119,6 +119,16 @@ def main(omniumi, repo, outdir):
                 t[...] = v
             p = run([omniumi, "replay", "--log", f, "--demo", "1"], expect=2)
             assert what in p.stderr and p.stderr.count("\n") == 1, (ds, p.stderr)
+        # 2^40 readings declared in a few kB (chunked, never written): refused before allocation.
+        f = os.path.join(tmp, "huge.hdf5")
+        shutil.copy(h5, f)
+        with h5py.File(f, "r+") as h:
+            del h["data/demo_1/raw/ft_stamp"]
+            h["data/demo_1/raw"].create_dataset("ft_stamp", shape=(2**40,), chunks=(1024,), dtype="f8")
+        assert os.path.getsize(f) < os.path.getsize(h5) + (1 << 20)
+        p = run([omniumi, "replay", "--log", f, "--demo", "1"], expect=2)
+        assert "ft_stamp declares more than 134217728 numbers" in p.stderr, p.stderr
+        assert p.stderr.count("\n") == 1, p.stderr
     print("datasets: ok")
 
 
