@@ -81,6 +81,22 @@ add_test(NAME arch.mujoco_free.detects_sim
           -P ${CMAKE_CURRENT_SOURCE_DIR}/arch/check_mujoco_free.cmake)
 set_tests_properties(arch.mujoco_free.detects_sim PROPERTIES LABELS integration WILL_FAIL TRUE)
 
+# The libFuzzer harnesses (fuzz/, scripts/fuzz) with a replay main(): every seed and every kept
+# crash input, under this build's compiler and sanitizers.
+set(OMNIUMI_FUZZ_DIR ${PROJECT_SOURCE_DIR}/fuzz)
+set(OMNIUMI_FUZZ_REPLAY_DEPS_policy_reply omniumi_policy msgpackc-cxx)
+set(OMNIUMI_FUZZ_REPLAY_DEPS_urdf omniumi_control omniumi_urdfdom)
+foreach(t policy_reply urdf)
+  add_executable(fuzz_replay_${t} ${OMNIUMI_FUZZ_DIR}/${t}_fuzz.cc ${OMNIUMI_FUZZ_DIR}/fuzz_replay.cc)
+  target_link_libraries(fuzz_replay_${t} PRIVATE ${OMNIUMI_FUZZ_REPLAY_DEPS_${t}})
+  target_compile_definitions(fuzz_replay_${t} PRIVATE MSGPACK_NO_BOOST)
+  omniumi_warnings(fuzz_replay_${t})
+  set_target_properties(fuzz_replay_${t} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  add_test(NAME fuzz.replay.${t}
+           COMMAND fuzz_replay_${t} ${OMNIUMI_FUZZ_DIR}/corpus/${t} ${OMNIUMI_FUZZ_DIR}/regressions/${t})
+  set_tests_properties(fuzz.replay.${t} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "inputs ok")
+endforeach()
+
 # The benchmark runner across processes: killed and resumed; under mpirun.
 add_test(NAME bench.resume_after_kill
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/bench_resume_test.sh $<TARGET_FILE:omniumi>
