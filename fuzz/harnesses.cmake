@@ -1,5 +1,7 @@
-# The fuzz targets and what each is built from (shared by fuzz/CMakeLists.txt, the libFuzzer
-# build, and tests/CMakeLists.txt, the ctest replay of the kept inputs). Expects SRC (src/).
+# The fuzz targets and what each is built from, for fuzz/CMakeLists.txt (the libFuzzer build;
+# scripts/fuzz reads the target list from here too). Expects SRC (src/). tests/CMakeLists.txt
+# builds the same harnesses against the project's own libraries for the ctest replay: a new
+# target goes in both.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(msgpack REQUIRED CONFIG NAMES msgpack msgpackc-cxx)

@@ -28,8 +28,8 @@ std::string OneLine(std::string s) {
 // What MuJoCo compiles with at most a warning but cannot simulate: a timestep that is not a
 // finite positive number ran "0 steps"; a NaN anywhere in the XML (MuJoCo warns "XML contains a
 // 'NaN'" and goes on), a NaN mass or gravity poisons every state. `warnings_before`: the
-// thread's MuJoCo warning count before the load. Frees `m` and throws.
-void CheckModelValues(mjModel* m, const std::string& name, int warnings_before) {
+// thread's MuJoCo warning count before the load. Throws core::UserError.
+void CheckModelValues(const mjModel* m, const std::string& name, int warnings_before) {
   std::string why;
   char buf[160];
   const WarningReport& w = PeekMujocoWarnings();
@@ -52,7 +52,6 @@ void CheckModelValues(mjModel* m, const std::string& name, int warnings_before) 
     }
   }
   if (why.empty()) return;
-  mj_deleteModel(m);
   throw core::UserError(name + ": " + why);
 }
 
@@ -69,8 +68,9 @@ ModelPtr LoadModel(const std::string& path) {
   std::array<char, 1024> err{};
   mjModel* m = mj_loadXML(path.c_str(), nullptr, err.data(), static_cast<int>(err.size()));
   if (!m) throw core::UserError(path + ": " + OneLine(err.data()));
-  CheckModelValues(m, path, warnings);
-  return ModelPtr(m);
+  ModelPtr model(m);
+  CheckModelValues(model.get(), path, warnings);
+  return model;
 }
 
 ModelPtr LoadModelFromString(const std::string& xml, const std::string& name) {
@@ -89,8 +89,9 @@ ModelPtr LoadModelFromString(const std::string& xml, const std::string& name) {
   mjModel* m = mj_loadXML(name.c_str(), &vfs, err.data(), static_cast<int>(err.size()));
   mj_deleteVFS(&vfs);
   if (!m) throw core::UserError(name + ": " + OneLine(err.data()));
-  CheckModelValues(m, name, warnings);
-  return ModelPtr(m);
+  ModelPtr model(m);
+  CheckModelValues(model.get(), name, warnings);
+  return model;
 }
 
 std::shared_ptr<const mjModel> ModelCache::Get(const std::string& path) {
