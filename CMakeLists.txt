@@ -67,10 +67,12 @@ message(STATUS "omniumi: MPI ${OMNIUMI_WITH_MPI}")
 set(OMNIUMI_OPENCV_MODULES core imgproc imgcodecs calib3d videoio)
 include(cmake/OmniumiOpenCV.cmake)
 
-# urdfdom's config exports plain variables; wrap them in one imported target.
+# urdfdom's config exports plain variables; wrap them in one imported target. TinyXML (urdfdom's
+# own parser, libtinyxml-dev, a dependency of liburdfdom-dev) reads the joint graph first.
+find_library(OMNIUMI_TINYXML tinyxml REQUIRED)
 add_library(omniumi_urdfdom INTERFACE)
 target_include_directories(omniumi_urdfdom SYSTEM INTERFACE ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(omniumi_urdfdom INTERFACE ${urdfdom_LIBRARIES})
+target_link_libraries(omniumi_urdfdom INTERFACE ${urdfdom_LIBRARIES} ${OMNIUMI_TINYXML})
 
 if(OMNIUMI_WITH_PYTHON)
   # pyenv's python may come first on PATH (without numpy): bind to Debian's interpreter.

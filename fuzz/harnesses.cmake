@@ -6,6 +6,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(msgpack REQUIRED CONFIG NAMES msgpack msgpackc-cxx)
 find_package(urdfdom REQUIRED)
+find_library(OMNIUMI_TINYXML tinyxml REQUIRED)
 
 set(OMNIUMI_FUZZ_TARGETS policy_reply urdf)
 # Replies a policy server sends: MessagePack decoding, arrays, action chunks, error texts.
@@ -16,5 +17,5 @@ set(OMNIUMI_FUZZ_policy_reply_DEPS Eigen3::Eigen nlohmann_json::nlohmann_json ms
 set(OMNIUMI_FUZZ_urdf_SOURCES ${SRC}/control/robot_model.cc ${SRC}/control/kinematics.cc
     ${SRC}/core/rotation.cc
     ${SRC}/core/status.cc)
-set(OMNIUMI_FUZZ_urdf_DEPS Eigen3::Eigen ${urdfdom_LIBRARIES})
+set(OMNIUMI_FUZZ_urdf_DEPS Eigen3::Eigen ${urdfdom_LIBRARIES} ${OMNIUMI_TINYXML})
 set(OMNIUMI_FUZZ_urdf_INCLUDES ${urdfdom_INCLUDE_DIRS})

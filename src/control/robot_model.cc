@@ -11,8 +11,10 @@
 #include <mutex>
 #include <sstream>
 #include <utility>
+#include <vector>
 
 #include <console_bridge/console.h>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include "core/status.h"
@@ -171,6 +173,64 @@ bool IsMovable(const urdf::Joint& j) {
          j.type == urdf::Joint::PRISMATIC;
 }
 
+// A joint loop (a link that is its own ancestor through <parent>/<child>) is refused before
+// urdfdom sees it: urdfdom links parents to children with shared_ptrs, and when its parse then
+// fails (no root link, or two) it drops the model and the loop leaks. Read with TinyXML, the
+// parser urdfdom uses, so the joints seen here are the ones it would build.
+void RefuseJointLoops(const std::string& xml, const std::string& source) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  if (doc.Error()) return;  // urdfdom reports the same parse error in its own words
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
+  if (robot == nullptr) return;
+  struct Edge {
+    std::string child, joint;
+  };
+  std::map<std::string, std::vector<Edge>> children;  // parent link -> its joints
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j != nullptr;
+       j = j->NextSiblingElement("joint")) {
+    const TiXmlElement* parent = j->FirstChildElement("parent");
+    const TiXmlElement* child = j->FirstChildElement("child");
+    const char* parent_link = parent != nullptr ? parent->Attribute("link") : nullptr;
+    const char* child_link = child != nullptr ? child->Attribute("link") : nullptr;
+    if (parent_link == nullptr || child_link == nullptr) continue;  // urdfdom refuses it
+    const char* name = j->Attribute("name");
+    children[parent_link].push_back({child_link, name != nullptr ? name : ""});
+  }
+  // Depth-first over parent -> child edges, iteratively (chains may be long): an edge back to a
+  // link on the current path closes a loop.
+  enum class Mark { kOnPath, kDone };
+  std::map<std::string, Mark> mark;
+  struct Frame {
+    const std::string* link;
+    std::size_t next;
+  };
+  for (const auto& root : children) {
+    if (mark.count(root.first) != 0) continue;
+    std::vector<Frame> stack{{&root.first, 0}};
+    mark[root.first] = Mark::kOnPath;
+    while (!stack.empty()) {
+      Frame& top = stack.back();
+      const auto it = children.find(*top.link);
+      if (it == children.end() || top.next >= it->second.size()) {
+        mark[*top.link] = Mark::kDone;
+        stack.pop_back();
+        continue;
+      }
+      const Edge& edge = it->second[top.next++];
+      const auto m = mark.find(edge.child);
+      if (m == mark.end()) {
+        mark[edge.child] = Mark::kOnPath;
+        stack.push_back({&edge.child, 0});
+      } else if (m->second == Mark::kOnPath) {
+        throw UserError(source + ": invalid URDF: joint '" + core::PrintableText(edge.joint) +
+                        "' closes a kinematic loop (link '" + core::PrintableText(edge.child) +
+                        "' is its own ancestor)");
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void SpatialInertia::Add(const SpatialInertia& other) {
@@ -224,6 +284,7 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
   if (depth > kMaxXmlDepth)
     throw UserError(source + ": invalid URDF: elements nested " + std::to_string(depth) +
                     " deep (at most " + std::to_string(kMaxXmlDepth) + ")");
+  RefuseJointLoops(xml, source);
   urdf::ModelInterfaceSharedPtr urdf;
   {
     std::lock_guard<std::mutex> lock(ParseMutex());

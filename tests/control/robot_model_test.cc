@@ -263,5 +263,25 @@ TEST_F(BadUrdf, DeepNestingLongChainsAndLoopsEndWithAnswers) {
       std::string::npos);
 }
 
+TEST_F(BadUrdf, JointLoopsAreRefusedEvenWhereUrdfdomFindsNoRoot) {
+  // a <-> b: every link has a parent, so urdfdom finds no root, drops its model and (without
+  // the check before it) leaks the loop; a joint from a link to itself is the shortest loop.
+  const std::string joint_attrs =
+      "type='revolute'><axis xyz='0 0 1'/><limit lower='-1' upper='1' effort='1' velocity='1'/>";
+  const std::string no_root = "<robot name='x'><link name='a'/><link name='b'/><joint name='j0' " +
+                              joint_attrs + "<parent link='a'/><child link='b'/></joint>" +
+                              "<joint name='j1' " + joint_attrs +
+                              "<parent link='b'/><child link='a'/></joint></robot>";
+  EXPECT_EQ(ErrorOf([&] { (void)RobotModel::FromUrdfString(no_root, "a", "b", "loop.urdf"); }),
+            "loop.urdf: invalid URDF: joint 'j1' closes a kinematic loop (link 'a' is its own "
+            "ancestor)");
+  const std::string self = "<robot name='x'><link name='base'/><link name='a'/><joint name='j0' " +
+                           joint_attrs + "<parent link='a'/><child link='a'/></joint></robot>";
+  EXPECT_NE(ErrorOf([&] {
+              (void)RobotModel::FromUrdfString(self, "base", "a");
+            }).find("joint 'j0' closes a kinematic loop (link 'a'"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace omniumi::control
