@@ -3,15 +3,17 @@
 namespace omniumi::control {
 namespace {
 
-Eigen::Isometry3d Motion(const ChainJoint& j, double x) {
+Eigen::Isometry3d Motion(JointType type, const Eigen::Vector3d& axis, double x) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  if (j.type == JointType::kRevolute) {
-    T.linear() = Eigen::AngleAxisd(x, j.axis).toRotationMatrix();
+  if (type == JointType::kRevolute) {
+    T.linear() = Eigen::AngleAxisd(x, axis).toRotationMatrix();
   } else {
-    T.translation() = x * j.axis;
+    T.translation() = x * axis;
   }
   return T;
 }
+
+Eigen::Isometry3d Motion(const ChainJoint& j, double x) { return Motion(j.type, j.axis, x); }
 
 }  // namespace
 
@@ -27,6 +29,10 @@ KinematicsData::KinematicsData(const RobotModel& model) {
   for (auto* v : {&axis_w, &origin_w, &com_w, &omega, &alpha, &acc_o, &force, &moment}) {
     v->assign(n, Eigen::Vector3d::Zero());
   }
+  const auto nm = model.mimic_bodies().size();
+  mimic_pose.assign(nm, Eigen::Isometry3d::Identity());
+  for (auto* v : {&mimic_axis_w, &mimic_force, &mimic_moment})
+    v->assign(nm, Eigen::Vector3d::Zero());
 }
 
 void ForwardKinematics(const RobotModel& model, KinematicsData& data, const Eigen::VectorXd& q) {
@@ -39,6 +45,11 @@ void ForwardKinematics(const RobotModel& model, KinematicsData& data, const Eige
     data.body_pose[static_cast<size_t>(i)] = T;
   }
   data.tip_pose = T * model.tip_offset();
+  for (std::size_t s = 0; s < model.mimic_bodies().size(); ++s) {
+    const MimicBody& b = model.mimic_bodies()[s];
+    data.mimic_pose[s] = data.body_pose[static_cast<size_t>(b.parent)] * b.origin *
+                         Motion(b.type, b.axis, b.multiplier * q[b.q_index] + b.offset);
+  }
 }
 
 const Matrix6Xd& TipJacobian(const RobotModel& model, KinematicsData& data) {
@@ -105,19 +116,59 @@ const Eigen::VectorXd& Rnea(const RobotModel& model, KinematicsData& data, const
     acc_prev = acc;
     o_prev = o;
   }
-  // Backward pass: wrenches about each joint origin.
+  // Mimic bodies: the same recursion from their parent body; each has no children, so its
+  // wrench about its own joint origin is its inertial wrench alone.
   data.tau.setZero();
+  for (std::size_t s = 0; s < model.mimic_bodies().size(); ++s) {
+    const MimicBody& b = model.mimic_bodies()[s];
+    const auto k = static_cast<size_t>(b.parent);
+    const double v = b.multiplier * qd[b.q_index];
+    const double a = b.multiplier * qdd[b.q_index];
+    const Eigen::Isometry3d& T = data.mimic_pose[s];
+    const Eigen::Vector3d z = T.linear() * b.axis;
+    const Eigen::Vector3d o = T.translation();
+    const Eigen::Vector3d r = o - data.origin_w[k];
+    const Eigen::Vector3d& w_p = data.omega[k];
+    const Eigen::Vector3d& a_p = data.alpha[k];
+    Eigen::Vector3d acc = data.acc_o[k] + a_p.cross(r) + w_p.cross(w_p.cross(r));
+    Eigen::Vector3d w = w_p;
+    Eigen::Vector3d al = a_p;
+    if (b.type == JointType::kRevolute) {
+      w += z * v;
+      al += z * a + w_p.cross(z * v);
+    } else {
+      acc += z * a + 2.0 * w_p.cross(z * v);
+    }
+    const Eigen::Vector3d rc = T * b.body.com - o;
+    const Eigen::Vector3d acc_c = acc + al.cross(rc) + w.cross(w.cross(rc));
+    const Eigen::Matrix3d I = T.linear() * b.body.inertia * T.linear().transpose();
+    const Eigen::Vector3d f = b.body.mass * acc_c;
+    const Eigen::Vector3d nm = I * al + w.cross(I * w) + rc.cross(f);
+    data.mimic_axis_w[s] = z;
+    data.mimic_force[s] = f;
+    data.mimic_moment[s] = nm;
+    data.tau[b.q_index] += b.multiplier * (b.type == JointType::kRevolute ? z.dot(nm) : z.dot(f));
+  }
+  // Backward pass: wrenches about each joint origin.
   Eigen::Vector3d f_next = Eigen::Vector3d::Zero();
   Eigen::Vector3d n_next = Eigen::Vector3d::Zero();
   Eigen::Vector3d o_next = Eigen::Vector3d::Zero();
+  std::size_t m = model.mimic_bodies().size();
   for (int i = n - 1; i >= 0; --i) {
     const auto k = static_cast<size_t>(i);
     const ChainJoint& j = model.joint(i);
     const Eigen::Vector3d& o = data.origin_w[k];
-    const Eigen::Vector3d f = data.force[k] + f_next;
-    const Eigen::Vector3d nm =
+    Eigen::Vector3d f = data.force[k] + f_next;
+    Eigen::Vector3d nm =
         data.moment[k] + n_next + (data.com_w[k] - o).cross(data.force[k]) +
         (i == n - 1 ? Eigen::Vector3d::Zero() : Eigen::Vector3d((o_next - o).cross(f_next)));
+    // mimic_bodies() is in the order of the parent bodies: those of body i end at `m`.
+    for (; m > 0 && model.mimic_bodies()[m - 1].parent == i; --m) {
+      const std::size_t s = m - 1;
+      f += data.mimic_force[s];
+      nm +=
+          data.mimic_moment[s] + (data.mimic_pose[s].translation() - o).cross(data.mimic_force[s]);
+    }
     const double t =
         j.type == JointType::kRevolute ? data.axis_w[k].dot(nm) : data.axis_w[k].dot(f);
     data.tau[j.q_index] += j.multiplier * t;

@@ -27,9 +27,14 @@ struct KinematicsData {
   Eigen::VectorXd zeros;  // dim nq, always zero
   std::vector<Eigen::Vector3d> axis_w, origin_w, com_w, omega, alpha, acc_o, force, moment;
   Eigen::VectorXd joint_velocity, joint_acceleration;  // dim njoints
+  // The same for the model's mimic bodies (dim mimic_bodies().size()): poses filled by
+  // ForwardKinematics, the rest by RNEA (mimic_force/moment: the wrench each passes to its
+  // parent, about its joint origin).
+  std::vector<Eigen::Isometry3d> mimic_pose;
+  std::vector<Eigen::Vector3d> mimic_axis_w, mimic_force, mimic_moment;
 };
 
-// Poses of all chain bodies and the tip for q (dim nq).
+// Poses of all chain bodies, the mimic bodies and the tip for q (dim nq).
 void ForwardKinematics(const RobotModel& model, KinematicsData& data, const Eigen::VectorXd& q);
 
 // Geometric Jacobian of the tip frame origin (6 x nq: [v; omega] in the base frame).

@@ -258,6 +258,7 @@ SpatialInertia SpatialInertia::Transformed(const Eigen::Isometry3d& T_parent_bod
 double RobotModel::moving_mass() const {
   double m = 0.0;
   for (const auto& j : joints_) m += j.body.mass;
+  for (const auto& b : mimic_bodies_) m += b.body.mass;
   return m;
 }
 
@@ -425,32 +426,69 @@ RobotModel RobotModel::FromUrdfString(const std::string& xml, const std::string&
     cj.q_index = add_q(master->name, lo, hi, effort);
   }
 
-  // Lump every link that moves rigidly with each chain body. Off-chain joints are frozen at their
-  // zero position (mimic joints at their offset).
-  for (size_t i = 0; i < model.joints_.size(); ++i) {
-    const std::string next = i + 1 < model.joints_.size() ? model.joints_[i + 1].name : "";
+  // Lump every link that moves rigidly with each chain body. An off-chain joint that q drives
+  // starts a mimic body (lumped the same way, one level deep); every other off-chain joint is
+  // frozen at its zero position (mimic joints at their offset).
+  const auto driven = [&](const urdf::Joint& j) -> std::pair<int, double> {  // q entry, multiplier
+    if (!IsMovable(j)) return {-1, 0.0};
+    if (j.mimic) {
+      const auto it = q_of_name.find(j.mimic->joint_name);
+      return it == q_of_name.end() ? std::pair{-1, 0.0}
+                                   : std::pair{it->second, j.mimic->multiplier};
+    }
+    const auto it = q_of_name.find(j.name);
+    return it == q_of_name.end() ? std::pair{-1, 0.0} : std::pair{it->second, 1.0};
+  };
+  const auto lump_below = [&](const urdf::LinkConstSharedPtr& top, const std::string& skip,
+                              const std::string& where, std::vector<MimicBody>* mimics) {
     // Depth first with an explicit stack: a chain of 10^5 links must not exhaust the C stack.
     SpatialInertia lump;
     std::vector<std::pair<urdf::LinkConstSharedPtr, Eigen::Isometry3d>> todo;
-    todo.emplace_back(urdf->getLink(model.joints_[i].child_link), Eigen::Isometry3d::Identity());
+    todo.emplace_back(top, Eigen::Isometry3d::Identity());
     std::size_t visited = 0;
     while (!todo.empty()) {
       const auto [link, T] = todo.back();
       todo.pop_back();
       if (++visited > urdf->links_.size())
-        throw UserError(source + ": the links below joint '" + model.joints_[i].name +
-                        "' form a kinematic loop");
+        throw UserError(source + ": the links below joint '" + where + "' form a kinematic loop");
       if (link->inertial) lump.Add(ToInertia(*link->inertial).Transformed(T));
       for (auto it = link->child_joints.rbegin(); it != link->child_joints.rend(); ++it) {
         const auto& cj = *it;
-        if (cj->name == next) continue;
+        if (cj->name == skip) continue;
+        const Eigen::Isometry3d origin = T * ToIsometry(cj->parent_to_joint_origin_transform);
+        if (const auto [q_index, multiplier] = driven(*cj); mimics != nullptr && q_index >= 0) {
+          MimicBody mb;
+          mb.name = cj->name;
+          mb.child_link = cj->child_link_name;
+          mb.type =
+              cj->type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
+          mb.origin = origin;
+          const Eigen::Vector3d axis(cj->axis.x, cj->axis.y, cj->axis.z);
+          if (axis.norm() < 1e-12)
+            throw UserError(source + ": joint '" + cj->name + "' has a zero axis");
+          mb.axis = axis.normalized();
+          mb.q_index = q_index;
+          mb.multiplier = multiplier;
+          mb.offset = cj->mimic ? cj->mimic->offset : 0.0;
+          mimics->push_back(std::move(mb));
+          continue;
+        }
         const double x = cj->mimic ? cj->mimic->offset : 0.0;
-        todo.emplace_back(
-            urdf->getLink(cj->child_link_name),
-            T * ToIsometry(cj->parent_to_joint_origin_transform) * JointMotion(*cj, x));
+        todo.emplace_back(urdf->getLink(cj->child_link_name), origin * JointMotion(*cj, x));
       }
     }
-    model.joints_[i].body = lump;
+    return lump;
+  };
+  for (size_t i = 0; i < model.joints_.size(); ++i) {
+    const std::string next = i + 1 < model.joints_.size() ? model.joints_[i + 1].name : "";
+    std::vector<MimicBody> mimics;
+    model.joints_[i].body = lump_below(urdf->getLink(model.joints_[i].child_link), next,
+                                       model.joints_[i].name, &mimics);
+    for (auto& mb : mimics) {
+      mb.parent = static_cast<int>(i);
+      mb.body = lump_below(urdf->getLink(mb.child_link), "", mb.name, nullptr);
+      model.mimic_bodies_.push_back(std::move(mb));
+    }
   }
   return model;
 }

@@ -8,10 +8,14 @@
 // chain, ordered from base to tip.
 //
 // URDF handling: unknown tags are ignored and meshes are never loaded (urdfdom parses
-// geometry by file name only). Fixed joints are folded into their parent body. Links hanging off
-// the chain (a gripper's fingers, tools) are lumped rigidly at their zero position (mimic joints
-// at their offset). A mimic joint on the chain follows q[master] * multiplier + offset and has
-// no entry of its own in q.
+// geometry by file name only). Fixed joints are folded into their parent body. A mimic joint on
+// the chain follows q[master] * multiplier + offset and has no entry of its own in q. Links
+// hanging off the chain (a gripper's fingers, tools) are lumped rigidly onto the chain body they
+// hang from, at their zero position (mimic joints at their offset), except below an off-chain
+// joint that q drives (a mimic joint whose master has an entry in q, or such a master itself:
+// the Panda's second finger on the chain to its first): that joint and what hangs below it are a
+// MimicBody that moves with q in FK, RNEA and g(q). Joints below a MimicBody, and driven joints
+// between the base link and the first chain joint, stay frozen.
 
 #include <string>
 #include <vector>
@@ -49,6 +53,20 @@ struct ChainJoint {
   SpatialInertia body;  // everything rigidly attached to child_link, in its frame
 };
 
+// An off-chain body moved by q (see above): it hangs from chain body `parent` through one joint.
+struct MimicBody {
+  std::string name;        // URDF joint name
+  std::string child_link;  // the body frame this joint moves
+  int parent = 0;          // index into RobotModel::joints(): the chain body it hangs from
+  JointType type = JointType::kRevolute;
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // parent body -> joint, at q=0
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           // unit, in the joint frame
+  int q_index = 0;                                           // entry of q that drives it
+  double multiplier = 1.0;  // joint position = multiplier * q[q_index] + offset
+  double offset = 0.0;
+  SpatialInertia body;  // everything rigidly below the joint, in child_link's frame
+};
+
 class RobotModel {
  public:
   // Parses `urdf_path` and extracts the chain base_link -> tip_link. Throws core::UserError
@@ -62,6 +80,8 @@ class RobotModel {
   [[nodiscard]] int njoints() const { return static_cast<int>(joints_.size()); }
   [[nodiscard]] const std::vector<ChainJoint>& joints() const { return joints_; }
   [[nodiscard]] const ChainJoint& joint(int i) const { return joints_[static_cast<size_t>(i)]; }
+  // Off-chain bodies moved by q, in the order of their parent chain bodies.
+  [[nodiscard]] const std::vector<MimicBody>& mimic_bodies() const { return mimic_bodies_; }
   // Names of the independent joints, in q order; dim nq.
   [[nodiscard]] const std::vector<std::string>& q_names() const { return q_names_; }
   [[nodiscard]] const std::string& base_link() const { return base_link_; }
@@ -80,11 +100,12 @@ class RobotModel {
   // Gravity in the base frame (default -9.81 along base z).
   [[nodiscard]] const Eigen::Vector3d& gravity() const { return gravity_; }
   void set_gravity(const Eigen::Vector3d& g) { gravity_ = g; }
-  // Total mass that moves with the chain (sum of lumped bodies).
+  // Total mass that moves with the chain (its lumped bodies and the mimic bodies).
   [[nodiscard]] double moving_mass() const;
 
  private:
   std::vector<ChainJoint> joints_;
+  std::vector<MimicBody> mimic_bodies_;
   std::vector<std::string> q_names_;
   std::string base_link_, tip_link_;
   Eigen::Isometry3d tip_offset_ = Eigen::Isometry3d::Identity();

@@ -4,6 +4,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include <urdf_parser/urdf_parser.h>
 #include <Eigen/Geometry>
@@ -48,6 +49,26 @@ inline Eigen::Isometry3d IndependentFk(const urdf::ModelInterface& model, const 
     T = PoseOf(j.parent_to_joint_origin_transform) * M * T;
   }
   return T;
+}
+
+// Potential energy -sum m g . c of every link below `base`, each placed by IndependentFk (so
+// every joint moves as `q` says, mimic joints with their master, wherever they are in the tree).
+inline double IndependentPotential(const urdf::ModelInterface& model, const std::string& base,
+                                   const std::map<std::string, double>& q,
+                                   const Eigen::Vector3d& gravity) {
+  double v = 0.0;
+  std::vector<urdf::LinkConstSharedPtr> todo{model.getLink(base)};
+  while (!todo.empty()) {
+    const auto link = todo.back();
+    todo.pop_back();
+    for (const auto& child : link->child_links) todo.push_back(child);
+    if (!link->inertial || link->name == base) continue;
+    const auto& p = link->inertial->origin.position;
+    const Eigen::Vector3d com =
+        IndependentFk(model, base, link->name, q) * Eigen::Vector3d(p.x, p.y, p.z);
+    v -= link->inertial->mass * gravity.dot(com);
+  }
+  return v;
 }
 
 }  // namespace omniumi::control::testing

@@ -31,6 +31,10 @@ double Potential(const RobotModel& m, KinematicsData& d, const Eigen::VectorXd& 
     const auto& b = m.joint(i).body;
     v -= b.mass * m.gravity().dot(d.body_pose[static_cast<size_t>(i)] * b.com);
   }
+  for (std::size_t s = 0; s < m.mimic_bodies().size(); ++s) {
+    const auto& b = m.mimic_bodies()[s].body;
+    v -= b.mass * m.gravity().dot(d.mimic_pose[s] * b.com);
+  }
   return v;
 }
 

@@ -51,6 +51,47 @@ TEST_P(FixtureChains, ForwardKinematicsMatchesIndependentTreeWalk) {
   }
 }
 
+// g(q) of the model against the gradient of the potential energy of every link below the base,
+// each placed by the independent tree walk (mimic joints following their master wherever they
+// are, on the chain or off it). Returns the largest error over `trials` random q.
+double GravityErrorAgainstIndependentPotential(const RobotModel& model,
+                                               const urdf::ModelInterface& urdf, int trials) {
+  KinematicsData data(model);
+  core::Rng rng(12);
+  double worst = 0.0;
+  for (int trial = 0; trial < trials; ++trial) {
+    Eigen::VectorXd q(model.nq());
+    std::map<std::string, double> by_name;
+    for (int i = 0; i < model.nq(); ++i) {
+      const double lo = std::isfinite(model.q_lower()[i]) ? model.q_lower()[i] : -3.0;
+      const double hi = std::isfinite(model.q_upper()[i]) ? model.q_upper()[i] : 3.0;
+      q[i] = rng.Uniform(lo, hi);
+      by_name[model.q_names()[static_cast<size_t>(i)]] = q[i];
+    }
+    const Eigen::VectorXd g = GravityTorques(model, data, q);
+    const double h = 1e-6;
+    for (int i = 0; i < model.nq(); ++i) {
+      auto plus = by_name, minus = by_name;
+      plus[model.q_names()[static_cast<size_t>(i)]] += h;
+      minus[model.q_names()[static_cast<size_t>(i)]] -= h;
+      const double dv =
+          (testing::IndependentPotential(urdf, model.base_link(), plus, model.gravity()) -
+           testing::IndependentPotential(urdf, model.base_link(), minus, model.gravity())) /
+          (2 * h);
+      worst = std::max(worst, std::abs(g[i] - dv) / (1.0 + std::abs(dv)));
+    }
+  }
+  return worst;
+}
+
+TEST_P(FixtureChains, GravityTorquesMatchTheIndependentPotentialOfEveryLink) {
+  const ChainCase& c = GetParam();
+  const RobotModel model = RobotModel::FromUrdfFile(c.file, c.base, c.tip);
+  const auto urdf = urdf::parseURDFFile(c.file);
+  ASSERT_TRUE(urdf);
+  EXPECT_LT(GravityErrorAgainstIndependentPotential(model, *urdf, 20), 1e-6);
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Urdf, FixtureChains,
     ::testing::Values(
@@ -99,6 +140,92 @@ TEST(RobotModel, MimicJointOnTheChainFollowsItsMaster) {
   // The Jacobian column of the master collects both joints: rotation rate 1 + 2.
   TipJacobian(model, data);
   EXPECT_NEAR(data.jacobian(5, 0), 3.0, 1e-12);
+}
+
+TEST(RobotModel, OffChainMimicFingersFollowTheirMaster) {
+  // Chain to the left finger: the right finger (finger_joint2) hangs off the hand and mimics the
+  // on-chain finger_joint1; chain to the right finger: the left finger is the off-chain master.
+  for (const auto& [tip, mimic, other_link] :
+       {std::tuple{"panda_leftfinger", "panda_finger_joint2", "panda_rightfinger"},
+        std::tuple{"panda_rightfinger", "panda_finger_joint1", "panda_leftfinger"}}) {
+    const RobotModel model = RobotModel::FromUrdfFile(kFixtures + "panda.urdf", "panda_link0", tip);
+    ASSERT_EQ(model.mimic_bodies().size(), 1u) << tip;
+    const MimicBody& b = model.mimic_bodies()[0];
+    EXPECT_EQ(b.name, mimic);
+    EXPECT_EQ(b.child_link, other_link);
+    EXPECT_EQ(b.parent, 6);  // the hand is folded onto link 7's body
+    EXPECT_NEAR(b.body.mass, 0.1, 1e-12);
+    // link7 + link8 + hand on the last arm body; each finger on its own.
+    EXPECT_NEAR(model.joint(6).body.mass, 0.2 + 0.81, 1e-12);
+    EXPECT_NEAR(model.moving_mass(), 2.7 + 2.73 + 2.04 + 2.08 + 3 + 1.3 + 1.21, 1e-12);
+    const auto urdf = urdf::parseURDFFile(kFixtures + "panda.urdf");
+    KinematicsData data(model);
+    Eigen::VectorXd q = Eigen::VectorXd::Constant(8, 0.3);
+    q[7] = 0.035;  // the finger opening
+    ForwardKinematics(model, data, q);
+    std::map<std::string, double> by_name;
+    for (int i = 0; i < 8; ++i) by_name[model.q_names()[static_cast<size_t>(i)]] = q[i];
+    const Eigen::Isometry3d expected =
+        testing::IndependentFk(*urdf, "panda_link0", other_link, by_name);
+    EXPECT_LT((data.mimic_pose[0].matrix() - expected.matrix()).cwiseAbs().maxCoeff(), 1e-12);
+  }
+  // A chain that ends above the fingers drives neither: both stay lumped at zero.
+  EXPECT_TRUE(RobotModel::FromUrdfFile(kFixtures + "panda.urdf", "panda_link0", "panda_hand")
+                  .mimic_bodies()
+                  .empty());
+}
+
+TEST(RobotModel, GeneratedChainWithOffChainRevoluteAndPrismaticMimics) {
+  // base -j0-> l1 -j1-> tip, off l1 a revolute arm (j2 = -1.5 j0 + 0.2) with a heavy,
+  // off-axis body below a fixed joint, and off tip a slider (j3 = 0.05 j1, prismatic): each mimic
+  // body carries torque to its master through both its weight on its parent and its own joint
+  // (times the multiplier).
+  const std::string xml = R"(<robot name="g">
+    <link name="base"/>
+    <link name="l1"><inertial><origin xyz="0.1 0 0.05"/><mass value="1.2"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.015"/></inertial></link>
+    <link name="tip"><inertial><origin xyz="0 0.05 0"/><mass value="0.4"/><inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial></link>
+    <link name="arm"><inertial><origin xyz="0.2 0.01 0"/><mass value="0.7"/><inertia ixx="0.002" ixy="0.0005" ixz="0" iyy="0.004" iyz="0" izz="0.003"/></inertial></link>
+    <link name="weight"><inertial><origin xyz="0 0 -0.03"/><mass value="0.5"/><inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial></link>
+    <joint name="j0" type="revolute"><parent link="base"/><child link="l1"/><origin xyz="0 0 0.3" rpy="0.2 0 0"/><axis xyz="0 1 0"/>
+      <limit lower="-2" upper="2" effort="50" velocity="1"/></joint>
+    <joint name="j1" type="revolute"><parent link="l1"/><child link="tip"/><origin xyz="0.3 0 0"/><axis xyz="1 0 1"/>
+      <limit lower="-2" upper="2" effort="50" velocity="1"/></joint>
+    <joint name="j2" type="revolute"><parent link="l1"/><child link="arm"/><origin xyz="0.1 0.1 0" rpy="0 0.3 0"/><axis xyz="0 0 1"/>
+      <limit lower="-3" upper="3" effort="50" velocity="1"/><mimic joint="j0" multiplier="-1.5" offset="0.2"/></joint>
+    <joint name="w" type="fixed"><parent link="arm"/><child link="weight"/><origin xyz="0.25 0 0"/></joint>
+    <link name="slider"><inertial><origin xyz="0.02 0 0.01"/><mass value="0.3"/><inertia ixx="0.001" ixy="0" ixz="0" iyy="0.002" iyz="0" izz="0.001"/></inertial></link>
+    <joint name="j3" type="prismatic"><parent link="tip"/><child link="slider"/><origin xyz="0 0.1 0" rpy="0.4 0 0.1"/><axis xyz="1 1 0"/>
+      <limit lower="-1" upper="1" effort="50" velocity="1"/><mimic joint="j1" multiplier="0.05"/></joint>
+  </robot>)";
+  const RobotModel model = RobotModel::FromUrdfString(xml, "base", "tip");
+  ASSERT_EQ(model.nq(), 2);
+  ASSERT_EQ(model.mimic_bodies().size(), 2u);
+  EXPECT_NEAR(model.mimic_bodies()[0].body.mass, 1.2, 1e-12);
+  EXPECT_EQ(model.mimic_bodies()[1].parent, 1);
+  EXPECT_EQ(model.mimic_bodies()[1].type, JointType::kPrismatic);
+  const auto urdf = urdf::parseURDF(xml);
+  ASSERT_TRUE(urdf);
+  EXPECT_LT(GravityErrorAgainstIndependentPotential(model, *urdf, 30), 1e-6);
+  // Its inertia enters M(q) and the Coriolis terms consistently: M symmetric, and
+  // qd' C(q, qd) qd = d/dt (1/2 qd' M qd) along qd (the power balance).
+  KinematicsData data(model);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(2);
+  RobotModel m0 = model;
+  m0.set_gravity(Eigen::Vector3d::Zero());
+  auto mass_matrix = [&](const Eigen::VectorXd& q) {
+    Eigen::MatrixXd M(2, 2);
+    for (int i = 0; i < 2; ++i) M.col(i) = Rnea(m0, data, q, zero, Eigen::VectorXd::Unit(2, i));
+    return M;
+  };
+  const Eigen::Vector2d q(0.8, -0.4), qd(0.7, -1.1);
+  const Eigen::MatrixXd M = mass_matrix(q);
+  EXPECT_LT((M - M.transpose()).cwiseAbs().maxCoeff(), 1e-12);
+  const double c_power = qd.dot(Rnea(m0, data, q, qd, zero));
+  const double h = 1e-6;
+  const double mdot_power =
+      (0.5 * qd.dot(mass_matrix(q + h * qd) * qd) - 0.5 * qd.dot(mass_matrix(q - h * qd) * qd)) /
+      (2 * h);
+  EXPECT_NEAR(c_power, mdot_power, 1e-6 * (1.0 + std::abs(mdot_power)));
 }
 
 TEST(RobotModel, FixedJointsAndBranchesAreLumped) {
