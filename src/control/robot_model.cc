@@ -1,6 +1,7 @@
 #include "control/robot_model.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -41,21 +43,36 @@ constexpr std::uintmax_t kMaxUrdfBytes = 64u << 20;
 // for every element it opens, so 10^5 nested elements take minutes.
 constexpr int kMaxXmlDepth = 64;
 
-// The deepest element nesting of `xml`, counted on the tags alone (comments, declarations,
-// CDATA and self-closing tags skipped; quoted attribute values may hold '>').
+// The deepest element nesting of `xml` as TinyXML will see it: the parse that must not go deep
+// decides what is a tag, so this tokenises as TinyXML 2.6 does. Comments end at "-->", CDATA at
+// "]]>"; an element starts at '<' followed by a letter, '_' or a byte >= 127 (TinyXML's IsAlpha),
+// and only there can a quoted attribute value hold '>'; anything else that starts with '<'
+// ("<?xml", "<!DOCTYPE", "<?stray 'quote>") is skipped to the next '>', quotes or not.
+// Self-closing tags do not nest.
 int XmlDepth(const std::string& xml) {
   int depth = 0, deepest = 0;
-  for (std::size_t i = xml.find('<'); i != std::string::npos; i = xml.find('<', i)) {
+  const auto skip_past = [&](std::size_t from, const char* end) {
+    const auto e = xml.find(end, from);
+    return e == std::string::npos ? xml.size() : e + std::char_traits<char>::length(end);
+  };
+  for (std::size_t i = xml.find('<'); i != std::string::npos && i < xml.size();
+       i = xml.find('<', i)) {
     if (xml.compare(i, 4, "<!--") == 0) {
-      const auto e = xml.find("-->", i + 4);
-      if (e == std::string::npos) break;
-      i = e + 3;
+      i = skip_past(i + 4, "-->");
       continue;
     }
     if (xml.compare(i, 9, "<![CDATA[") == 0) {
-      const auto e = xml.find("]]>", i + 9);
-      if (e == std::string::npos) break;
-      i = e + 3;
+      i = skip_past(i + 9, "]]>");
+      continue;
+    }
+    const auto next = static_cast<unsigned char>(i + 1 < xml.size() ? xml[i + 1] : ' ');
+    if (next == '/') {  // at the top level TinyXML skips it; below, it closes or is an error
+      depth = std::max(0, depth - 1);
+      i = skip_past(i + 2, ">");
+      continue;
+    }
+    if (!(std::isalpha(next) != 0 || next == '_' || next >= 0x7f)) {
+      i = skip_past(i + 1, ">");
       continue;
     }
     std::size_t e = i + 1;
@@ -70,13 +87,8 @@ int XmlDepth(const std::string& xml) {
         break;
       }
     }
-    if (e >= xml.size()) break;
-    const char first = i + 1 < xml.size() ? xml[i + 1] : ' ';
-    if (first == '/') {
-      --depth;
-    } else if (first != '?' && first != '!' && xml[e - 1] != '/') {
-      deepest = std::max(deepest, ++depth);
-    }
+    if (e >= xml.size()) break;  // an unterminated tag: TinyXML stops there too
+    if (xml[e - 1] != '/') deepest = std::max(deepest, ++depth);
     i = e + 1;
   }
   return deepest;

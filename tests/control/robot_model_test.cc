@@ -357,6 +357,23 @@ TEST_F(BadUrdf, DeepNestingLongChainsAndLoopsEndWithAnswers) {
               (void)RobotModel::FromUrdfString(deep, "a", "a");
             }).find("elements nested 100001 deep (at most 64)"),
             std::string::npos);
+  // The depth is counted on TinyXML's own tokens (found by the fuzzer: a quote in a "<?...>" or a
+  // "<!...>" hid the nesting behind it; end tags at the top level, which TinyXML skips, would
+  // make the count go negative).
+  std::string end_tags;
+  for (int i = 0; i < 200; ++i) end_tags += "</a>";
+  for (const std::string& head :
+       {std::string("<?axis xyz='0 0>"), std::string("<!DOCTYPE \"a>"), end_tags}) {
+    std::string hidden = head + "<robot name='x'><link name='a'/>";
+    for (int i = 0; i < 100; ++i) hidden += "<x>";
+    for (int i = 0; i < 100; ++i) hidden += "</x>";
+    hidden += "</robot>";
+    EXPECT_NE(ErrorOf([&] {
+                (void)RobotModel::FromUrdfString(hidden, "a", "a");
+              }).find("elements nested 101 deep"),
+              std::string::npos)
+        << head.substr(0, 20);
+  }
   // A chain of 20 000 links hanging below the chain's only joint: lumped without recursion
   // (the recursive walk overflowed the stack).
   std::string chain = "<robot name='x'><link name='base'/>";
