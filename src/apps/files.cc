@@ -20,8 +20,10 @@ std::string VersionString() {
 }
 
 void RequireParentDirectory(const std::string& flag, const std::string& path) {
-  const fs::path parent = fs::absolute(fs::path(path)).parent_path();
   std::error_code ec;
+  if (path.empty() || path.back() == '/' || fs::is_directory(path, ec))
+    throw core::UserError(flag + ": '" + path + "' names a directory; give a file name");
+  const fs::path parent = fs::absolute(fs::path(path)).parent_path();
   if (!fs::is_directory(parent, ec))
     throw core::UserError(flag + ": directory " + parent.string() + " does not exist");
 }

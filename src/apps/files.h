@@ -11,7 +11,8 @@ namespace omniumi::app {
 // "omniumi 0.1.0 (MuJoCo 2.2.2)": --version, and the build recorded with results.
 std::string VersionString();
 
-// core::UserError "<flag>: directory D does not exist" when path's parent directory is missing.
+// core::UserError when `path` cannot name an output file: it names a directory (or ends in '/'),
+// or its parent directory does not exist.
 void RequireParentDirectory(const std::string& flag, const std::string& path);
 
 // Writes bytes to path via path.tmp.<pid> and a rename; on failure removes the temporary and

@@ -118,9 +118,9 @@ TactilePca TactilePca::Fit(const Eigen::MatrixXd& samples, int dims) {
 
 void TactilePca::Save(const std::string& path) const {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  bool ok = false;
   {
     std::ofstream os(tmp);
-    if (!os) throw core::UserError(path + ": cannot write");
     os.precision(17);
     os << "omniumi-tactile-pca 1 " << kMarkerDims << ' ' << dims() << '\n';
     for (int i = 0; i < kMarkerDims; ++i) os << mean_[i] << (i + 1 < kMarkerDims ? ' ' : '\n');
@@ -129,9 +129,15 @@ void TactilePca::Save(const std::string& path) const {
         os << components_(i, c) << (i + 1 < kMarkerDims ? ' ' : '\n');
     }
     for (int c = 0; c < dims(); ++c) os << variance_[c] << (c + 1 < dims() ? ' ' : '\n');
-    if (!os) throw core::UserError(path + ": write failed");
+    ok = static_cast<bool>(os);
   }
-  std::filesystem::rename(tmp, path);
+  // A failed write or rename (`path` a directory, say) leaves neither a temporary nor a part.
+  std::error_code ec;
+  if (ok) std::filesystem::rename(tmp, path, ec);
+  if (!ok || ec) {
+    std::filesystem::remove(tmp, ec);
+    throw core::UserError(path + ": cannot write the tactile PCA file");
+  }
 }
 
 TactilePca TactilePca::Load(const std::string& path) {

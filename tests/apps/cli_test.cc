@@ -261,6 +261,15 @@ TEST(CliFitTactile, WritesALoadableEncoder) {
   EXPECT_EQ(RunCliCaptured({"fit-tactile", "--dims", "0", "--out", out}).code, 2);
   EXPECT_EQ(RunCliCaptured({"fit-tactile", "--out", "/no/such/dir/p.txt"}).code, 2);
   fs::remove(out);
+  // A directory for --out is refused before the recording, in one line, leaving nothing behind
+  // (it was "internal error: cannot rename", exit 1, with DIR/.tmp.PID left).
+  const fs::path dir = fs::path(::testing::TempDir()) / ("pca_dir_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  for (const std::string& arg : {dir.string(), dir.string() + "/", dir.string() + "/sub/"}) {
+    testing::ExpectOneLineUserError(RunCliCaptured({"fit-tactile", "--out", arg}), "--out");
+    EXPECT_TRUE(fs::is_empty(dir)) << arg;
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace
