@@ -15,6 +15,25 @@ Eigen::Isometry3d Motion(JointType type, const Eigen::Vector3d& axis, double x) 
 
 Eigen::Isometry3d Motion(const ChainJoint& j, double x) { return Motion(j.type, j.axis, x); }
 
+// One body of the RNEA forward pass: from its parent's angular velocity w_p, angular
+// acceleration a_p and origin acceleration acc_p, the body's own at its joint origin, which
+// lies r from the parent's; z is the joint axis in the base frame, v and a the joint's rate and
+// acceleration. Fixed-size: no allocation on the control path.
+void ForwardStep(JointType type, const Eigen::Vector3d& z, double v, double a,
+                 const Eigen::Vector3d& r, const Eigen::Vector3d& w_p, const Eigen::Vector3d& a_p,
+                 const Eigen::Vector3d& acc_p, Eigen::Vector3d& w, Eigen::Vector3d& al,
+                 Eigen::Vector3d& acc) {
+  acc = acc_p + a_p.cross(r) + w_p.cross(w_p.cross(r));
+  w = w_p;
+  al = a_p;
+  if (type == JointType::kRevolute) {
+    w += z * v;
+    al += z * a + w_p.cross(z * v);
+  } else {
+    acc += z * a + 2.0 * w_p.cross(z * v);
+  }
+}
+
 }  // namespace
 
 KinematicsData::KinematicsData(const RobotModel& model) {
@@ -89,16 +108,8 @@ const Eigen::VectorXd& Rnea(const RobotModel& model, KinematicsData& data, const
     const Eigen::Isometry3d& T = data.body_pose[k];
     const Eigen::Vector3d z = T.linear() * j.axis;
     const Eigen::Vector3d o = T.translation();
-    const Eigen::Vector3d r = o - o_prev;
-    Eigen::Vector3d acc = acc_prev + a_prev.cross(r) + w_prev.cross(w_prev.cross(r));
-    Eigen::Vector3d w = w_prev;
-    Eigen::Vector3d al = a_prev;
-    if (j.type == JointType::kRevolute) {
-      w += z * v;
-      al += z * a + w_prev.cross(z * v);
-    } else {
-      acc += z * a + 2.0 * w_prev.cross(z * v);
-    }
+    Eigen::Vector3d w, al, acc;
+    ForwardStep(j.type, z, v, a, o - o_prev, w_prev, a_prev, acc_prev, w, al, acc);
     data.axis_w[k] = z;
     data.origin_w[k] = o;
     data.omega[k] = w;
@@ -127,18 +138,9 @@ const Eigen::VectorXd& Rnea(const RobotModel& model, KinematicsData& data, const
     const Eigen::Isometry3d& T = data.mimic_pose[s];
     const Eigen::Vector3d z = T.linear() * b.axis;
     const Eigen::Vector3d o = T.translation();
-    const Eigen::Vector3d r = o - data.origin_w[k];
-    const Eigen::Vector3d& w_p = data.omega[k];
-    const Eigen::Vector3d& a_p = data.alpha[k];
-    Eigen::Vector3d acc = data.acc_o[k] + a_p.cross(r) + w_p.cross(w_p.cross(r));
-    Eigen::Vector3d w = w_p;
-    Eigen::Vector3d al = a_p;
-    if (b.type == JointType::kRevolute) {
-      w += z * v;
-      al += z * a + w_p.cross(z * v);
-    } else {
-      acc += z * a + 2.0 * w_p.cross(z * v);
-    }
+    Eigen::Vector3d w, al, acc;
+    ForwardStep(b.type, z, v, a, o - data.origin_w[k], data.omega[k], data.alpha[k], data.acc_o[k],
+                w, al, acc);
     const Eigen::Vector3d rc = T * b.body.com - o;
     const Eigen::Vector3d acc_c = acc + al.cross(rc) + w.cross(w.cross(rc));
     const Eigen::Matrix3d I = T.linear() * b.body.inertia * T.linear().transpose();

@@ -26,6 +26,21 @@ struct ChainCase {
   int nq;
 };
 
+// A q drawn uniformly within the joint limits ([-3, 3] where a side is unbounded), also given
+// by joint name for the independent URDF walks.
+Eigen::VectorXd RandomQ(const RobotModel& model, core::Rng& rng,
+                        std::map<std::string, double>& by_name) {
+  Eigen::VectorXd q(model.nq());
+  by_name.clear();
+  for (int i = 0; i < model.nq(); ++i) {
+    const double lo = std::isfinite(model.q_lower()[i]) ? model.q_lower()[i] : -3.0;
+    const double hi = std::isfinite(model.q_upper()[i]) ? model.q_upper()[i] : 3.0;
+    q[i] = rng.Uniform(lo, hi);
+    by_name[model.q_names()[static_cast<size_t>(i)]] = q[i];
+  }
+  return q;
+}
+
 class FixtureChains : public ::testing::TestWithParam<ChainCase> {};
 
 TEST_P(FixtureChains, ForwardKinematicsMatchesIndependentTreeWalk) {
@@ -37,14 +52,8 @@ TEST_P(FixtureChains, ForwardKinematicsMatchesIndependentTreeWalk) {
   KinematicsData data(model);
   core::Rng rng(11);
   for (int trial = 0; trial < 50; ++trial) {
-    Eigen::VectorXd q(model.nq());
     std::map<std::string, double> by_name;
-    for (int i = 0; i < model.nq(); ++i) {
-      const double lo = std::isfinite(model.q_lower()[i]) ? model.q_lower()[i] : -3.0;
-      const double hi = std::isfinite(model.q_upper()[i]) ? model.q_upper()[i] : 3.0;
-      q[i] = rng.Uniform(lo, hi);
-      by_name[model.q_names()[static_cast<size_t>(i)]] = q[i];
-    }
+    const Eigen::VectorXd q = RandomQ(model, rng, by_name);
     ForwardKinematics(model, data, q);
     const Eigen::Isometry3d expected = testing::IndependentFk(*urdf, c.base, c.tip, by_name);
     EXPECT_LT((data.tip_pose.matrix() - expected.matrix()).cwiseAbs().maxCoeff(), 1e-12);
@@ -60,14 +69,8 @@ double GravityErrorAgainstIndependentPotential(const RobotModel& model,
   core::Rng rng(12);
   double worst = 0.0;
   for (int trial = 0; trial < trials; ++trial) {
-    Eigen::VectorXd q(model.nq());
     std::map<std::string, double> by_name;
-    for (int i = 0; i < model.nq(); ++i) {
-      const double lo = std::isfinite(model.q_lower()[i]) ? model.q_lower()[i] : -3.0;
-      const double hi = std::isfinite(model.q_upper()[i]) ? model.q_upper()[i] : 3.0;
-      q[i] = rng.Uniform(lo, hi);
-      by_name[model.q_names()[static_cast<size_t>(i)]] = q[i];
-    }
+    const Eigen::VectorXd q = RandomQ(model, rng, by_name);
     const Eigen::VectorXd g = GravityTorques(model, data, q);
     const double h = 1e-6;
     for (int i = 0; i < model.nq(); ++i) {
