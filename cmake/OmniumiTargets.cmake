@@ -1,17 +1,22 @@
 # Helpers shared by every omniumi target.
 #
 # omniumi_warnings(<target>): strict warnings as errors, on our own targets only (third-party
-# headers are included as SYSTEM so they do not trip them).
+# headers are included as SYSTEM so they do not trip them). The libFuzzer project, built with
+# clang, turns OMNIUMI_WARNINGS_AS_ERRORS off: g++ is the compiler the warnings are held to.
+option(OMNIUMI_WARNINGS_AS_ERRORS "Treat warnings as errors on omniumi targets" ON)
 function(omniumi_warnings target)
   target_compile_options(${target} PRIVATE
-    -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Werror)
+    -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion)
+  if(OMNIUMI_WARNINGS_AS_ERRORS)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
 endfunction()
 
 # omniumi_library(<name> SOURCES ... DEPS ...): one static library per module under src/<module>.
 function(omniumi_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(${name} STATIC ${ARG_SOURCES})
-  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_include_directories(${name} PUBLIC ${OMNIUMI_ROOT}/src)
   target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   omniumi_warnings(${name})

@@ -31,7 +31,7 @@ omniumi_library(omniumi_sim
           sim/bilateral_rig.cc
   DEPS omniumi_core omniumi_hal omniumi_sensors omniumi_control mujoco::mujoco
   PRIVATE_DEPS yaml-cpp omniumi::opencv_videoio ${CMAKE_DL_LIBS})
-target_compile_definitions(omniumi_sim PUBLIC OMNIUMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(omniumi_sim PUBLIC OMNIUMI_SOURCE_DIR="${OMNIUMI_ROOT}")
 
 omniumi_library(omniumi_tasks
   SOURCES tasks/action.cc tasks/task.cc tasks/metrics.cc tasks/ink.cc tasks/bottle_task.cc tasks/cup_task.cc tasks/whiteboard_task.cc
