@@ -174,10 +174,15 @@ int CmdTune(const TuneArgs& a) {
              " (training seeds), " + Num(r.heldout_initial.objective) + " -> " +
              Num(r.heldout_best.objective) + " (held-out seeds)\n";
   comment += "load with: omniumi run --gains FILE, omniumi bench --gains FILE";
+  // Every output is made before the first is written, so that none fails after another landed;
+  // a problem file's path that is not UTF-8 is escaped (U+FFFD) rather than refused by the JSON.
+  const std::string summary =
+      j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+  const std::string best_yaml = sim::GainsToYaml(ev->ToGains(r.best.x), comment);
   const fs::path dir(a.out);
-  WriteFileAtomically("--out", dir / "best.yaml", sim::GainsToYaml(ev->ToGains(r.best.x), comment));
+  WriteFileAtomically("--out", dir / "best.yaml", best_yaml);
   WriteFileAtomically("--out", dir / "convergence.csv", csv.str());
-  WriteFileAtomically("--out", dir / "summary.json", j.dump(2) + "\n");
+  WriteFileAtomically("--out", dir / "summary.json", summary);
 
   std::printf("problem %s (%s), %s: %zu evaluations (%d failed), %s, %.0f s wall\n",
               spec.name.c_str(), spec.evaluator.c_str(), r.algorithm.c_str(), r.history.size(),

@@ -65,6 +65,10 @@ int Suite::total_episodes() const {
 
 namespace {
 
+// The most episodes a row, and a suite in all, may ask for: far above any study, and small
+// enough that the job list and every count stay well inside an int.
+constexpr int kMaxEpisodes = 10'000'000;
+
 fs::path SuiteDir() { return fs::path(sim::DataDir()) / "benchmarks" / "suites"; }
 
 // Checks that the row's names and parameters make an episode (the same calls a run makes).
@@ -108,12 +112,7 @@ Suite LoadSuite(const std::string& name_or_file) {
     throw UserError("--suite " + name_or_file + ": no such suite (known: " + known + ")");
   }
   const std::string where = path.string();
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(where);
-  } catch (const YAML::Exception& e) {
-    throw UserError(where + ": " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
-  }
+  const YAML::Node root = sim::ParseYamlFile(where);
   if (!root.IsMap()) throw UserError(where + ": expected a mapping with name, seed and rows");
   static const std::set<std::string> kTop = {"name", "description", "seed", "episodes", "rows"};
   for (const auto& kv : root) {
@@ -124,8 +123,9 @@ Suite LoadSuite(const std::string& name_or_file) {
   }
   Suite s;
   s.source = where;
-  s.name =
-      root["name"] ? Scalar<std::string>(root["name"], where + ": name") : path.stem().string();
+  // A name from the file's own name: escaped where it is not UTF-8 (run.json carries it).
+  s.name = root["name"] ? Scalar<std::string>(root["name"], where + ": name")
+                        : core::PrintableText(path.stem().string());
   if (root["description"])
     s.description = Scalar<std::string>(root["description"], where + ": description");
   if (root["seed"]) s.seed = Scalar<std::uint64_t>(root["seed"], where + ": seed");
@@ -167,14 +167,18 @@ Suite LoadSuite(const std::string& name_or_file) {
     }
     base.episodes =
         r["episodes"] ? Scalar<int>(r["episodes"], at + ": episodes") : default_episodes;
-    if (base.episodes <= 0)
-      throw UserError(at + ": episodes must be > 0 (per row or at the top level)");
+    if (base.episodes <= 0 || base.episodes > kMaxEpisodes)
+      throw UserError(at + ": episodes must be in [1, " + std::to_string(kMaxEpisodes) +
+                      "] (per row or at the top level)");
     if (r["min_success"]) {
       base.min_success = Scalar<double>(r["min_success"], at + ": min_success");
       if (!(base.min_success >= 0.0 && base.min_success <= 1.0))
         throw UserError(at + ": min_success must be in [0, 1]");
     }
     for (const auto& p : policies) {
+      if (s.total_episodes() > kMaxEpisodes - base.episodes)
+        throw UserError(at + ": the suite has more than " + std::to_string(kMaxEpisodes) +
+                        " episodes in all");
       SuiteRow row = base;
       row.policy = p;
       try {
@@ -198,8 +202,14 @@ void ApplyOverrides(Suite* suite, const SuiteOverrides& o) {
     if (kept.empty()) throw UserError("--only " + o.only + ": matches no row of " + suite->name);
     suite->rows = kept;
   }
-  if (o.episodes > 0)
+  if (o.episodes > 0) {
+    if (static_cast<std::int64_t>(o.episodes) * static_cast<std::int64_t>(suite->rows.size()) >
+        kMaxEpisodes)
+      throw UserError("--episodes " + std::to_string(o.episodes) + ": " +
+                      std::to_string(suite->rows.size()) + " rows would make more than " +
+                      std::to_string(kMaxEpisodes) + " episodes");
     for (auto& r : suite->rows) r.episodes = o.episodes;
+  }
   if (o.has_seed) suite->seed = o.seed;
   if (!o.gains_file.empty()) {
     (void)sim::LoadGains(o.gains_file);  // checked here, once

@@ -1,5 +1,7 @@
 #include "core/status.h"
 
+#include "core/utf8.h"
+
 namespace omniumi::core {
 
 const char* StatusCodeName(StatusCode code) {
@@ -48,6 +50,15 @@ std::size_t Utf8Length(std::string_view s, std::size_t i) {
 }
 
 }  // namespace
+
+std::size_t FirstNonUtf8(std::string_view text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t n = Utf8Length(text, i);
+    if (n == 0) return i;
+    i += n;
+  }
+  return text.size();
+}
 
 std::string PrintableText(std::string_view text, std::size_t max_chars) {
   static constexpr char kHex[] = "0123456789abcdef";

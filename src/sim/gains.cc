@@ -85,14 +85,7 @@ void List(std::ostringstream& o, const char* key, const std::vector<double>& v) 
 Gains LoadGains(const std::string& path) { return FromNode(ParseYamlFile(path), path); }
 
 Gains ParseGains(const std::string& yaml_text, const std::string& where) {
-  YAML::Node n;
-  try {
-    n = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw core::UserError(where + ": invalid YAML: " + e.msg + " (line " +
-                          std::to_string(e.mark.line + 1) + ")");
-  }
-  return FromNode(n, where);
+  return FromNode(ParseYamlText(yaml_text, where), where);
 }
 
 std::string GainsToYaml(const Gains& g, const std::string& comment) {

@@ -3,8 +3,12 @@
 // error ("scenes/x.yaml: arm.stiffness: expected 7 numbers, got 6"), and Finish() rejects
 // unknown keys (usually typos). Used by every configuration loader.
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <set>
 #include <string>
@@ -13,6 +17,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/status.h"
+#include "core/utf8.h"
 
 namespace omniumi::sim {
 
@@ -126,16 +131,39 @@ inline std::string KeyText(const YAML::Node& key, const std::string& where) {
   return key.Scalar();
 }
 
-// Parses a YAML file; missing file or syntax error -> core::UserError with the line.
-inline YAML::Node ParseYamlFile(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw core::UserError(path + ": file not found");
+// Parses YAML text read from `where`; text that is not UTF-8 (which would reach the JSON
+// records and fail there) or a syntax error -> core::UserError with the line.
+inline YAML::Node ParseYamlText(const std::string& text, const std::string& where) {
+  const std::size_t bad = core::FirstNonUtf8(text);
+  if (bad < text.size()) {
+    const auto line =
+        std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(bad), '\n');
+    throw core::UserError(where + ": line " + std::to_string(line + 1) +
+                          ": not UTF-8 text (YAML files are UTF-8)");
+  }
   try {
-    return YAML::LoadFile(path);
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw core::UserError(path + ": invalid YAML: " + e.msg + " (line " +
+    throw core::UserError(where + ": invalid YAML: " + e.msg + " (line " +
                           std::to_string(e.mark.line + 1) + ")");
   }
+}
+
+// Parses a YAML file (a regular file of at most 16 MiB); anything else -> core::UserError.
+inline YAML::Node ParseYamlFile(const std::string& path) {
+  constexpr std::uintmax_t kMaxBytes = 16u << 20;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw core::UserError(path + ": file not found");
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (ec) throw core::UserError(path + ": cannot read (" + ec.message() + ")");
+  if (bytes > kMaxBytes)
+    throw core::UserError(path + ": " + std::to_string(bytes) +
+                          " bytes: larger than any configuration file (16 MiB)");
+  std::ifstream in(path, std::ios::binary);
+  std::string text(static_cast<std::size_t>(bytes), '\0');
+  if (!in.read(text.data(), static_cast<std::streamsize>(text.size())))
+    throw core::UserError(path + ": cannot read the file");
+  return ParseYamlText(text, path);
 }
 
 }  // namespace omniumi::sim

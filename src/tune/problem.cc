@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <set>
 
 #include <yaml-cpp/yaml.h>
 
@@ -46,8 +47,11 @@ std::vector<std::uint64_t> Seeds(sim::YamlNode& n, const std::string& key) {
   const std::vector<double> v = n.Numbers(key, std::nullopt, 0.0);
   if (v.empty()) n.Fail(key, "expected at least one seed");
   std::vector<std::uint64_t> out;
+  // Seeds are read as doubles: whole numbers up to 2^53 are exact (and convert to uint64).
+  constexpr double kMaxSeed = 9007199254740992.0;
   for (double s : v) {
-    if (s != std::floor(s)) n.Fail(key, "seeds are whole numbers");
+    if (s != std::floor(s) || s > kMaxSeed)
+      n.Fail(key, "seeds are whole numbers from 0 to 2^53 (9007199254740992)");
     out.push_back(static_cast<std::uint64_t>(s));
   }
   return out;
@@ -132,8 +136,9 @@ ProblemSpec LoadProblem(const std::string& name_or_file) {
   for (const auto& [k, v] : NumberMap(root, "settings", setting_names)) s.settings[k] = v;
   s.train_seeds = Seeds(root, "train_seeds");
   s.heldout_seeds = Seeds(root, "heldout_seeds");
+  const std::set<std::uint64_t> train(s.train_seeds.begin(), s.train_seeds.end());
   for (auto h : s.heldout_seeds)
-    if (std::find(s.train_seeds.begin(), s.train_seeds.end(), h) != s.train_seeds.end())
+    if (train.count(h) != 0)
       root.Fail("heldout_seeds", "seed " + std::to_string(h) + " is also a training seed");
   s.algorithm = root.String("algorithm", std::string("bobyqa"));
   CheckAlgorithm(s.algorithm, path + ": algorithm:");

@@ -95,6 +95,26 @@ TEST(Suite, BadFilesNameTheProblem) {
   EXPECT_THROW(LoadSuite("no_such_suite"), core::UserError);
 }
 
+// Found by fuzz/suite_fuzz.cc: a label that is not UTF-8 loaded and then made run.json's writer
+// throw ("internal error", exit 1) once the run had started; episode counts had no bound, so
+// the total could overflow an int.
+TEST(Suite, TextThatIsNotUtf8AndEpisodeCountsBeyondTheBoundAreRefused) {
+  ExpectError(
+      "episodes: 2\nrows:\n  - {task: nested_cup_release, policy: ref-tactile, label: \"a\xff\"}\n",
+      "line 3: not UTF-8 text");
+  ExpectError("episodes: 10000001\nrows:\n  - {task: nested_cup_release, policy: ref-tactile}\n",
+              "episodes must be in [1, 10000000]");
+  std::string rows = "episodes: 6000000\nrows:\n";
+  for (int i = 0; i < 2; ++i)
+    rows +=
+        "  - {task: nested_cup_release, policy: ref-tactile, label: r" + std::to_string(i) + "}\n";
+  ExpectError(rows, "rows[1]: the suite has more than 10000000 episodes in all");
+  Suite s = LoadSuite("ci");
+  SuiteOverrides o;
+  o.episodes = 2000000;
+  EXPECT_THROW(ApplyOverrides(&s, o), core::UserError);
+}
+
 TEST(Suite, OverridesApplyToTheRowsThatHaveTheKey) {
   Suite s = LoadSuite("ci");
   SuiteOverrides o;

@@ -57,6 +57,7 @@ TEST(Gains, RejectsBadFilesNamingTheField) {
   expect("hybrid: {damping_ratio: .nan}\n", "finite number");
   expect("gains: 3\n", "gains: unknown key");
   expect("a: [1,\n", "invalid YAML");
+  expect("virtual_target: {k_max: 2000}\n# caf\xe9\n", "bad.yaml: line 2: not UTF-8 text");
   EXPECT_THROW((void)LoadGains("/nonexistent/gains.yaml"), core::UserError);
 }
 

@@ -59,6 +59,10 @@ TEST(TuneProblem, RejectsBadProblemFiles) {
   s.replace(s.find("[101]"), 5, "[2]");
   expect(s, "also a training seed");
   expect(ok + "budgett: 3\n", "budgett: unknown key");
+  // A seed beyond 2^53 was converted from a double to uint64 out of range (undefined: UBSan).
+  s = ok;
+  s.replace(s.find("[101]"), 5, "[1e300]");
+  expect(s, "heldout_seeds: seeds are whole numbers from 0 to 2^53");
   EXPECT_THROW((void)LoadProblem("no_such_problem"), core::UserError);
   EXPECT_GE(ListProblems().size(), 3u);
 }
