@@ -4,13 +4,17 @@ far (fuzz/regressions/TARGET/): the inputs are committed; this is how they were 
 
   /usr/bin/python3 fuzz/seeds.py
 """
+import glob
 import os
+import shutil
 import struct
 
+import h5py
 import msgpack
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
 
 
 def write(kind, target, name, data):
@@ -84,6 +88,92 @@ def urdf_seeds():
           joint("j2", "tip", "a") + "</robot>")
 
 
+def copy(target, pattern):
+    """The repository's own files of a kind, as seeds (file names keep their directory)."""
+    d = os.path.join(HERE, "corpus", target)
+    os.makedirs(d, exist_ok=True)
+    for f in sorted(glob.glob(os.path.join(ROOT, pattern))):
+        rel = os.path.relpath(f, ROOT).replace("/", "_")
+        shutil.copyfile(f, os.path.join(d, rel))
+
+
+def yaml_seeds():
+    copy("suite", "benchmarks/suites/*.yaml")
+    copy("suite", "tests/fixtures/suites/*.yaml")
+    copy("tune_problem", "benchmarks/tune/*.yaml")
+    copy("sensor_profile", "models/sensors/*.yaml")
+    copy("scene_config", "scenes/*.yaml")
+    copy("scene_config", "models/gripper/*.yaml")
+    write("corpus", "gains", "all_sections",
+          "virtual_target:\n  k_min: 400\n  k_max: 2000\n  f_scale: 10\n  shape: exponential\n"
+          "hybrid:\n  damping_ratio: 0.7\n  joint_stiffness: [600, 600, 600, 600, 250, 150, 50]\n"
+          "  joint_damping: [50, 50, 50, 50, 30, 25, 15]\n"
+          "bilateral:\n  kp: 0.5\n  kd: 0.02\n  a: 1.0\n  b_l: 0.1\n")
+    write("corpus", "gains", "schedule_only", "virtual_target:\n  k_max: 1500\n  shape: linear\n")
+
+
+def raw_log_seed():
+    """A three-reading raw device log in the layout `omniumi record` writes (data/demo_0/raw)."""
+    d = os.path.join(HERE, "corpus", "raw_log")
+    os.makedirs(d, exist_ok=True)
+    path = os.path.join(d, "three_readings.hdf5")
+    n, m = 3, 2
+    pose = np.tile(np.eye(4).reshape(1, 16), (n, 1))
+    with h5py.File(path, "w", libver="earliest", track_order=False) as f:
+        raw = f.create_group("data/demo_0/raw")
+        raw["ft_stamp"] = np.arange(n) * 0.001
+        raw["ft"] = np.full((n, 6), 0.5)
+        raw["ft_pose"] = pose
+        raw["ft_wrench_ee"] = np.zeros((n, 6))
+        raw["gripper_stamp"] = np.arange(m) * 0.002
+        for k in ("motor_current", "motor_velocity", "gripper_width", "grasp_force"):
+            raw[k] = np.full(m, 0.1)
+        a = raw.attrs
+        a["payload_mass_kg"] = 0.3
+        for k in ("payload_com_m", "force_bias_N", "torque_bias_Nm"):
+            a[k] = np.zeros(3)
+        a["g_world"] = np.array([0.0, 0.0, -9.81])
+        a["T_sensor_ee"] = np.eye(4).reshape(16)
+        for k, v in (("ft_cutoff_hz", 50.0), ("ft_rate_hz", 1000.0), ("k_tau_Nm_per_A", 0.1),
+                     ("r_g_m", 0.02), ("grasp_cutoff_hz", 20.0), ("grasp_rate_hz", 500.0),
+                     ("grasp_friction_compensation", 1.0), ("coulomb_Nm", 0.01),
+                     ("viscous_Nms", 0.001), ("velocity_deadband", 0.05)):
+            a[k] = v
+
+
+MJCF_BOX = """<mujoco model="box">
+  <option timestep="0.002" gravity="0 0 -9.81"/>
+  <worldbody>
+    <geom type="plane" size="1 1 0.1"/>
+    <body name="box" pos="0 0 0.2"><freejoint/><geom type="box" size="0.05 0.05 0.05" mass="0.3"/></body>
+  </worldbody>
+</mujoco>"""
+
+MJCF_ARM = """<mujoco model="arm">
+  <compiler angle="radian"/>
+  <default><joint damping="0.1" limited="true" range="-2 2"/></default>
+  <worldbody>
+    <body name="l1" pos="0 0 0.1"><joint name="j1" axis="0 0 1"/>
+      <geom type="capsule" fromto="0 0 0 0 0 0.3" size="0.03"/>
+      <body name="l2" pos="0 0 0.3"><joint name="j2" axis="0 1 0"/>
+        <geom type="capsule" fromto="0 0 0 0.3 0 0" size="0.03"/>
+        <site name="tip" pos="0.3 0 0"/>
+      </body>
+    </body>
+  </worldbody>
+  <actuator><motor joint="j1" gear="10"/><position joint="j2" kp="50"/></actuator>
+  <sensor><force site="tip"/><torque site="tip"/></sensor>
+</mujoco>"""
+
+
+def mjcf_seeds():
+    write("corpus", "mjcf", "box", MJCF_BOX)
+    write("corpus", "mjcf", "arm", MJCF_ARM)
+
+
 if __name__ == "__main__":
     reply_seeds()
     urdf_seeds()
+    yaml_seeds()
+    raw_log_seed()
+    mjcf_seeds()

@@ -3,9 +3,9 @@
 // core::UserError is a finding.
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <cstdint>
 #include <string>
 
 #include <Eigen/Core>
@@ -24,7 +24,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     omniumi::control::ForwardKinematics(model, kd, q);
     (void)omniumi::control::TipJacobian(model, kd);
     const Eigen::VectorXd& g = omniumi::control::GravityTorques(model, kd, q);
-    if (!g.allFinite() || !kd.tip_pose.matrix().allFinite() || !std::isfinite(model.moving_mass())) {
+    if (!g.allFinite() || !kd.tip_pose.matrix().allFinite() ||
+        !std::isfinite(model.moving_mass())) {
       std::fprintf(stderr, "fuzz_urdf: a loaded model gave non-finite kinematics\n");
       std::abort();
     }

@@ -84,17 +84,21 @@ set_tests_properties(arch.mujoco_free.detects_sim PROPERTIES LABELS integration 
 # The libFuzzer harnesses (fuzz/, scripts/fuzz) with a replay main(): every seed and every kept
 # crash input, under this build's compiler and sanitizers.
 set(OMNIUMI_FUZZ_DIR ${PROJECT_SOURCE_DIR}/fuzz)
-set(OMNIUMI_FUZZ_REPLAY_DEPS_policy_reply omniumi_policy msgpackc-cxx)
-set(OMNIUMI_FUZZ_REPLAY_DEPS_urdf omniumi_control omniumi_urdfdom)
-foreach(t policy_reply urdf)
+include(${OMNIUMI_FUZZ_DIR}/harnesses.cmake)
+foreach(t IN LISTS OMNIUMI_FUZZ_TARGETS)
   add_executable(fuzz_replay_${t} ${OMNIUMI_FUZZ_DIR}/${t}_fuzz.cc ${OMNIUMI_FUZZ_DIR}/fuzz_replay.cc)
-  target_link_libraries(fuzz_replay_${t} PRIVATE ${OMNIUMI_FUZZ_REPLAY_DEPS_${t}})
+  target_link_libraries(fuzz_replay_${t} PRIVATE ${OMNIUMI_FUZZ_${t}_LIBS})
   target_compile_definitions(fuzz_replay_${t} PRIVATE MSGPACK_NO_BOOST)
   omniumi_warnings(fuzz_replay_${t})
   set_target_properties(fuzz_replay_${t} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   add_test(NAME fuzz.replay.${t}
            COMMAND fuzz_replay_${t} ${OMNIUMI_FUZZ_DIR}/corpus/${t} ${OMNIUMI_FUZZ_DIR}/regressions/${t})
-  set_tests_properties(fuzz.replay.${t} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "inputs ok")
+  set_tests_properties(fuzz.replay.${t} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "inputs ok"
+                       ENVIRONMENT "OMNIUMI_DATA_DIR=${PROJECT_SOURCE_DIR}")
+  if(OMNIUMI_SANITIZE AND DEFINED OMNIUMI_FUZZ_${t}_ASAN_OPTIONS)
+    set_tests_properties(fuzz.replay.${t} PROPERTIES ENVIRONMENT_MODIFICATION
+                         "ASAN_OPTIONS=string_append::${OMNIUMI_FUZZ_${t}_ASAN_OPTIONS}")
+  endif()
 endforeach()
 
 # The benchmark runner across processes: killed and resumed; under mpirun.

@@ -1,0 +1,54 @@
+# omniumi sensor profile: noise, bias, drift, range and rates of the simulated transducers.
+# Values follow public data sheets of the device classes; every field is required.
+ft:                                   # 6-axis F/T, Mini45 class (ATI SI-145-5 calibration)
+  rate_hz: 1000
+  latency_s: 0.001                    # transducer + hub transport
+  noise_force_N: 0.03                 # white noise std per axis (resolution 1/16 N)
+  noise_torque_Nm: 0.0005             # (resolution 1/752 N m)
+  bias_force_N: 1.5                   # std of the per-device zero offset drawn from the seed
+  bias_torque_Nm: 0.03
+  drift_force_N_per_sqrt_s: 0.001     # random-walk drift (thermal), N per sqrt(s)
+  drift_torque_Nm_per_sqrt_s: 0.00002
+  range_force_N: [145, 145, 290]      # saturation, x y z
+  range_torque_Nm: [5, 5, 5]
+motor_current:                        # gripper motor driver's current sensor
+  rate_hz: 1000
+  latency_s: 0.001
+  noise_A: 0.01                       # white noise std
+  quantization_A: 0.002               # LSB of the current reading (12-bit over +-4 A)
+tactile:                              # visuotactile pads (camera behind the gel)
+  rate_hz: 30
+  latency_s: 0.040                    # exposure + readout + transport
+tracker:                              # pose tracking of the device (UMI-style, relative to start)
+  rate_hz: 100
+  latency_s: 0.020
+  noise_position_m: 0.0005            # white noise std per axis
+  noise_rotation_rad: 0.002
+hub:                                  # the device hub's transport
+  jitter_s: 0.002                     # extra delay, uniform in [0, jitter]
+  drop_probability: 0.0               # per sample (default off)
+fisheye:                              # wrist fisheye RGB, GoPro class (UMI's calibration)
+  rate_hz: 30
+  width: 224                          # UMI's policy input: centre crop of the native image, resized
+  height: 224
+  face_scale: 1.0                     # cube-map face resolution / image-centre resolution
+  calibration:                        # Kannala-Brandt (OpenCV fisheye) at the native resolution
+    width: 2704
+    height: 2028
+    f: 796.85                         # px
+    cx: 1354.43
+    cy: 1011.48
+    k: [-0.02196, -0.01896, 0.001694, -0.000168]
+depth:                                # pinhole depth camera, RealSense D435 class
+  rate_hz: 30
+  width: 320
+  height: 240
+  focal_px: 168.6                     # 87 deg horizontal field of view
+  cx: 159.5
+  cy: 119.5
+  min_range_m: 0.1                    # nearer or farther reads 0 (invalid)
+  max_range_m: 3.0
+  noise:
+    enabled: true
+    sigma_at_1m_m: 0.0036             # std ~ d^2: 0.08 px subpixel, f 447 px (848 x 480), 50 mm baseline
+    edge_threshold_m: 0.03            # pixels next to a larger depth jump read 0 (stereo dropout)

@@ -1,0 +1,16 @@
+# CI's regression check: the paper suite's rows on a few seeds of their own (seeds 1000+), sized
+# for 2 cores in a few minutes. .ci/run gates it against benchmarks/baselines/ci.json:
+#   omniumi bench --suite ci --baseline benchmarks/baselines/ci.json
+# After an intended change of a success rate: add --update-baseline and commit the file.
+name: ci
+description: the paper's rows on a few seeds, for the CI regression gate
+seed: 1000
+episodes: 6
+rows:
+  - task: bottle_pick_place
+    policies: [ref-grasp-force, ref-no-grasp-force]
+  - task: nested_cup_release
+    policies: [ref-tactile, ref-no-tactile]
+  - task: whiteboard_erase
+    policies: [ref-wrench, ref-no-wrench]
+    episodes: 3

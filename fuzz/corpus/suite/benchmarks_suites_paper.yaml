@@ -1,0 +1,24 @@
+# The paper's three task tables (Sec. 4.3): each task's reference policy with its modality and
+# the one without it, 50 episodes each under the task's default randomisation.
+#   omniumi bench --suite paper          (scripts/bench runs it and prints the tables)
+# Episode k of every row runs seed `seed + k`: the policies meet the same randomisations.
+name: paper
+description: bottle pick-and-place (grasp force), whiteboard erasing (wrench), nested cups (tactile)
+seed: 0
+episodes: 50
+rows:
+  - task: bottle_pick_place
+    policy: ref-grasp-force
+    min_success: 0.9
+  - task: bottle_pick_place
+    policy: ref-no-grasp-force
+  - task: whiteboard_erase
+    policy: ref-wrench
+    min_success: 0.9
+  - task: whiteboard_erase
+    policy: ref-no-wrench
+  - task: nested_cup_release
+    policy: ref-tactile
+    min_success: 0.9
+  - task: nested_cup_release
+    policy: ref-no-tactile
