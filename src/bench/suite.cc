@@ -4,6 +4,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <type_traits>
 
 #include <yaml-cpp/yaml.h>
 
@@ -81,9 +82,12 @@ void CheckRow(const SuiteRow& row) {
 template <typename T>
 T Scalar(const YAML::Node& n, const std::string& what) {
   try {
+    if constexpr (std::is_same_v<T, std::string>) {
+      if (n.IsScalar()) return sim::Utf8Scalar(n, what);
+    }
     return n.as<T>();
   } catch (const YAML::Exception&) {
-    throw UserError(what + ": '" + YAML::Dump(n) + "' is not a valid value");
+    throw UserError(what + ": '" + core::PrintableText(YAML::Dump(n)) + "' is not a valid value");
   }
 }
 

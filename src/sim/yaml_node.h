@@ -21,6 +21,16 @@
 
 namespace omniumi::sim {
 
+// A scalar's text as yaml-cpp decoded it. yaml-cpp 0.7 writes some escapes as a raw byte
+// ("\\_" becomes 0xA0, not U+00A0's two bytes), so text that was UTF-8 in the file can come out
+// of an escape as text that is not, and would fail later in a JSON record: refused here.
+inline std::string Utf8Scalar(const YAML::Node& n, const std::string& where) {
+  std::string text = n.Scalar();
+  if (core::FirstNonUtf8(text) < text.size())
+    throw core::UserError(where + ": not UTF-8 text (after its escapes are read)");
+  return text;
+}
+
 // A YAML mapping with the file and key path for messages; records which keys were used so that
 // unknown keys are reported.
 class YamlNode {
@@ -30,9 +40,14 @@ class YamlNode {
     if (!node_.IsMap()) Fail("", "expected a mapping of keys to values");
   }
 
-  [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
+  // "FILE: PATH.KEY" (or "FILE" at the top): where every message starts.
+  std::string Where(const std::string& key) const {
     const std::string field = path_.empty() ? key : (key.empty() ? path_ : path_ + "." + key);
-    throw core::UserError(file_ + ": " + (field.empty() ? "" : field + ": ") + what);
+    return file_ + (field.empty() ? "" : ": " + field);
+  }
+
+  [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
+    throw core::UserError(Where(key) + ": " + what);
   }
 
   bool Has(const std::string& key) const { return static_cast<bool>(node_[key]); }
@@ -63,7 +78,7 @@ class YamlNode {
     YAML::Node v = Get(key, !fallback.has_value());
     if (!v) return *fallback;
     if (!v.IsScalar()) Fail(key, "expected a string");
-    return v.as<std::string>();
+    return Utf8Scalar(v, Where(key));
   }
 
   bool Bool(const std::string& key, std::optional<bool> fallback) {
@@ -99,7 +114,7 @@ class YamlNode {
     std::vector<std::string> out;
     for (size_t i = 0; i < v.size(); ++i) {
       if (!v[i].IsScalar()) Fail(key, "entry " + std::to_string(i) + " is not a name");
-      out.push_back(v[i].as<std::string>());
+      out.push_back(Utf8Scalar(v[i], Where(key)));
     }
     return out;
   }
@@ -112,7 +127,7 @@ class YamlNode {
   void Finish() const {
     for (const auto& kv : node_) {
       if (!kv.first.IsScalar()) Fail("", "a key that is a list or a mapping (keys are names)");
-      const auto key = kv.first.Scalar();
+      const auto key = Utf8Scalar(kv.first, Where(""));
       if (!used_.count(key)) Fail(key, "unknown key");
     }
   }
@@ -128,7 +143,7 @@ class YamlNode {
 inline std::string KeyText(const YAML::Node& key, const std::string& where) {
   if (!key.IsScalar())
     throw core::UserError(where + ": a key that is a list or a mapping (keys are names)");
-  return key.Scalar();
+  return Utf8Scalar(key, where);
 }
 
 // Parses YAML text read from `where`; text that is not UTF-8 (which would reach the JSON

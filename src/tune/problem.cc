@@ -66,7 +66,7 @@ std::map<std::string, double> NumberMap(sim::YamlNode& parent, const std::string
   for (const auto& kv : node) {
     if (!kv.first.IsScalar())
       parent.Fail(key, "a key that is a list or a mapping (keys are names)");
-    const std::string k = kv.first.Scalar();
+    const std::string k = sim::Utf8Scalar(kv.first, parent.Where(key));
     if (std::find(known.begin(), known.end(), k) == known.end()) {
       std::string list;
       for (const auto& s : known) list += (list.empty() ? "" : ", ") + s;

@@ -102,6 +102,11 @@ TEST(Suite, TextThatIsNotUtf8AndEpisodeCountsBeyondTheBoundAreRefused) {
   ExpectError(
       "episodes: 2\nrows:\n  - {task: nested_cup_release, policy: ref-tactile, label: \"a\xff\"}\n",
       "line 3: not UTF-8 text");
+  // yaml-cpp reads the escape "\\_" (U+00A0) as the single byte 0xA0: UTF-8 in, not UTF-8 out.
+  ExpectError(
+      "episodes: 2\nrows:\n  - {task: nested_cup_release, policy: ref-tactile, label: "
+      "\"a\\_b\"}\n",
+      "rows[0]: label: not UTF-8 text (after its escapes are read)");
   ExpectError("episodes: 10000001\nrows:\n  - {task: nested_cup_release, policy: ref-tactile}\n",
               "episodes must be in [1, 10000000]");
   std::string rows = "episodes: 6000000\nrows:\n";
