@@ -144,6 +144,15 @@ if(OMNIUMI_WITH_PYTHON)
             $<TARGET_FILE:omniumi> ${PROJECT_SOURCE_DIR})
   set_tests_properties(policy.server_same_outcome_as_builtin PROPERTIES LABELS integration
     ENVIRONMENT "${omniumi_pyenv}" PASS_REGULAR_EXPRESSION "same_outcome: ok")
+  # The policy client against a server that misbehaves at random and is killed once
+  # (scripts/soak; the 1000-episode run is its default).
+  add_test(NAME policy.soak_smoke
+    COMMAND ${omniumi_py} ${PROJECT_SOURCE_DIR}/scripts/soak --episodes 24 --kills 1
+            --fault-rate 0.01 --threads 2 --omniumi $<TARGET_FILE:omniumi>
+            --module-path ${PROJECT_BINARY_DIR}/python --out ${CMAKE_CURRENT_BINARY_DIR}/soak_smoke
+            --replace)
+  set_tests_properties(policy.soak_smoke PROPERTIES LABELS integration
+    ENVIRONMENT "${omniumi_pyenv}" PASS_REGULAR_EXPRESSION "soak: ok" TIMEOUT 600)
   add_test(NAME python.env COMMAND ${omniumi_py} ${CMAKE_CURRENT_SOURCE_DIR}/python/env_test.py)
   set_tests_properties(python.env PROPERTIES LABELS integration
     ENVIRONMENT "${omniumi_pyenv}" PASS_REGULAR_EXPRESSION "python.env: ok")
