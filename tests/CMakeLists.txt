@@ -96,6 +96,14 @@ foreach(t IN LISTS OMNIUMI_FUZZ_TARGETS)
            COMMAND fuzz_replay_${t} ${OMNIUMI_FUZZ_DIR}/corpus/${t} ${OMNIUMI_FUZZ_DIR}/regressions/${t})
   set_tests_properties(fuzz.replay.${t} PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "inputs ok"
                        ENVIRONMENT "OMNIUMI_DATA_DIR=${PROJECT_SOURCE_DIR}")
+  # Inputs that crash a third-party library under ASan (fuzz/known/TARGET/README): replayed
+  # by the plain build only, where they must end in a one-line error like any other.
+  if(NOT OMNIUMI_SANITIZE AND EXISTS ${OMNIUMI_FUZZ_DIR}/known/${t})
+    add_test(NAME fuzz.replay_known.${t} COMMAND fuzz_replay_${t} ${OMNIUMI_FUZZ_DIR}/known/${t})
+    set_tests_properties(fuzz.replay_known.${t} PROPERTIES LABELS unit
+                         PASS_REGULAR_EXPRESSION "inputs ok"
+                         ENVIRONMENT "OMNIUMI_DATA_DIR=${PROJECT_SOURCE_DIR}")
+  endif()
   if(OMNIUMI_SANITIZE AND DEFINED OMNIUMI_FUZZ_${t}_ASAN_OPTIONS)
     set_tests_properties(fuzz.replay.${t} PROPERTIES ENVIRONMENT_MODIFICATION
                          "ASAN_OPTIONS=string_append::${OMNIUMI_FUZZ_${t}_ASAN_OPTIONS}")
