@@ -23,6 +23,8 @@ WrenchMonitor::WrenchMonitor(const Spec& spec) : spec_(spec) {
   if (spec.stuck_samples < 2) bad("stuck_samples must be >= 2");
   if (!(spec.jump_force > 0.0) || !(spec.jump_torque > 0.0))
     bad("jump_force and jump_torque must be > 0");
+  if (spec.jump_confirm_samples < 1 || spec.jump_confirm_samples > kMaxConfirm)
+    bad("jump_confirm_samples must be in [1, " + std::to_string(kMaxConfirm) + "]");
   for (int i = 0; i < 6; ++i)
     if (!(spec.range[i] >= 0.0) || !std::isfinite(spec.range[i]))
       bad("range must be finite numbers >= 0");
@@ -31,6 +33,9 @@ WrenchMonitor::WrenchMonitor(const Spec& spec) : spec_(spec) {
 void WrenchMonitor::Reset() {
   have_prev_ = false;
   same_count_ = 0;
+  jump_pending_ = false;
+  ring_n_ = ring_at_ = 0;
+  ring_sum_.setZero();
   seen_ = kFaultNone;
   faulty_ = 0;
 }
@@ -54,13 +59,35 @@ core::Status WrenchMonitor::Check(double t, double stamp, const Vector6d& w,
     if (have_prev_ && advanced) {
       same_count_ = (w.array() == prev_.array()).all() ? same_count_ + 1 : 0;
       if (same_count_ + 1 >= spec_.stuck_samples) f |= kFaultStuck;
-      if ((w.head<3>() - prev_.head<3>()).norm() > spec_.jump_force ||
-          (w.tail<3>() - prev_.tail<3>()).norm() > spec_.jump_torque)
-        f |= kFaultJump;
+      if (jump_pending_) {
+        jump_sum_ += w;
+        if (++jump_n_ == spec_.jump_confirm_samples) {
+          const Vector6d shift = jump_sum_ / jump_n_ - jump_pre_;
+          if (shift.head<3>().norm() > 0.5 * spec_.jump_force ||
+              shift.tail<3>().norm() > 0.5 * spec_.jump_torque)
+            f |= kFaultJump;
+          jump_pending_ = false;
+        }
+      } else if ((w.head<3>() - prev_.head<3>()).norm() > spec_.jump_force ||
+                 (w.tail<3>() - prev_.tail<3>()).norm() > spec_.jump_torque) {
+        jump_pending_ = true;
+        jump_pre_ = ring_sum_ / ring_n_;  // ring_n_ >= 1: prev_ is in it
+        jump_sum_ = w;
+        jump_n_ = 1;
+      }
     }
     if (advanced) {
       prev_ = w;
       have_prev_ = true;
+      // The window of the last readings, for the level before a step.
+      if (ring_n_ == spec_.jump_confirm_samples) {
+        ring_sum_ -= ring_[static_cast<std::size_t>(ring_at_)];
+      } else {
+        ++ring_n_;
+      }
+      ring_[static_cast<std::size_t>(ring_at_)] = w;
+      ring_sum_ += w;
+      ring_at_ = (ring_at_ + 1) % spec_.jump_confirm_samples;
     }
   }
   *faults = f;

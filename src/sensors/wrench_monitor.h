@@ -9,10 +9,15 @@
 //               clipped, so the load is unknown)
 //   stuck       every axis bit-identical for stuck_samples readings in a row (a live
 //               transducer always has some noise in its last bits)
-//   jump        a step between consecutive readings larger than a contact can make in one
-//               period (jump_force / jump_torque), e.g. a bias jump or a glitched packet
+//   jump        a step between consecutive readings above jump_force / jump_torque after
+//               which the level stays shifted: the mean of the jump_confirm_samples readings
+//               from the step on is more than half the threshold away from the mean of as many
+//               readings before it (a bias jump). An impact's spike, which comes back, is not one;
+//               the flag comes on the reading that confirms it. A bias jump smaller than the
+//               threshold cannot be told from a load change on the stream alone.
 // Check() is allocation-, exception- and clock-free: time comes in with the reading.
 
+#include <array>
 #include <cstdint>
 
 #include "core/rotation.h"
@@ -43,9 +48,11 @@ class WrenchMonitor {
     Vector6d range = Vector6d::Zero();
     double saturation_fraction = 0.999;
     int stuck_samples = 50;
-    double jump_force = 50.0;  // N between consecutive readings
-    double jump_torque = 5.0;  // N m between consecutive readings
+    double jump_force = 50.0;       // N between consecutive readings
+    double jump_torque = 5.0;       // N m between consecutive readings
+    int jump_confirm_samples = 20;  // 1 .. kMaxConfirm
   };
+  static constexpr int kMaxConfirm = 64;
   // core::UserError for a spec that cannot work (non-positive times, counts or thresholds).
   explicit WrenchMonitor(const Spec& spec);
 
@@ -65,6 +72,14 @@ class WrenchMonitor {
   double t_last_new_ = 0.0;      // loop time it arrived
   Vector6d prev_ = Vector6d::Zero();
   int same_count_ = 0;
+  // The last jump_confirm_samples used readings (a ring) and their sum; a step under
+  // confirmation: the mean before it and the sum of the readings since.
+  std::array<Vector6d, kMaxConfirm> ring_{};
+  int ring_n_ = 0, ring_at_ = 0;
+  Vector6d ring_sum_ = Vector6d::Zero();
+  bool jump_pending_ = false;
+  int jump_n_ = 0;
+  Vector6d jump_pre_ = Vector6d::Zero(), jump_sum_ = Vector6d::Zero();
   std::uint32_t seen_ = kFaultNone;
   std::int64_t faulty_ = 0;
 };

@@ -113,7 +113,7 @@ TEST(WrenchMonitor, ABitIdenticalReadingForFiftySamplesIsStuck) {
   EXPECT_EQ(f.at, 149);  // the 50th identical reading
 }
 
-TEST(WrenchMonitor, ABiasJumpIsFlaggedOnItsReadingOnly) {
+TEST(WrenchMonitor, ABiasJumpIsFlaggedOnceWhenItsNewLevelStays) {
   WrenchMonitor m(FtSpec());
   core::Rng rng(9);
   int flagged = 0, first = -1;
@@ -128,10 +128,28 @@ TEST(WrenchMonitor, ABiasJumpIsFlaggedOnItsReadingOnly) {
       ++flagged;
     }
   }
-  EXPECT_EQ(first, 300);
+  EXPECT_EQ(first, 319);  // confirmed by the 20th reading at the new level
   EXPECT_EQ(flagged, 1);
   EXPECT_EQ(m.seen(), kFaultJump);
   EXPECT_EQ(m.faulty_readings(), 1);
+}
+
+TEST(WrenchMonitor, AnImpactSpikeThatComesBackIsNoJump) {
+  // 70 N for 3 ms, as MuJoCo's rigid contacts give when the bottle meets the table.
+  const Flag f = FirstFlag([](int k, double*, Vector6d* w) {
+    if (k >= 150 && k < 153) (*w)[2] += 70.0;
+  });
+  EXPECT_EQ(f.faults, kFaultNone);
+  EXPECT_EQ(f.at, -1);
+}
+
+TEST(WrenchMonitor, ContactChatterAroundALevelIsNoJump) {
+  // Alternating +-35 N spikes for 12 ms (seed 1004 of the bottle task shows such bursts when the
+  // bottle meets the table): steps over the threshold, no shift of the level.
+  const Flag f = FirstFlag([](int k, double*, Vector6d* w) {
+    if (k >= 150 && k < 162) (*w)[2] += (k % 2 ? 35.0 : -35.0);
+  });
+  EXPECT_EQ(f.faults, kFaultNone);
 }
 
 TEST(WrenchMonitor, RefusesASpecThatCannotWork) {
