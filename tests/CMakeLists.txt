@@ -35,7 +35,8 @@ omniumi_test(film_video_test SOURCES sim/film_video_test.cc DEPS omniumi_sim LAB
              NO_LEAK_CHECK)
 omniumi_test(tasks_unit_test SOURCES tasks/metrics_test.cc tasks/ink_test.cc DEPS omniumi_tasks
              LABEL unit)
-omniumi_test(tasks_test SOURCES tasks/task_test.cc DEPS omniumi_tasks LABEL integration)
+omniumi_test(tasks_test SOURCES tasks/task_test.cc tasks/device_fault_test.cc DEPS omniumi_tasks
+             LABEL integration)
 
 omniumi_test(bench_unit_test SOURCES bench/stats_test.cc bench/report_test.cc
                              bench/html_report_test.cc

@@ -35,6 +35,9 @@ struct ModalityStatus {
   double stamp = 0.0;  // s, when the sample was taken
   double age = 0.0;    // s, frame time - stamp
   std::uint64_t received = 0, dropped = 0;
+  // The device monitor's fault bits of the latest reading (sensors::DeviceFault; F/T only so
+  // far); DeviceFaultName() gives the reason.
+  std::uint32_t faults = 0;
 };
 
 struct ObservationFrame {

@@ -5,6 +5,23 @@
 
 namespace omniumi::sim {
 
+namespace {
+
+sensors::WrenchMonitor::Spec MonitorSpec(const FtProfile& p) {
+  sensors::WrenchMonitor::Spec s;
+  for (int i = 0; i < 3; ++i) {
+    s.range[i] = p.range_force[static_cast<std::size_t>(i)];
+    s.range[3 + i] = p.range_torque[static_cast<std::size_t>(i)];
+  }
+  s.stale_after_s = p.monitor.stale_after_s;
+  s.stuck_samples = p.monitor.stuck_samples;
+  s.jump_force = p.monitor.jump_force;
+  s.jump_torque = p.monitor.jump_torque;
+  return s;
+}
+
+}  // namespace
+
 sensors::ObservationAssembler::Spec HubSpecFromProfile(const SensorProfile& p) {
   sensors::ObservationAssembler::Spec s;
   auto link = [&](double latency) {
@@ -27,7 +44,8 @@ SensingStack::SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& 
               .r_g = spec.gripper.r_g,
               .rate_hz = spec.profile.motor_current.rate_hz}),
       assembler_(HubSpecFromProfile(spec.profile), spec.seed, spec.episode),
-      tracker_noise_(spec.seed, spec.episode, "tracker_noise") {
+      tracker_noise_(spec.seed, spec.episode, "tracker_noise"),
+      monitor_(MonitorSpec(spec.profile.ft)) {
   const SensorProfile& p = spec.profile;
   ft_ = std::make_unique<SimForceTorqueSensor>(m, d, p.ft, spec.seed, spec.episode, model_name);
   gripper_ = std::make_unique<MujocoGripper>(
@@ -57,6 +75,23 @@ SensingStack::SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& 
   }
   loop->Add("sensing.ft", Stage::kRead, p.ft.rate_hz, [this](double t, double) {
     (void)ft_->Read(t, &w_);
+    // Health first: a reading that is stale, non-finite or stuck is not used (the wrench holds
+    // its last value and its age grows); a saturated one or a jump is used and flagged. These
+    // are device faults, counted apart from the controllers' (the status stays OK).
+    (void)monitor_.Check(t, w_.stamp, w_.w, &ft_faults_);
+    for (std::size_t b = 0; b < ft_fault_counts_.size(); ++b)
+      if (ft_faults_ & (1u << b)) ++ft_fault_counts_[b];
+    constexpr std::uint32_t kUnusable =
+        sensors::kFaultStale | sensors::kFaultNonFinite | sensors::kFaultStuck;
+    if (ft_faults_ & kUnusable) {
+      if (ft_bad_since_ < 0.0) {
+        ft_bad_since_ = t;
+        ft_stop_fault_ = sensors::DeviceFaultName(ft_faults_ & kUnusable);
+      }
+      if (t - ft_bad_since_ + 1e-9 >= spec_.profile.ft.monitor.stop_after_s) ft_stop_ = true;
+      return core::Status::Ok();
+    }
+    if (!ft_stop_) ft_bad_since_ = -1.0;
     // The sensor's orientation: on hardware from the tracker or the robot's FK; here the site.
     const Eigen::Matrix3d R = SitePose(d_, ft_->site()).linear();
     if (!tare_done_) {

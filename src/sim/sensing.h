@@ -4,6 +4,7 @@
 // fields) -> the hub -> synchronised observation frames. Each modality runs as a loop task at
 // its profile rate; the policy side calls Assemble() at its own rate.
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -15,6 +16,7 @@
 #include "sensors/observation.h"
 #include "sensors/tactile.h"
 #include "sensors/wrench.h"
+#include "sensors/wrench_monitor.h"
 #include "sim/loop.h"
 #include "sim/mujoco_hal.h"
 #include "sim/scene_config.h"
@@ -51,7 +53,19 @@ class SensingStack {
   SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& spec,
                const std::string& model_name);
 
-  void Assemble(double t, sensors::ObservationFrame* frame) const { assembler_.Assemble(t, frame); }
+  // The frame at t; its wrench status carries the F/T monitor's faults of the last reading.
+  void Assemble(double t, sensors::ObservationFrame* frame) const {
+    assembler_.Assemble(t, frame);
+    frame->status[sensors::kWrench].faults = ft_faults_;
+  }
+  // F/T health (sensors::WrenchMonitor): readings flagged per fault bit, and whether the F/T has
+  // been unusable (stale, non-finite or stuck) for the profile's ft.monitor.stop_after_s, with
+  // the fault and when that began: the episode then stops safely.
+  [[nodiscard]] const sensors::WrenchMonitor& ft_monitor() const { return monitor_; }
+  [[nodiscard]] const std::array<long, 5>& ft_fault_counts() const { return ft_fault_counts_; }
+  [[nodiscard]] bool ft_unusable() const { return ft_stop_; }
+  [[nodiscard]] const char* ft_stop_fault() const { return ft_stop_fault_; }
+  [[nodiscard]] double ft_stop_since() const { return ft_bad_since_; }
   // For reports and tests.
   [[nodiscard]] const SimForceTorqueSensor& ft() const { return *ft_; }
   [[nodiscard]] const SimTactileSensor& tactile(int pad) const {
@@ -84,6 +98,12 @@ class SensingStack {
   int tcp_site_ = -1;
   Eigen::Isometry3d T_sensor_tcp_ = Eigen::Isometry3d::Identity();
   hal::WrenchSample w_;
+  sensors::WrenchMonitor monitor_;
+  std::uint32_t ft_faults_ = 0;
+  std::array<long, 5> ft_fault_counts_{};  // per bit of sensors::DeviceFault
+  double ft_bad_since_ = -1.0;             // start of the current unusable streak
+  bool ft_stop_ = false;
+  const char* ft_stop_fault_ = "";
   core::Vector6d tare_sum_ = core::Vector6d::Zero();
   long tare_n_ = 0;
   bool tare_done_ = true;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
 
 #include "sim/model.h"
 #include "sim/mujoco_hal.h"
@@ -28,6 +30,38 @@ SensorProfile LoadSensorProfile(const std::string& yaml_path) {
     const auto rt = f.Numbers("range_torque_Nm", 3, 1e-9);
     std::copy(rf.begin(), rf.end(), p.ft.range_force.begin());
     std::copy(rt.begin(), rt.end(), p.ft.range_torque.begin());
+    if (f.Has("faults")) {  // optional: none when absent
+      YamlNode z = f.Child("faults");
+      FtFaultProfile& q = p.ft.faults;
+      q.rate_hz = z.Number("rate_hz", std::nullopt, 0.0, 1000.0);
+      q.duration_s = z.Number("duration_s", q.duration_s, 1e-4, 60.0);
+      if (z.Has("kinds")) {
+        q.kinds = 0;
+        for (const std::string& k : z.Strings("kinds")) {
+          std::uint32_t bit = 0;
+          for (std::uint32_t i = 0; i < 5; ++i)
+            if (k == kFtFaultNames[i]) bit = 1u << i;
+          if (bit == 0)
+            z.Fail("kinds",
+                   "unknown kind '" + k + "' (known: dropout, nan, saturation, stuck, bias_jump)");
+          q.kinds |= bit;
+        }
+      }
+      q.bias_jump_force = z.Number("bias_jump_force_N", q.bias_jump_force, 0.0, 1e4);
+      q.bias_jump_torque = z.Number("bias_jump_torque_Nm", q.bias_jump_torque, 0.0, 1e3);
+      q.seed = static_cast<std::uint64_t>(z.Number("seed", 0.0, 0.0, 9007199254740992.0));
+      z.Finish();
+    }
+    if (f.Has("monitor")) {  // optional: the defaults when absent
+      YamlNode z = f.Child("monitor");
+      FtMonitorProfile& q = p.ft.monitor;
+      q.stale_after_s = z.Number("stale_after_s", q.stale_after_s, 1e-5, 10.0);
+      q.stuck_samples = static_cast<int>(z.Number("stuck_samples", q.stuck_samples, 2.0, 1e6));
+      q.jump_force = z.Number("jump_force_N", q.jump_force, 1e-6, 1e6);
+      q.jump_torque = z.Number("jump_torque_Nm", q.jump_torque, 1e-6, 1e6);
+      q.stop_after_s = z.Number("stop_after_s", q.stop_after_s, 1e-3, 60.0);
+      z.Finish();
+    }
     f.Finish();
   }
   {
@@ -104,7 +138,10 @@ std::string DefaultSensorProfilePath() { return DataDir() + "/models/sensors/def
 SimForceTorqueSensor::SimForceTorqueSensor(const mjModel* m, const mjData* d,
                                            const FtProfile& profile, std::uint64_t seed,
                                            std::uint64_t episode, const std::string& model_name)
-    : d_(d), p_(profile), noise_(seed, episode, "ft_noise") {
+    : d_(d),
+      p_(profile),
+      noise_(seed, episode, "ft_noise"),
+      faults_(seed, episode, "ft_faults/" + std::to_string(profile.faults.seed)) {
   const int f = RequireId(m, mjOBJ_SENSOR, "ft_force", model_name);
   const int tq = RequireId(m, mjOBJ_SENSOR, "ft_torque", model_name);
   force_adr_ = m->sensor_adr[f];
@@ -113,6 +150,54 @@ SimForceTorqueSensor::SimForceTorqueSensor(const mjModel* m, const mjData* d,
   core::Rng bias(seed, episode, "ft_bias");
   for (int i = 0; i < 3; ++i) bias_[i] = bias.Normal(0.0, p_.bias_force);
   for (int i = 3; i < 6; ++i) bias_[i] = bias.Normal(0.0, p_.bias_torque);
+  if (p_.faults.rate_hz > 0.0 && p_.faults.kinds != 0)
+    next_event_t_ = -std::log1p(-faults_.Uniform()) / p_.faults.rate_hz;
+}
+
+void SimForceTorqueSensor::Inject(double t, hal::WrenchSample* sample) {
+  const FtFaultProfile& q = p_.faults;
+  if (active_ != 0 && t >= event_end_t_) active_ = 0;
+  if (active_ == 0 && t >= next_event_t_) {
+    int enabled[5], n = 0;
+    for (int i = 0; i < 5; ++i)
+      if (q.kinds & (1u << i)) enabled[n++] = i;
+    const int kind = enabled[std::min(n - 1, static_cast<int>(faults_.Uniform() * n))];
+    ++injected_[static_cast<std::size_t>(kind)];
+    axis_ = std::min(5, static_cast<int>(faults_.Uniform() * 6));
+    sign_ = faults_.Uniform() < 0.5 ? -1.0 : 1.0;
+    if ((1u << kind) == kFtBiasJump) {
+      // A random direction, the profile's size, for the force and the torque: it stays.
+      Eigen::Vector3d df(faults_.Normal(), faults_.Normal(), faults_.Normal());
+      Eigen::Vector3d dt(faults_.Normal(), faults_.Normal(), faults_.Normal());
+      bias_.head<3>() += q.bias_jump_force * df.normalized();
+      bias_.tail<3>() += q.bias_jump_torque * dt.normalized();
+      sample->w.head<3>() += q.bias_jump_force * df.normalized();
+      sample->w.tail<3>() += q.bias_jump_torque * dt.normalized();
+    } else {
+      active_ = 1u << kind;
+      held_ = *sample;
+      event_end_t_ = t - std::log1p(-faults_.Uniform()) * q.duration_s;
+    }
+    next_event_t_ = t - std::log1p(-faults_.Uniform()) / q.rate_hz;
+  }
+  const auto k = static_cast<std::size_t>(axis_ % 3);
+  switch (active_) {
+    case kFtDropout:
+      *sample = held_;
+      break;
+    case kFtNan:
+      sample->w[axis_] = sign_ > 0 ? std::numeric_limits<double>::quiet_NaN()
+                                   : std::numeric_limits<double>::infinity();
+      break;
+    case kFtSaturation:
+      sample->w[axis_] = sign_ * (axis_ < 3 ? p_.range_force[k] : p_.range_torque[k]);
+      break;
+    case kFtStuck:
+      sample->w = held_.w;
+      break;
+    default:
+      break;
+  }
 }
 
 hal::Status SimForceTorqueSensor::Read(double t, hal::WrenchSample* sample) {
@@ -131,6 +216,7 @@ hal::Status SimForceTorqueSensor::Read(double t, hal::WrenchSample* sample) {
     sample->w[i] = std::clamp(f, -p_.range_force[k], p_.range_force[k]);
     sample->w[3 + i] = std::clamp(tq, -p_.range_torque[k], p_.range_torque[k]);
   }
+  if (p_.faults.rate_hz > 0.0 && p_.faults.kinds != 0) Inject(t, sample);
   return hal::Status::Ok();
 }
 

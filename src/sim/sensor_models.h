@@ -22,11 +22,41 @@
 
 namespace omniumi::sim {
 
+// Faults the simulated F/T device injects (profile ft.faults): events arrive as a Poisson
+// process of rate_hz, each of one kind drawn from `kinds` and lasting an exponential time of mean
+// duration_s; a bias jump steps the bias (random direction) and stays. Seeded from the episode.
+enum FtFaultKind : std::uint32_t {
+  kFtDropout = 1u << 0,     // the driver repeats its last packet (stamp and values)
+  kFtNan = 1u << 1,         // one axis reads NaN or infinity
+  kFtSaturation = 1u << 2,  // one axis reads its range limit
+  kFtStuck = 1u << 3,       // values frozen while stamps go on
+  kFtBiasJump = 1u << 4,    // the bias steps and stays
+  kFtAllFaults = (1u << 5) - 1,
+};
+inline constexpr const char* kFtFaultNames[] = {"dropout", "nan", "saturation", "stuck",
+                                                "bias_jump"};
+struct FtFaultProfile {
+  double rate_hz = 0.0;  // events per second; 0: none
+  double duration_s = 0.05;
+  std::uint32_t kinds = kFtAllFaults;
+  double bias_jump_force = 80.0, bias_jump_torque = 2.0;  // N, N m
+  std::uint64_t seed = 0;                                 // mixed into the episode's stream
+};
+// The hardware-shared monitor's thresholds (profile ft.monitor, sensors/wrench_monitor.h) and
+// how long the F/T may be unusable (stale, non-finite or stuck) before the episode stops.
+struct FtMonitorProfile {
+  double stale_after_s = 0.005;
+  int stuck_samples = 50;
+  double jump_force = 50.0, jump_torque = 5.0;
+  double stop_after_s = 0.1;
+};
 struct FtProfile {
   double rate_hz = 1000, latency = 0, noise_force = 0, noise_torque = 0, bias_force = 0,
          bias_torque = 0;
   double drift_force = 0, drift_torque = 0;
   std::array<double, 3> range_force{}, range_torque{};
+  FtFaultProfile faults;
+  FtMonitorProfile monitor;
 };
 struct CurrentProfile {
   double rate_hz = 1000, latency = 0, noise = 0, quantization = 0;
@@ -76,14 +106,23 @@ class SimForceTorqueSensor final : public hal::ForceTorqueSensor {
   hal::Status Read(double t, hal::WrenchSample* sample) override;
   [[nodiscard]] const core::Vector6d& bias() const { return bias_; }
   [[nodiscard]] int site() const { return site_; }
+  // Fault events injected so far, per kind (kFtFaultNames order).
+  [[nodiscard]] const std::array<long, 5>& injected() const { return injected_; }
 
  private:
+  void Inject(double t, hal::WrenchSample* sample);
   const mjData* d_;
   FtProfile p_;
   int force_adr_ = -1, torque_adr_ = -1, site_ = -1;
-  core::Rng noise_;
+  core::Rng noise_, faults_;
   core::Vector6d bias_ = core::Vector6d::Zero(), drift_ = core::Vector6d::Zero();
   double t_prev_ = -1.0;
+  // The fault event in progress (kind 0: none) and the next one's start.
+  std::uint32_t active_ = 0;
+  double next_event_t_ = 0.0, event_end_t_ = 0.0, sign_ = 1.0;
+  int axis_ = 0;
+  hal::WrenchSample held_;
+  std::array<long, 5> injected_{};
 };
 
 // Marker field of one finger pad from MuJoCo's contacts on its gel geom: every contact force

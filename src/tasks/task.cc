@@ -63,7 +63,22 @@ double Params::Get(const std::string& key) const {
   throw std::logic_error("task parameter '" + key + "' is not declared");
 }
 
-Task::Task(std::vector<ParamDoc> params) : params_(std::move(params)) {
+namespace {
+
+// Parameters every task has: F/T faults injected by the simulated device (sensor profile
+// ft.faults), for studies of success against fault rate.
+std::vector<ParamDoc> WithDeviceFaultParams(std::vector<ParamDoc> params) {
+  params.push_back({"ft_fault_rate_hz", 0.0, 0.0, 1000.0,
+                    "F/T fault events per second injected by the device (0: none)"});
+  params.push_back({"ft_fault_kind", 0.0, 0.0, 5.0,
+                    "0: any; 1 dropout, 2 nan, 3 saturation, 4 stuck, 5 bias_jump only"});
+  params.push_back({"ft_fault_duration_s", 0.05, 1e-4, 60.0, "mean length of a fault event"});
+  return params;
+}
+
+}  // namespace
+
+Task::Task(std::vector<ParamDoc> params) : params_(WithDeviceFaultParams(std::move(params))) {
   schedule_.k_max = 2000.0;
   schedule_.k_min = 400.0;
   schedule_.f_scale = 10.0;
@@ -148,6 +163,13 @@ Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const Run
   profile.ft.noise_torque *= noise_scale;
   profile.motor_current.noise *= noise_scale;
   profile.depth.noise.sigma_at_1m *= noise_scale;
+  if (const double rate = task.params_.Get("ft_fault_rate_hz"); rate > 0.0) {
+    profile.ft.faults.rate_hz = rate;
+    profile.ft.faults.duration_s = task.params_.Get("ft_fault_duration_s");
+    if (const int kind = static_cast<int>(task.params_.Get("ft_fault_kind")); kind > 0)
+      profile.ft.faults.kinds = 1u << (kind - 1);
+  }
+  ft_faults_enabled_ = profile.ft.faults.rate_hz > 0.0;
   sim::SensingStack::Spec ss;
   ss.profile = profile;
   ss.gripper = cfg.gripper->params;
@@ -253,7 +275,7 @@ double Episode::time() const { return twin_->data()->time - t0_; }
 
 bool Episode::done() const {
   const double t = time();
-  return task_.Done(t) || t >= task_.time_limit();
+  return task_.Done(t) || t >= task_.time_limit() || sensing_->ft_unusable();
 }
 
 bool Episode::timed_out() const {
@@ -330,6 +352,29 @@ EpisodeResult Episode::Finish(const std::string& policy_error) {
     result.success = false;
     result.outcome = "policy_error";
     result.reason = policy_error;
+  } else if (sensing_->ft_unusable()) {
+    // Stopped safely: no action after the fault was taken; the arm holds its last target.
+    char why[160];
+    std::snprintf(why, sizeof why,
+                  "F/T %s from t = %.3f s for %.3f s: the episode stopped, holding its last "
+                  "target",
+                  sensing_->ft_stop_fault(), sensing_->ft_stop_since() - t0_,
+                  twin_->data()->time - sensing_->ft_stop_since());
+    result.success = false;
+    result.outcome = "device_fault";
+    result.reason = why;
+  }
+  // Device health: readings the F/T monitor flagged, per fault, and the events injected.
+  const auto& counts = sensing_->ft_fault_counts();
+  bool any = ft_faults_enabled_;
+  for (long c : counts) any = any || c > 0;
+  if (any) {
+    static constexpr const char* kNames[] = {"stale", "non_finite", "saturated", "stuck", "jump"};
+    for (std::size_t b = 0; b < counts.size(); ++b)
+      result.metrics[std::string("ft_faults_") + kNames[b]] = static_cast<double>(counts[b]);
+    long injected = 0;
+    for (long c : sensing_->ft().injected()) injected += c;
+    result.metrics["ft_fault_events"] = static_cast<double>(injected);
   }
   result.metrics["mujoco_warnings"] = twin_->warning_count();
   result.metrics["controller_faults"] = static_cast<double>(twin_->loop().faults());

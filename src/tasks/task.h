@@ -277,7 +277,7 @@ class Episode {
   sim::FisheyeProfile fisheye_profile_;
   std::string model_name_;
   std::unique_ptr<control::StiffnessSchedule> schedule_;
-  bool active_ = false;
+  bool active_ = false, ft_faults_enabled_ = false;
   double setup_s_ = 0.0, monitor_s_ = 0.0, policy_s_ = 0.0, observe_s_ = 0.0, paint_s_ = 0.0;
   Eigen::Isometry3d from_ = Eigen::Isometry3d::Identity(), to_ = from_, T_start_ = from_;
   Eigen::Vector3d k_from_ = Eigen::Vector3d::Zero(), k_to_ = k_from_;

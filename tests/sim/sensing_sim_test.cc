@@ -68,6 +68,21 @@ TEST(SensorProfile, ValidationNamesTheField) {
   EXPECT_NE(error_of(neg).find("ft.noise_force_N: value"), std::string::npos) << error_of(neg);
   std::string unknown = text + "tactile_typo: {}\n";
   EXPECT_NE(error_of(unknown).find("tactile_typo: unknown key"), std::string::npos);
+  // The fault injection and monitor sections (sensor_models.h).
+  std::string kinds = text;
+  kinds.replace(kinds.find("stuck, bias_jump]"), 17, "stuck, melt]");
+  EXPECT_NE(error_of(kinds).find("ft.faults.kinds: unknown kind 'melt'"), std::string::npos)
+      << error_of(kinds);
+  std::string rate = text;
+  rate.replace(rate.find("rate_hz: 0 "), 10, "rate_hz: -1");
+  EXPECT_NE(error_of(rate).find("ft.faults.rate_hz: value"), std::string::npos) << error_of(rate);
+  std::string stuck = text;
+  stuck.replace(stuck.find("stuck_samples: 50"), 17, "stuck_samples: 1 ");
+  EXPECT_NE(error_of(stuck).find("ft.monitor.stuck_samples: value"), std::string::npos)
+      << error_of(stuck);
+  std::string none = text;  // both sections are optional
+  none.erase(none.find("  faults:"), none.find("motor_current:") - none.find("  faults:"));
+  EXPECT_EQ(error_of(none), "");
   std::string missing = text;
   missing.erase(missing.find("  quantization_A"));
   EXPECT_NE(error_of(missing).find("motor_current.quantization_A: missing required field"),

@@ -11,6 +11,18 @@ ft:                                   # 6-axis F/T, Mini45 class (ATI SI-145-5 c
   drift_torque_Nm_per_sqrt_s: 0.00002
   range_force_N: [145, 145, 290]      # saturation, x y z
   range_torque_Nm: [5, 5, 5]
+  faults:                             # injected device faults (optional; the tasks' ft_fault_*
+    rate_hz: 0                        #   params override): events per second, 0 = none
+    duration_s: 0.05                  # mean length of an event (exponential)
+    kinds: [dropout, nan, saturation, stuck, bias_jump]
+    bias_jump_force_N: 80             # a bias jump's size (random direction; it stays)
+    bias_jump_torque_Nm: 2
+  monitor:                            # the hardware-shared health checks (optional)
+    stale_after_s: 0.005              # no new reading for this long: stale (dropout)
+    stuck_samples: 50                 # bit-identical readings in a row: stuck
+    jump_force_N: 50                  # a step between readings above this: a jump
+    jump_torque_Nm: 5
+    stop_after_s: 0.1                 # stale / non-finite / stuck this long: the episode stops
 motor_current:                        # gripper motor driver's current sensor
   rate_hz: 1000
   latency_s: 0.001
