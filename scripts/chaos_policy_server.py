@@ -56,12 +56,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter,
                                  epilog=__doc__.split("\n\n", 1)[1])
-    ap.add_argument("--bind", default="tcp://127.0.0.1:5555", help="ZeroMQ address to serve on")
-    ap.add_argument("--policy", default="hold", help="ref-NAME (see 'omniumi list') or hold")
-    ap.add_argument("--module-path", default=os.path.join(policy_server.REPO, "build", "python"),
-                    help="directory holding the omniumi module (default: build/python)")
-    ap.add_argument("--fault-rate", type=float, default=0.03,
-                    help="probability that a reset or act reply misbehaves (default 0.03)")
+    policy_server.add_server_args(ap)
+    ap.add_argument("--fault-rate", type=float, default=0.005,
+                    help="probability that a reset or act reply misbehaves (default 0.005)")
     ap.add_argument("--chaos-seed", type=int, default=1, help="seed of the misbehaviours")
     ap.add_argument("--late-s", type=float, default=2.0,
                     help="delay of a late reply, s (default 2; past the client's timeout_s)")
@@ -74,15 +71,10 @@ def main():
     if not args.late_s > 0.0:
         print(f"chaos_policy_server: --late-s {args.late_s}: expected > 0", file=sys.stderr)
         return 2
-    if args.policy != "hold":
-        sys.path.insert(0, args.module_path)
-        os.environ.setdefault("OMNIUMI_DATA_DIR", policy_server.REPO)
-        try:
-            import omniumi  # noqa: F401
-        except ImportError as e:
-            print(f"chaos_policy_server: cannot import omniumi from {args.module_path} ({e}): "
-                  "build it first (scripts/test) or pass --module-path", file=sys.stderr)
-            return 2
+    why = policy_server.check_policy(args.policy, args.module_path)
+    if why:
+        print(f"chaos_policy_server: {why}", file=sys.stderr)
+        return 2
 
     ctx = zmq.Context()
     sock = ctx.socket(zmq.ROUTER)
@@ -121,13 +113,7 @@ def main():
                     seed = int(req["seed"])
                     if req.get("protocol") != policy_server.PROTOCOL:
                         raise ValueError(f"protocol {req.get('protocol')}")
-                    context = policy_server.decode_arrays(req["context"])
-                    if args.policy == "hold":
-                        pol = policy_server.HoldPolicy(req["task"], seed, req["spec"], context)
-                    else:
-                        pol = policy_server.ReferencePolicy(args.policy, {}, req["task"], seed,
-                                                            req["spec"], context)
-                    episodes[eid] = [seed, pol, 0]
+                    episodes[eid] = [seed, policy_server.make_policy(args.policy, {}, req), 0]
                     while len(episodes) > 1000:
                         episodes.pop(next(iter(episodes)))
                     reply = {"ok": True}

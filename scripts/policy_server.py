@@ -68,16 +68,47 @@ class ReferencePolicy:
         return self.policy.act(obs, self.context)
 
 
+def add_server_args(ap):
+    """The flags every server over the protocol has (this one, chaos_policy_server.py)."""
+    ap.add_argument("--bind", default="tcp://127.0.0.1:5555", help="ZeroMQ address to serve on")
+    ap.add_argument("--policy", default="hold", help="ref-NAME (see 'omniumi list') or hold")
+    ap.add_argument("--module-path", default=os.path.join(REPO, "build", "python"),
+                    help="directory holding the omniumi module (default: build/python)")
+
+
+def check_policy(policy, module_path):
+    """None if `policy` can be served here, else why not (one line): a ref-NAME needs the
+    bindings importable from module_path and the name known to them."""
+    if policy == "hold":
+        return None
+    sys.path.insert(0, module_path)
+    os.environ.setdefault("OMNIUMI_DATA_DIR", REPO)
+    try:
+        import omniumi
+    except ImportError as e:
+        return (f"cannot import omniumi from {module_path} ({e}): build it first (scripts/test) "
+                "or pass --module-path")
+    known = [p[0] for p in omniumi.policies()]
+    if policy not in known:
+        return f"--policy {policy}: unknown (known: hold, {', '.join(known)})"
+    return None
+
+
+def make_policy(policy, params, req):
+    """The policy of one episode, from its reset request."""
+    context = decode_arrays(req["context"])
+    if policy == "hold":
+        return HoldPolicy(req["task"], req["seed"], req["spec"], context)
+    return ReferencePolicy(policy, params, req["task"], req["seed"], req["spec"], context)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter,
                                  epilog=__doc__.split("\n\n", 1)[1])
-    ap.add_argument("--bind", default="tcp://127.0.0.1:5555", help="ZeroMQ address to serve on")
-    ap.add_argument("--policy", default="hold", help="ref-NAME (see 'omniumi list') or hold")
+    add_server_args(ap)
     ap.add_argument("--param", action="append", default=[], metavar="KEY=VALUE",
                     help="reference policy parameter (repeatable)")
-    ap.add_argument("--module-path", default=os.path.join(REPO, "build", "python"),
-                    help="directory holding the omniumi module (default: build/python)")
     ap.add_argument("--log", action="store_true", help="one stdout line per request")
     args = ap.parse_args()
 
@@ -91,20 +122,10 @@ def main():
         if not sep or not k:
             print(f"policy_server: --param {kv}: expected KEY=NUMBER", file=sys.stderr)
             return 2
-    if args.policy != "hold":
-        sys.path.insert(0, args.module_path)
-        os.environ.setdefault("OMNIUMI_DATA_DIR", REPO)
-        try:
-            import omniumi
-        except ImportError as e:
-            print(f"policy_server: cannot import omniumi from {args.module_path} ({e}): "
-                  "build it first (scripts/test) or pass --module-path", file=sys.stderr)
-            return 2
-        known = [p[0] for p in omniumi.policies()]
-        if args.policy not in known:
-            print(f"policy_server: --policy {args.policy}: unknown (known: hold, "
-                  f"{', '.join(known)})", file=sys.stderr)
-            return 2
+    why = check_policy(args.policy, args.module_path)
+    if why:
+        print(f"policy_server: {why}", file=sys.stderr)
+        return 2
 
     ctx = zmq.Context()
     sock = ctx.socket(zmq.REP)
@@ -129,13 +150,7 @@ def main():
                     if req.get("protocol") != PROTOCOL:
                         raise ValueError(f"protocol {req.get('protocol')}, this server speaks "
                                          f"{PROTOCOL}")
-                    context = decode_arrays(req["context"])
-                    if args.policy == "hold":
-                        pol = HoldPolicy(req["task"], req["seed"], req["spec"], context)
-                    else:
-                        pol = ReferencePolicy(args.policy, params, req["task"], req["seed"],
-                                              req["spec"], context)
-                    episodes[req["episode"]] = pol
+                    episodes[req["episode"]] = make_policy(args.policy, params, req)
                     while len(episodes) > 1000:  # clients that never closed
                         episodes.pop(next(iter(episodes)))
                     reply = {"ok": True}
