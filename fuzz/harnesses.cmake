@@ -25,7 +25,7 @@ set(OMNIUMI_FUZZ_raw_log_LIBS omniumi_data)
 set(OMNIUMI_FUZZ_raw_log_ASAN_OPTIONS allocator_may_return_null=1:max_allocation_size_mb=2048)
 set(OMNIUMI_FUZZ_raw_log_FLAGS -rss_limit_mb=0 -malloc_limit_mb=0)
 # libhdf5 1.10.8 also reads out of bounds on some corrupt object headers (fuzz/known/raw_log):
-# a SEGV whose innermost frame is in it is reported by scripts/fuzz without failing the run.
+# an ASan error whose innermost frame is in it is reported by scripts/fuzz without failing.
 set(OMNIUMI_FUZZ_raw_log_THIRD_PARTY libhdf5_serial.so)
 # MJCF text through MuJoCo's compiler, our error and warning handlers and model checks, then a
 # few steps of the model.
