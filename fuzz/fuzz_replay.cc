@@ -18,8 +18,10 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::filesystem::path p(argv[i]);
     if (std::filesystem::is_directory(p)) {
+      // Hidden files (.keep: git keeps no empty directory) are not inputs.
       for (const auto& e : std::filesystem::directory_iterator(p))
-        if (e.is_regular_file()) files.push_back(e.path());
+        if (e.is_regular_file() && e.path().filename().string().front() != '.')
+          files.push_back(e.path());
     } else {
       files.push_back(p);
     }
