@@ -71,7 +71,7 @@ def main():
     if not args.late_s > 0.0:
         print(f"chaos_policy_server: --late-s {args.late_s}: expected > 0", file=sys.stderr)
         return 2
-    why = policy_server.check_policy(args.policy, args.module_path)
+    policy, why = policy_server.resolve_policy(args)
     if why:
         print(f"chaos_policy_server: {why}", file=sys.stderr)
         return 2
@@ -87,7 +87,7 @@ def main():
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(0))
     log = open(args.fault_log, "a", buffering=1)
     pid = os.getpid()
-    print(f"chaos_policy_server: {args.policy} on {args.bind}, fault rate {args.fault_rate}",
+    print(f"chaos_policy_server: {policy} on {args.bind}, fault rate {args.fault_rate}",
           flush=True)
 
     episodes = {}  # episode id -> (seed, policy, requests so far)
@@ -113,7 +113,7 @@ def main():
                     seed = int(req["seed"])
                     if req.get("protocol") != policy_server.PROTOCOL:
                         raise ValueError(f"protocol {req.get('protocol')}")
-                    episodes[eid] = [seed, policy_server.make_policy(args.policy, {}, req), 0]
+                    episodes[eid] = [seed, policy_server.make_policy(policy, {}, req), 0]
                     while len(episodes) > 1000:
                         episodes.pop(next(iter(episodes)))
                     reply = {"ok": True}

@@ -9,6 +9,8 @@ it needs an action chunk, then "close". This server answers with [N, 13] float64
                       build them with scripts/test or cmake, see --module-path)
   --policy hold       hold the episode-start pose and the commanded width (pure numpy: the
                       place where a learned model's inference goes)
+  --checkpoint DIR    a diffusion policy trained by scripts/learn train (src/learn, Debian's
+                      python3-torch): DDIM inference per chunk, exec_steps rows per reply
 
 Uses Debian's python3-zmq, python3-msgpack and python3-numpy.
 """
@@ -68,12 +70,59 @@ class ReferencePolicy:
         return self.policy.act(obs, self.context)
 
 
+CHECKPOINT = "checkpoint:"
+_checkpoints = {}  # loaded once per process, shared by the episodes
+
+
+class CheckpointPolicy:
+    """A trained checkpoint (src/learn/omniumi_learn) for one episode."""
+
+    def __init__(self, ckpt, task, seed, spec):
+        from omniumi_learn.policy import LearnedPolicy
+
+        ckpt.check_episode(task, spec)
+        self.policy = LearnedPolicy(ckpt)
+        self.policy.reset(seed)
+
+    def act(self, obs):
+        return self.policy.act(obs)
+
+
+def load_checkpoint(path, threads):
+    """None if the checkpoint in `path` loads, else why not (one line)."""
+    sys.path.insert(0, os.path.join(REPO, "src", "learn"))
+    try:
+        from omniumi_learn.policy import Checkpoint, CheckpointError
+    except ImportError as e:
+        return f"cannot import omniumi_learn ({e}): install python3-torch (scripts/install-deps)"
+    try:
+        _checkpoints[path] = Checkpoint(path, threads=threads)
+    except CheckpointError as e:
+        return str(e)
+    return None
+
+
 def add_server_args(ap):
     """The flags every server over the protocol has (this one, chaos_policy_server.py)."""
     ap.add_argument("--bind", default="tcp://127.0.0.1:5555", help="ZeroMQ address to serve on")
     ap.add_argument("--policy", default="hold", help="ref-NAME (see 'omniumi list') or hold")
     ap.add_argument("--module-path", default=os.path.join(REPO, "build", "python"),
                     help="directory holding the omniumi module (default: build/python)")
+    ap.add_argument("--checkpoint", metavar="DIR",
+                    help="serve a checkpoint of scripts/learn train instead of --policy")
+    ap.add_argument("--threads", type=int, default=1,
+                    help="torch threads for --checkpoint inference (default 1)")
+
+
+def resolve_policy(args):
+    """(policy name, None) to serve, or (None, why not): --checkpoint wins over --policy."""
+    if args.checkpoint:
+        if args.threads < 1:
+            return None, f"--threads {args.threads}: must be at least 1"
+        why = load_checkpoint(args.checkpoint, args.threads)
+        return (None, f"--checkpoint {why}") if why else (CHECKPOINT + args.checkpoint, None)
+    why = check_policy(args.policy, args.module_path)
+    return (None, why) if why else (args.policy, None)
 
 
 def check_policy(policy, module_path):
@@ -97,6 +146,9 @@ def check_policy(policy, module_path):
 def make_policy(policy, params, req):
     """The policy of one episode, from its reset request."""
     context = decode_arrays(req["context"])
+    if policy.startswith(CHECKPOINT):
+        return CheckpointPolicy(_checkpoints[policy[len(CHECKPOINT):]], req["task"], req["seed"],
+                                req["spec"])
     if policy == "hold":
         return HoldPolicy(req["task"], req["seed"], req["spec"], context)
     return ReferencePolicy(policy, params, req["task"], req["seed"], req["spec"], context)
@@ -122,7 +174,7 @@ def main():
         if not sep or not k:
             print(f"policy_server: --param {kv}: expected KEY=NUMBER", file=sys.stderr)
             return 2
-    why = check_policy(args.policy, args.module_path)
+    policy, why = resolve_policy(args)
     if why:
         print(f"policy_server: {why}", file=sys.stderr)
         return 2
@@ -135,7 +187,7 @@ def main():
         print(f"policy_server: --bind {args.bind}: {e}", file=sys.stderr)
         return 2
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(0))
-    print(f"policy_server: {args.policy} on {args.bind}", flush=True)
+    print(f"policy_server: {policy} on {args.bind}", flush=True)
 
     episodes = {}
     served = 0
@@ -150,7 +202,7 @@ def main():
                     if req.get("protocol") != PROTOCOL:
                         raise ValueError(f"protocol {req.get('protocol')}, this server speaks "
                                          f"{PROTOCOL}")
-                    episodes[req["episode"]] = make_policy(args.policy, params, req)
+                    episodes[req["episode"]] = make_policy(policy, params, req)
                     while len(episodes) > 1000:  # clients that never closed
                         episodes.pop(next(iter(episodes)))
                     reply = {"ok": True}

@@ -1,0 +1,96 @@
+"""scripts/learn (python3 -m omniumi_learn): train, config, bench."""
+import sys
+
+
+def config_main(argv):
+    import argparse
+
+    from . import config as C
+
+    ap = argparse.ArgumentParser(prog="omniumi_learn config",
+                                 description="Print the study's config of a task and variant "
+                                             "(JSON; edit it and pass it to train --config).")
+    ap.add_argument("--task", required=True, choices=sorted(C.TASK_SIGNAL))
+    ap.add_argument("--variant", choices=["with", "without"], default="with")
+    ap.add_argument("--tiny", action="store_true", help="the tiny test model")
+    a = ap.parse_args(argv)
+    sys.stdout.write(C.dumps(C.preset(a.task, a.variant, tiny=a.tiny)))
+    return 0
+
+
+def bench_main(argv):
+    import argparse
+    import time
+
+    import numpy as np
+
+    from .policy import Checkpoint, CheckpointError, LearnedPolicy
+
+    ap = argparse.ArgumentParser(prog="omniumi_learn bench",
+                                 description="Inference time per action chunk of a checkpoint "
+                                             "(DDIM sampling plus the observation encoding) on "
+                                             "synthetic observations of the spec's shapes.")
+    ap.add_argument("--checkpoint", required=True)
+    ap.add_argument("--threads", type=int, default=1, help="torch threads (default 1: one core)")
+    ap.add_argument("--chunks", type=int, default=50)
+    a = ap.parse_args(argv)
+    if a.threads < 1 or a.chunks < 1:
+        print("omniumi_learn bench: --threads and --chunks must be at least 1", file=sys.stderr)
+        return 2
+    try:
+        ck = Checkpoint(a.checkpoint, threads=a.threads)
+    except CheckpointError as e:
+        print(f"omniumi_learn bench: {e}", file=sys.stderr)
+        return 2
+    rng = np.random.default_rng(0)
+    h = ck.cfg["obs_horizon"]
+    obs = {"tcp_pos": rng.normal(0, 0.01, (h, 3)), "tcp_rot6d": np.tile([1, 0, 0, 0, 1, 0], (h, 1)),
+           "gripper_width": np.full((h, 1), 0.05), "gripper_command": np.full((h, 1), 0.05),
+           "f_int": rng.normal(5, 1, (h, 1)), "f_ext": rng.normal(0, 1, (h, 6)),
+           "tactile_z": rng.normal(0, 1, (h, 2, 16)).astype(np.float32),
+           "depth": rng.uniform(0.2, 0.6, (h, 240, 320)).astype(np.float32)}
+    pol = LearnedPolicy(ck)
+    pol.reset(0)
+    for _ in range(3):
+        pol.act(obs)
+    times = []
+    for _ in range(a.chunks):
+        t0 = time.perf_counter()
+        pol.act(obs)
+        times.append(time.perf_counter() - t0)
+    t = np.array(times) * 1e3
+    print(f"bench: {a.checkpoint}: {ck.meta['parameters']} parameters, "
+          f"{ck.cfg['inference_steps']} DDIM steps, {a.threads} thread(s): "
+          f"median {np.median(t):.1f} ms per chunk (p90 {np.percentile(t, 90):.1f} ms, "
+          f"{a.chunks} chunks)")
+    return 0
+
+
+COMMANDS = {
+    "train": ("train one model into a checkpoint directory", None),
+    "config": ("print the study's config of a task (JSON)", config_main),
+    "bench": ("inference time per chunk of a checkpoint", bench_main),
+}
+
+
+def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    if not argv or argv[0] in ("-h", "--help"):
+        print("usage: scripts/learn COMMAND [--help]\n\ncommands:")
+        for k, (h, _) in COMMANDS.items():
+            print(f"  {k:8s} {h}")
+        return 0 if argv else 2
+    cmd, rest = argv[0], argv[1:]
+    if cmd not in COMMANDS:
+        print(f"scripts/learn: unknown command '{cmd}' (known: {', '.join(COMMANDS)})",
+              file=sys.stderr)
+        return 2
+    if cmd == "train":
+        from .train import main as train_main
+
+        return train_main(rest)
+    return COMMANDS[cmd][1](rest)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

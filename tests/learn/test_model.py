@@ -1,0 +1,45 @@
+"""The diffusion policy network (src/learn/omniumi_learn/model.py)."""
+import pytest
+import torch
+
+from omniumi_learn import config as C
+from omniumi_learn.model import DiffusionPolicy
+
+
+@pytest.mark.parametrize("tiny", [True, False])
+@pytest.mark.parametrize("variant", ["with", "without"])
+def test_shapes_and_deterministic_sampling(tiny, variant):
+    cfg = C.preset("bottle_pick_place", variant, tiny=tiny)
+    m = DiffusionPolicy(cfg, (48, 64)).eval()
+    low = torch.randn(3, cfg["obs_horizon"], m.lowdim)
+    img = torch.randn(3, cfg["obs_horizon"], 48, 64)
+    out = m.unet(torch.randn(3, cfg["pred_horizon"], 13), torch.tensor([0, 5, 99]),
+                 m.condition(low, img))
+    assert out.shape == (3, cfg["pred_horizon"], 13)
+    a = m.sample(low, img, torch.Generator().manual_seed(4))
+    b = m.sample(low, img, torch.Generator().manual_seed(4))
+    c = m.sample(low, img, torch.Generator().manual_seed(5))
+    assert torch.equal(a, b) and not torch.equal(a, c)
+    assert a.abs().max() <= 1.0  # DDIM's x0 is clipped to the normalised range
+
+
+def test_the_mask_removes_the_signal_from_the_condition():
+    w = DiffusionPolicy(C.preset("bottle_pick_place", "with"), (48, 64))
+    wo = DiffusionPolicy(C.preset("bottle_pick_place", "without"), (48, 64))
+    assert w.lowdim - wo.lowdim == C.LOWDIM_WIDTH["f_int"]
+
+
+def test_the_condition_changes_the_prediction():
+    cfg = C.preset("nested_cup_release", "with", tiny=True)
+    torch.manual_seed(0)
+    m = DiffusionPolicy(cfg, (48, 64)).eval()
+    low = torch.zeros(1, 2, m.lowdim)
+    img = torch.zeros(1, 2, 48, 64)
+    x, t = torch.zeros(1, 16, 13), torch.tensor([10])
+    base = m.unet(x, t, m.condition(low, img))
+    low2 = low.clone()
+    low2[0, -1, -1] = 1.0  # the last tactile_z value of the latest step
+    assert not torch.allclose(base, m.unet(x, t, m.condition(low2, img)))
+    img2 = img.clone()
+    img2[0, -1, 20, 30] = 1.0
+    assert not torch.allclose(base, m.unet(x, t, m.condition(low, img2)))
