@@ -34,7 +34,7 @@ omniumi_library(omniumi_sim
 target_compile_definitions(omniumi_sim PUBLIC OMNIUMI_SOURCE_DIR="${OMNIUMI_ROOT}")
 
 omniumi_library(omniumi_tasks
-  SOURCES tasks/action.cc tasks/task.cc tasks/metrics.cc tasks/ink.cc tasks/bottle_task.cc tasks/cup_task.cc tasks/whiteboard_task.cc
+  SOURCES tasks/action.cc tasks/action_noise.cc tasks/task.cc tasks/metrics.cc tasks/ink.cc tasks/bottle_task.cc tasks/cup_task.cc tasks/whiteboard_task.cc
           tasks/ref_policies.cc
           tasks/registry.cc tasks/episode_perf.cc
   DEPS omniumi_sim)
@@ -42,6 +42,7 @@ omniumi_library(omniumi_tasks
 # Learned policies: the observation/action spec, the policy-server protocol and its client.
 omniumi_library(omniumi_policy
   SOURCES policy/wire.cc policy/observation.cc policy/protocol.cc policy/remote_policy.cc
+          policy/checkpoint_server.cc
   DEPS omniumi_tasks nlohmann_json::nlohmann_json
   PRIVATE_DEPS cppzmq msgpackc-cxx)
 target_compile_definitions(omniumi_policy PRIVATE MSGPACK_NO_BOOST)

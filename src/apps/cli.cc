@@ -701,6 +701,26 @@ int RunCli(int argc, const char* const* argv) {
   record->add_flag("--no-rgb", rec.no_rgb, "Leave the fisheye images out");
   record->add_flag("--no-depth", rec.no_depth, "Leave the depth images out");
   record->add_option("--gl", rec.gl, "OpenGL backend: osmesa or egl")->default_val("osmesa");
+  record
+      ->add_option("--noise-pos", rec.noise_pos,
+                   "DART noise: std. dev. of the executed TCP target's offset per axis (m); the "
+                   "dataset keeps the policy's command")
+      ->check(CLI::Range(0.0, 0.1));
+  record
+      ->add_option("--noise-rot", rec.noise_rot,
+                   "DART noise: std. dev. of the executed rotation offset per axis (rad)")
+      ->check(CLI::Range(0.0, 0.5));
+  record
+      ->add_option("--noise-width", rec.noise_width,
+                   "DART noise: std. dev. of the executed gripper width offset (m)")
+      ->check(CLI::Range(0.0, 0.05));
+  record
+      ->add_option("--noise-tau", rec.noise_tau,
+                   "DART noise: correlation time of the offsets (s; Ornstein-Uhlenbeck)")
+      ->default_val(0.5)
+      ->check(CLI::Range(0.01, 100.0));
+  record->add_option("--noise-seed", rec.noise_seed, "DART noise: seed of the noise stream")
+      ->default_val(0);
 
   ReplayArgs rep;
   auto* replay = app.add_subcommand(

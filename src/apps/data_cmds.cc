@@ -20,6 +20,11 @@ int CmdRecord(const RecordArgs& a) {
   r.rgb = !a.no_rgb;
   r.depth = !a.no_depth;
   r.gl = sim::ParseGlBackend(a.gl);
+  r.noise.pos_sigma_m = a.noise_pos;
+  r.noise.rot_sigma_rad = a.noise_rot;
+  r.noise.width_sigma_m = a.noise_width;
+  r.noise.tau_s = a.noise_tau;
+  r.noise.seed = a.noise_seed;
   const data::RecordSummary s =
       data::Record(r, [&](int e, const tasks::EpisodeResult& res, std::int64_t steps) {
         std::fprintf(stderr, "record: episode %d/%d seed %llu: %s (%s), %lld steps, %.1f s wall\n",

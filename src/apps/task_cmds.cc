@@ -54,6 +54,10 @@ std::string DescribeTasks() {
     std::snprintf(line, sizeof line, "  %-20s %-18s %s\n", "tcp://HOST:PORT", "any",
                   "a policy server (docs/policy_spec.md, scripts/policy_server.py)");
     os << line;
+    std::snprintf(
+        line, sizeof line, "  %-20s %-18s %s\n", "DIR", "its own",
+        "a checkpoint of scripts/learn train: the twin serves it itself (docs/learning.md)");
+    os << line;
     const policy::RemotePolicy remote("tcp://127.0.0.1:5555", "");
     for (const auto& d : remote.params().docs()) {
       std::snprintf(line, sizeof line, "      %-24s %-8g %s\n", d.key.c_str(), d.value,

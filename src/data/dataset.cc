@@ -116,6 +116,7 @@ RecordSummary Record(
     const RecordRequest& r,
     const std::function<void(int, const tasks::EpisodeResult&, std::int64_t)>& progress) {
   if (r.episodes < 1) throw UserError("--episodes must be at least 1");
+  if (const std::string why = r.noise.Check(); !why.empty()) throw UserError("--noise: " + why);
   const fs::path out(r.out);
   if (out.extension() != ".hdf5" && out.extension() != ".h5")
     throw UserError("--out " + r.out + ": expected a .hdf5 (or .h5) file name");
@@ -133,6 +134,12 @@ RecordSummary Record(
     const H5Group root = file.Root();
     const H5Group data = root.Create("data");
     nlohmann::json kwargs = {{"policy", r.policy}, {"seed", r.seed}};
+    // The noise the executed actions carried (the actions stored are the policy's commands).
+    kwargs["action_noise"] = {{"pos_sigma_m", r.noise.pos_sigma_m},
+                              {"rot_sigma_rad", r.noise.rot_sigma_rad},
+                              {"width_sigma_m", r.noise.width_sigma_m},
+                              {"tau_s", r.noise.tau_s},
+                              {"seed", r.noise.seed}};
     policy::ObsSpec spec;
     spec.horizon = 1;
     spec.rgb = r.rgb;
@@ -160,6 +167,7 @@ RecordSummary Record(
       opt.fisheye = r.rgb;
       opt.depth = r.depth;
       opt.sensing_log = &log;
+      opt.action_noise = r.noise;
       opt.on_step = [&](const tasks::TaskObservation& o, const tasks::Action& a) {
         if (steps == 0) context = policy::ObsHistory::Context(o);
         history.Push(o);

@@ -31,6 +31,7 @@ struct RecordRequest {
   int episodes = 1;
   bool rgb = true, depth = true;  // image observations (rendered for the dataset)
   sim::GlBackend gl = sim::GlBackend::kOsmesa;
+  tasks::ActionNoiseConfig noise;  // DART: executed = command + noise; the label is the command
 };
 
 struct RecordSummary {

@@ -5,12 +5,15 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 
 #include <nlohmann/json.hpp>
 #include <zmq.hpp>
 
 #include "core/rotation.h"
 #include "core/status.h"
+#include "policy/checkpoint_server.h"
 #include "tasks/ref_policies.h"
 
 namespace omniumi::policy {
@@ -66,6 +69,20 @@ RemotePolicy::RemotePolicy(std::string endpoint, std::string task)
 
 RemotePolicy::~RemotePolicy() = default;
 
+std::unique_ptr<RemotePolicy> RemotePolicy::ForCheckpoint(const std::string& dir, std::string name,
+                                                          std::string task) {
+  const CheckpointReads reads = ReadCheckpoint(dir);
+  auto p = std::make_unique<RemotePolicy>("ipc://" + dir, std::move(task));
+  p->endpoint_.clear();  // resolved when the server is up
+  p->checkpoint_ = dir;
+  p->name_ = std::move(name);
+  p->params_.Set("rgb", 0);
+  p->params_.Set("tactile_markers", 0);
+  p->params_.Set("depth", reads.depth ? 1 : 0);
+  p->params_.Set("tactile_z", reads.tactile_z ? 1 : 0);
+  return p;
+}
+
 ObsSpec RemotePolicy::spec() const {
   ObsSpec s;
   s.horizon = static_cast<int>(params_.Get("obs_horizon"));
@@ -94,6 +111,15 @@ void RemotePolicy::Reset(std::uint64_t seed) {
   step_ = 0;
   failure_.clear();
   episode_id_ = NewEpisodeId();
+  if (!checkpoint_.empty()) {
+    try {
+      endpoint_ = ServedCheckpoint(checkpoint_);
+    } catch (const std::exception& e) {
+      failure_ = "policy server for " + name_ + ": " + e.what();
+      socket_.reset();
+      return;
+    }
+  }
   // A fresh socket per episode: a REQ socket that timed out cannot be used again.
   socket_ = std::make_unique<zmq::socket_t>(Context(), zmq::socket_type::req);
   const int ms = static_cast<int>(std::ceil(timeout_s_ * 1000.0));
@@ -230,6 +256,23 @@ void RemotePolicy::End() {
 
 std::unique_ptr<tasks::Policy> MakePolicy(const std::string& name, const std::string& task) {
   if (IsRemotePolicy(name)) return std::make_unique<RemotePolicy>(name, task);
+  if (const std::string dir = FindCheckpoint(name); !dir.empty()) {
+    std::ifstream in(std::filesystem::path(dir) / "meta.json");
+    nlohmann::json meta;
+    try {
+      in >> meta;
+      const std::string trained = meta.at("task").get<std::string>();
+      if (trained != task)
+        throw UserError("--policy " + name + ": a checkpoint of " + trained + ", not of " + task);
+    } catch (const nlohmann::json::exception& e) {
+      throw UserError("--policy " + name + ": meta.json: " + e.what());
+    }
+    return RemotePolicy::ForCheckpoint(dir, name, task);
+  }
+  if (std::error_code ec; std::filesystem::is_directory(name, ec))
+    throw UserError("--policy " + name +
+                    ": a directory but not a checkpoint (it needs config.json, meta.json and "
+                    "weights.pt from scripts/learn train)");
   auto p = tasks::MakeReferencePolicy(name);
   tasks::RequirePolicyOfTask(name, task);
   return p;

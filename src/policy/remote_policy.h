@@ -27,8 +27,13 @@ class RemotePolicy final : public tasks::Policy {
  public:
   // core::UserError for an address that is not tcp://HOST:PORT or ipc://PATH.
   RemotePolicy(std::string endpoint, std::string task);
+  // A checkpoint directory (policy/checkpoint_server.h): its server is started on the first
+  // Reset of this thread; the options default to what the model reads (no fisheye, no marker
+  // fields; depth and tactile_z as the model needs), and `name` is how it is called.
+  static std::unique_ptr<RemotePolicy> ForCheckpoint(const std::string& dir, std::string name,
+                                                     std::string task);
   ~RemotePolicy() override;
-  [[nodiscard]] std::string name() const override { return endpoint_; }
+  [[nodiscard]] std::string name() const override { return name_.empty() ? endpoint_ : name_; }
   void Reset(std::uint64_t seed) override;
   tasks::ActionChunk Act(const tasks::TaskObservation& obs) override;
   [[nodiscard]] bool wants_depth() const override;
@@ -51,6 +56,7 @@ class RemotePolicy final : public tasks::Policy {
   static tasks::Action HoldAt(const tasks::TaskObservation& obs);
 
   std::string endpoint_, task_, episode_id_;
+  std::string checkpoint_, name_;  // a checkpoint directory served by the twin itself
   std::uint64_t seed_ = 0;
   std::unique_ptr<ObsHistory> history_;
   std::unique_ptr<zmq::socket_t> socket_;
@@ -64,7 +70,8 @@ class RemotePolicy final : public tasks::Policy {
   bool has_last_ = false;
 };
 
-// A reference policy by name (checked against the task) or a RemotePolicy for an address.
+// A reference policy by name (checked against the task), a RemotePolicy for an address, or one
+// for a checkpoint directory (served by the twin; checked against the task).
 std::unique_ptr<tasks::Policy> MakePolicy(const std::string& name, const std::string& task);
 
 }  // namespace omniumi::policy

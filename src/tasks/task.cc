@@ -459,8 +459,11 @@ EpisodeResult Task::Run(Policy& policy, std::uint64_t seed, const RunOptions& op
     fn();
     episode.AddPolicySeconds(Seconds(Clock::now() - t0) - (episode.image_seconds() - img0));
   };
+  std::optional<ActionNoise> noise;
   while (policy_error.empty() && !episode.done()) {
     const TaskObservation* obs = &episode.Observe();
+    if (options.action_noise.enabled() && !noise)
+      noise.emplace(options.action_noise, seed, obs->control_hz);
     ActionChunk chunk;
     timed([&] { chunk = policy.Act(*obs); });
     episode.Trace(chunk);
@@ -468,7 +471,8 @@ EpisodeResult Task::Run(Policy& policy, std::uint64_t seed, const RunOptions& op
       policy_error = policy.failure().empty() ? "the policy returned no actions" : policy.failure();
     for (std::size_t i = 0; i < chunk.size(); ++i) {
       if (options.on_step && CheckAction(chunk[i]).empty()) options.on_step(*obs, chunk[i]);
-      policy_error = episode.Step(chunk[i]);
+      policy_error =
+          episode.Step(noise && CheckAction(chunk[i]).empty() ? noise->Apply(chunk[i]) : chunk[i]);
       if (!policy_error.empty() || episode.done()) break;
       if (i + 1 < chunk.size() && every_step) {
         obs = &episode.Observe();

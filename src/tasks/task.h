@@ -29,6 +29,7 @@
 #include "sim/sensing.h"
 #include "sim/twin.h"
 #include "tasks/action.h"
+#include "tasks/action_noise.h"
 
 namespace omniumi::sim {
 class Film;
@@ -161,6 +162,9 @@ struct RunOptions {
   // Render every camera frame at its tick, read or not (the reference lazy rendering is compared
   // to; slower).
   bool render_every_frame = false;
+  // Perturbed execution (recording with DART noise): the executed action is the policy's plus
+  // this noise, on_step still sees the policy's. Off by default.
+  ActionNoiseConfig action_noise;
 };
 
 // A column of the task's table in the paper's layout (benchmark summaries): the mean of a

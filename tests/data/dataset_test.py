@@ -102,6 +102,35 @@ def main(omniumi, repo, outdir):
         assert what in p.stderr and p.stderr.count("\n") == 1, (cmd, p.stderr)
     assert sorted(os.listdir(outdir)) == ["cups.hdf5", "cups.zarr", "replay.csv"], os.listdir(outdir)
 
+    # DART noise: the executed actions are perturbed (the state moves off the demonstrated path),
+    # the labels stay the demonstrator's commands, the noise is in env_args and is seeded.
+    with tempfile.TemporaryDirectory() as tmp:
+        files = {}
+        for name, noise in [("plain", []), ("noisy", ["--noise-pos", "0.004", "--noise-width",
+                                                      "0.0005", "--noise-seed", "2"]),
+                            ("again", ["--noise-pos", "0.004", "--noise-width", "0.0005",
+                                       "--noise-seed", "2"])]:
+            files[name] = os.path.join(tmp, name + ".hdf5")
+            run([omniumi, "record", "--task", "bottle_pick_place", "--policy", "ref-grasp-force",
+                 "--episodes", "1", "--seed", "4", "--no-rgb", "--no-depth",
+                 "--out", files[name], *noise])
+        def load(name):
+            with h5py.File(files[name], "r") as h:
+                d = h["data/demo_0"]
+                return (json.loads(h["data"].attrs["env_args"])["env_kwargs"]["action_noise"],
+                        d["obs/tcp_pos"][()], d["actions"][()])
+        (n0, p0, a0), (n1, p1, a1), (n2, p2, a2) = load("plain"), load("noisy"), load("again")
+        assert n0["pos_sigma_m"] == 0 and n1["pos_sigma_m"] == 0.004 and n1["seed"] == 2, n1
+        k = min(len(p0), len(p1))
+        dev = np.abs(p1[:k] - p0[:k]).max()
+        assert dev > 1e-3, f"the noise did not move the TCP ({dev} m)"
+        assert np.array_equal(p1, p2) and np.array_equal(a1, a2), "same noise seed, other data"
+        print(f"datasets: with DART noise the TCP path differs from the plain one by up to "
+              f"{1e3 * dev:.1f} mm (sample by sample); the same noise seed repeats it exactly")
+    p = run([omniumi, "record", "--task", "bottle_pick_place", "--policy", "ref-grasp-force",
+             "--noise-pos", "-1", "--out", os.path.join(outdir, "z.hdf5")], expect=2)
+    assert "--noise-pos" in p.stderr, p.stderr
+
     # A log whose stamps go back, or are not finite, is refused when it is read (a replay of
     # stamps 0, 1, 0, 1, ... went quadratic).
     with tempfile.TemporaryDirectory() as tmp:

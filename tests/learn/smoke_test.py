@@ -129,6 +129,20 @@ def main(omniumi, repo, outdir):
     assert acts >= 1 and "error" not in log, log
     print(f"learn.smoke: served episode ended '{res['outcome']}' ({res['reason']}) after "
           f"{acts} chunks, {res['sim_seconds']:.1f} s simulated")
+    # Named directly: the twin starts a server per worker itself and stops it at the end.
+    suite = os.path.join(outdir, "suite.yaml")
+    with open(suite, "w") as f:
+        f.write(f"name: learned\nseed: 11\nepisodes: 2\nrows:\n"
+                f"  - task: nested_cup_release\n    policy: {a}\n")
+    bench = os.path.join(outdir, "bench")
+    run([omniumi, "bench", "--suite", suite, "--threads", "2", "--out", bench])
+    with open(os.path.join(bench, "episodes.jsonl")) as f:
+        eps = [json.loads(line) for line in f]
+    assert len(eps) == 2 and all(e["outcome"] != "policy_error" for e in eps), eps
+    left = subprocess.run(["pgrep", "-f", f"--checkpoint {a}"], capture_output=True, text=True)
+    assert left.stdout.strip() == "", f"servers left running: {left.stdout}"
+    print(f"learn.smoke: bench --threads 2 with the checkpoint as a row: "
+          f"{', '.join(e['outcome'] for e in eps)}; no server left")
     print("learn.smoke: ok")
 
 

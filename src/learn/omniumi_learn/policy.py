@@ -49,8 +49,9 @@ class Checkpoint:
         try:
             state = torch.load(os.path.join(path, "weights.pt"))
             self.model.load_state_dict({k: v.float() for k, v in state.items()})
-        except (RuntimeError, OSError, EOFError) as e:
-            raise CheckpointError(f"{path}/weights.pt: {e}".splitlines()[0]) from None
+        except Exception as e:  # torch.load raises pickle, zip and runtime errors alike
+            raise CheckpointError(f"{path}/weights.pt: cannot load ({type(e).__name__}: "
+                                  f"{str(e).splitlines()[0] if str(e) else ''})") from None
         self.model.eval()
 
     def needs(self):
