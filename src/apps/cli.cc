@@ -721,6 +721,12 @@ int RunCli(int argc, const char* const* argv) {
       ->check(CLI::Range(0.01, 100.0));
   record->add_option("--noise-seed", rec.noise_seed, "DART noise: seed of the noise stream")
       ->default_val(0);
+  record
+      ->add_option("--depth-downsample", rec.depth_downsample,
+                   "Store depth as the mean of the valid pixels of F x F blocks (the resolution "
+                   "a model reads: 5 gives 64 x 48)")
+      ->default_val(1)
+      ->check(CLI::Range(1, 240));
 
   ReplayArgs rep;
   auto* replay = app.add_subcommand(

@@ -25,6 +25,7 @@ int CmdRecord(const RecordArgs& a) {
   r.noise.width_sigma_m = a.noise_width;
   r.noise.tau_s = a.noise_tau;
   r.noise.seed = a.noise_seed;
+  r.depth_downsample = a.depth_downsample;
   const data::RecordSummary s =
       data::Record(r, [&](int e, const tasks::EpisodeResult& res, std::int64_t steps) {
         std::fprintf(stderr, "record: episode %d/%d seed %llu: %s (%s), %lld steps, %.1f s wall\n",

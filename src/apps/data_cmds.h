@@ -16,6 +16,7 @@ struct RecordArgs {
   bool no_rgb = false, no_depth = false;
   double noise_pos = 0.0, noise_rot = 0.0, noise_width = 0.0, noise_tau = 0.5;
   std::uint64_t noise_seed = 0;
+  int depth_downsample = 1;
 };
 int CmdRecord(const RecordArgs& a);
 

@@ -15,6 +15,7 @@
 #include "policy/observation.h"
 #include "policy/remote_policy.h"
 #include "sim/sensing.h"
+#include "sim/sensor_models.h"
 #include "tasks/registry.h"
 
 namespace omniumi::data {
@@ -110,6 +111,38 @@ void WriteRaw(const H5Group& g, const sim::SensingLog& log) {
   g.Attr("velocity_deadband", log.grasp.velocity_deadband);
 }
 
+// [T, H, W] depth -> [T, H/f, W/f]: the mean of the valid (> 0) pixels of each f x f block,
+// 0 where a block has none (omniumi_learn's downsample_depth, which the served frames get).
+std::vector<unsigned char> DownsampleDepth(const std::vector<unsigned char>& bytes, std::int64_t t,
+                                           std::int64_t h, std::int64_t w, int f) {
+  const std::int64_t oh = h / f, ow = w / f;
+  std::vector<float> in(static_cast<std::size_t>(t * h * w)),
+      out(static_cast<std::size_t>(t * oh * ow));
+  std::memcpy(in.data(), bytes.data(), in.size() * sizeof(float));
+  for (std::int64_t k = 0; k < t; ++k) {
+    for (std::int64_t by = 0; by < oh; ++by) {
+      for (std::int64_t bx = 0; bx < ow; ++bx) {
+        double sum = 0.0;
+        int n = 0;
+        for (int y = 0; y < f; ++y) {
+          for (int x = 0; x < f; ++x) {
+            const float v = in[static_cast<std::size_t>((k * h + by * f + y) * w + bx * f + x)];
+            if (v > 0.0f) {
+              sum += v;
+              ++n;
+            }
+          }
+        }
+        out[static_cast<std::size_t>((k * oh + by) * ow + bx)] =
+            n > 0 ? static_cast<float>(sum / n) : 0.0f;
+      }
+    }
+  }
+  std::vector<unsigned char> o(out.size() * sizeof(float));
+  std::memcpy(o.data(), out.data(), o.size());
+  return o;
+}
+
 }  // namespace
 
 RecordSummary Record(
@@ -117,6 +150,14 @@ RecordSummary Record(
     const std::function<void(int, const tasks::EpisodeResult&, std::int64_t)>& progress) {
   if (r.episodes < 1) throw UserError("--episodes must be at least 1");
   if (const std::string why = r.noise.Check(); !why.empty()) throw UserError("--noise: " + why);
+  if (r.depth_downsample < 1) throw UserError("--depth-downsample must be at least 1");
+  if (r.depth_downsample > 1) {
+    const auto& in = sim::LoadSensorProfile(sim::DefaultSensorProfilePath()).depth.intrinsics;
+    if (in.height % r.depth_downsample != 0 || in.width % r.depth_downsample != 0)
+      throw UserError("--depth-downsample " + std::to_string(r.depth_downsample) +
+                      ": does not divide the depth image (" + std::to_string(in.width) + " x " +
+                      std::to_string(in.height) + ")");
+  }
   const fs::path out(r.out);
   if (out.extension() != ".hdf5" && out.extension() != ".h5")
     throw UserError("--out " + r.out + ": expected a .hdf5 (or .h5) file name");
@@ -155,6 +196,7 @@ RecordSummary Record(
         kwargs["task_params"] = tp;
         kwargs["policy_params"] = pp;
         kwargs["obs_spec"] = spec.ToJson();
+        kwargs["depth_downsample"] = r.depth_downsample;
       }
       policy::ObsHistory history(spec);
       std::map<std::string, Column> cols;
@@ -186,9 +228,14 @@ RecordSummary Record(
 
       const H5Group demo = data.Create("demo_" + std::to_string(e));
       const H5Group obs = demo.Create("obs");
-      for (const auto& [k, c] : cols) {
+      for (auto& [k, c] : cols) {
         std::vector<std::int64_t> shape = {steps};
         shape.insert(shape.end(), c.shape.begin(), c.shape.end());
+        if (k == "depth" && r.depth_downsample > 1 && shape.size() == 3) {
+          c.bytes = DownsampleDepth(c.bytes, shape[0], shape[1], shape[2], r.depth_downsample);
+          shape[1] /= r.depth_downsample;
+          shape[2] /= r.depth_downsample;
+        }
         obs.Write(k, ToH5(c.dtype), shape, c.bytes.data());
       }
       demo.Write("actions", H5Type::kF64, {steps, tasks::kActionDim}, actions.data());
@@ -216,6 +263,7 @@ RecordSummary Record(
     data.Attr("env_args", env_args.dump());
     data.Attr("total", sum.samples);
     data.Attr("omniumi_spec_version", static_cast<std::int64_t>(policy::kSpecVersion));
+    data.Attr("depth_downsample", static_cast<std::int64_t>(r.depth_downsample));
     file.Close();
     fs::rename(tmp, out);
   } catch (...) {

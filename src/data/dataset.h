@@ -31,6 +31,9 @@ struct RecordRequest {
   int episodes = 1;
   bool rgb = true, depth = true;  // image observations (rendered for the dataset)
   sim::GlBackend gl = sim::GlBackend::kOsmesa;
+  // Depth stored as the valid-pixel mean of f x f blocks (the resolution a model reads; the
+  // attribute data.depth_downsample says f).
+  int depth_downsample = 1;
   tasks::ActionNoiseConfig noise;  // DART: executed = command + noise; the label is the command
 };
 

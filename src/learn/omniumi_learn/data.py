@@ -31,6 +31,8 @@ def downsample_depth(depth, factor):
     """[..., H, W] depth (m, 0 = invalid) -> [..., H/f, W/f]: the mean of the valid pixels of each
     f x f block, 0 where a block has none. H and W must be multiples of f."""
     depth = np.asarray(depth, dtype=np.float32)
+    if factor == 1:
+        return depth.copy()
     *lead, h, w = depth.shape
     if h % factor or w % factor:
         raise DataError(f"depth image {h} x {w} is not divisible by image_downsample {factor}")
@@ -128,6 +130,13 @@ class Demos:
             if cfg["task"] and self.task != cfg["task"]:
                 raise DataError(f"{path}: demonstrations of '{self.task}', the config trains "
                                 f"'{cfg['task']}'")
+            stored = int(data.attrs.get("depth_downsample", 1))  # record --depth-downsample
+            factor = cfg["image_downsample"]
+            if image and factor % stored:
+                raise DataError(f"{path}: depth recorded at 1/{stored} resolution, the config "
+                                f"reads 1/{factor} (image_downsample must be a multiple of "
+                                f"{stored})")
+            self.stored_downsample = stored
             names = sorted((n for n in data if n.startswith("demo_")),
                            key=lambda n: int(n[5:]) if n[5:].isdigit() else -1)
             if not names:
@@ -158,7 +167,7 @@ class Demos:
                 if not np.isfinite(lv).all():
                     raise DataError(f"{path}: {name}/obs holds non-finite values")
                 if image:
-                    im = downsample_depth(obs[image][()], cfg["image_downsample"])
+                    im = downsample_depth(obs[image][()], factor // stored)
                     if im.shape[0] != t:
                         raise DataError(f"{path}: {name}/obs/{image} has {im.shape[0]} steps, "
                                         f"actions {t}")
