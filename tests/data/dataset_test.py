@@ -127,6 +127,25 @@ def main(omniumi, repo, outdir):
         assert np.array_equal(p1, p2) and np.array_equal(a1, a2), "same noise seed, other data"
         print(f"datasets: with DART noise the TCP path differs from the plain one by up to "
               f"{1e3 * dev:.1f} mm (sample by sample); the same noise seed repeats it exactly")
+    # --depth-downsample stores what the learner computes from the full frames the twin serves.
+    with tempfile.TemporaryDirectory() as tmp:
+        sys.path.insert(0, os.path.join(repo, "src", "learn"))
+        from omniumi_learn.data import downsample_depth
+
+        full, small = os.path.join(tmp, "full.hdf5"), os.path.join(tmp, "small.hdf5")
+        for path, extra in [(full, []), (small, ["--depth-downsample", "5"])]:
+            run([omniumi, "record", "--task", "nested_cup_release", "--policy", "ref-tactile",
+                 "--episodes", "1", "--seed", "4", "--no-rgb", "--out", path, *extra])
+        with h5py.File(full, "r") as f, h5py.File(small, "r") as g:
+            a, b = f["data/demo_0/obs/depth"][()], g["data/demo_0/obs/depth"][()]
+            assert int(g["data"].attrs["depth_downsample"]) == 5
+        assert b.shape == (a.shape[0], 48, 64), b.shape
+        assert np.array_equal(downsample_depth(a, 5), b), "recorded and learner's block means differ"
+        print(f"datasets: depth at 1/5: {os.path.getsize(small) / 1e6:.1f} MB instead of "
+              f"{os.path.getsize(full) / 1e6:.1f} MB, identical to the learner's downsampling")
+    p = run([omniumi, "record", "--task", "nested_cup_release", "--policy", "ref-tactile",
+             "--depth-downsample", "7", "--out", os.path.join(outdir, "z.hdf5")], expect=2)
+    assert "does not divide the depth image" in p.stderr, p.stderr
     p = run([omniumi, "record", "--task", "bottle_pick_place", "--policy", "ref-grasp-force",
              "--noise-pos", "-1", "--out", os.path.join(outdir, "z.hdf5")], expect=2)
     assert "--noise-pos" in p.stderr, p.stderr
