@@ -129,6 +129,26 @@ def main(omniumi, repo, outdir):
     assert acts >= 1 and "error" not in log, log
     print(f"learn.smoke: served episode ended '{res['outcome']}' ({res['reason']}) after "
           f"{acts} chunks, {res['sim_seconds']:.1f} s simulated")
+    # In-process through omniumi.Env (where the bindings are built): the same observations as
+    # over the protocol, so the same actions and the same episode as the served one.
+    try:
+        import omniumi as bindings
+    except ImportError:
+        print("learn.smoke: import omniumi unavailable (no bindings): in-process run skipped")
+    else:
+        env = bindings.Env("nested_cup_release", seed=7, rgb=False, tactile_markers=False)
+        obs, info = env.reset()
+        pol = LearnedPolicy(Checkpoint(a))
+        pol.reset(7)
+        done = False
+        while not done:
+            obs, reward, terminated, truncated, info = env.step(pol.act(obs))
+            done = terminated or truncated
+        assert info["outcome"] == res["outcome"], (info["outcome"], res["outcome"])
+        assert pol.calls == acts, (pol.calls, acts)
+        print(f"learn.smoke: in-process omniumi.Env episode: '{info['outcome']}' after "
+              f"{pol.calls} chunks, as served")
+
     # Named directly: the twin starts a server per worker itself and stops it at the end.
     suite = os.path.join(outdir, "suite.yaml")
     with open(suite, "w") as f:

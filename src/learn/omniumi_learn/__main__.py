@@ -70,6 +70,7 @@ COMMANDS = {
     "train": ("train one model into a checkpoint directory", None),
     "config": ("print the study's config of a task (JSON)", config_main),
     "bench": ("inference time per chunk of a checkpoint", bench_main),
+    "study": ("record, train and evaluate the 3 tasks x with/without models", None),
 }
 
 
@@ -89,6 +90,10 @@ def main(argv=None):
         from .train import main as train_main
 
         return train_main(rest)
+    if cmd == "study":
+        from .study import main as study_main
+
+        return study_main(rest)
     return COMMANDS[cmd][1](rest)
 
 

@@ -47,7 +47,7 @@ DEFAULTS = {
     "train_timesteps": 100,  # DDPM, squared-cosine schedule
     "inference_steps": 16,  # DDIM, eta = 0
     "batch_size": 64,
-    "steps": 6000,  # optimiser steps (the budget)
+    "steps": 4000,  # optimiser steps (the budget: ~7 min on 2 cores)
     "lr": 1e-4,
     "weight_decay": 1e-6,
     "warmup_steps": 200,
