@@ -85,7 +85,7 @@ def stage_record(a, task, out):
         json.dump(info, f, indent=1)
     with open(path + ".key", "w") as f:
         f.write(key)
-    log(f"record {task}: {ok}/{len(d)} demos successful, {info['samples']} samples, "
+    log(f"record {task}: {ok}/{info['demos']} demos successful, {info['samples']} samples, "
         f"{info['mb']} MB, {info['record_s']:.0f} s")
     return path, info
 
