@@ -43,3 +43,18 @@ def test_the_condition_changes_the_prediction():
     img2 = img.clone()
     img2[0, -1, 20, 30] = 1.0
     assert not torch.allclose(base, m.unet(x, t, m.condition(low, img2)))
+
+
+def test_resolution_table_and_bad_factors(capsys):
+    from omniumi_learn.__main__ import main
+
+    assert main(["resolution", "--factors", "10,8", "--steps", "1", "--chunks", "1",
+                 "--train-threads", "1"]) == 0
+    rows = [r for r in capsys.readouterr().out.splitlines() if r.startswith("| 10 ") or
+            r.startswith("| 8 ")]
+    assert [r.split("|")[2].strip() for r in rows] == ["32 x 24", "40 x 30"]
+    # The encoder's linear head grows with the image: more parameters at the finer size.
+    params = [int(r.split("|")[3].replace(",", "")) for r in rows]
+    assert params[1] > params[0]
+    assert main(["resolution", "--factors", "7"]) == 2  # does not divide 240 x 320
+    assert main(["resolution", "--factors", "a,b"]) == 2

@@ -66,10 +66,84 @@ def bench_main(argv):
     return 0
 
 
+def resolution_main(argv):
+    """The measured cost behind the image size: training speed and inference time of the study's
+    model at several depth downsampling factors, on synthetic inputs (the cost, not the accuracy)."""
+    import argparse
+    import time
+
+    import numpy as np
+    import torch
+
+    from . import config as C
+    from .model import DiffusionPolicy, parameter_count
+
+    ap = argparse.ArgumentParser(prog="omniumi_learn resolution",
+                                 description="Training samples/s (batch 64, --train-threads) and "
+                                             "DDIM inference ms per chunk (1 thread) of the study's "
+                                             "model for each depth downsampling factor of the "
+                                             "240 x 320 frame.")
+    ap.add_argument("--factors", default="10,8,5,4,2", help="comma-separated factors")
+    ap.add_argument("--task", default="nested_cup_release", choices=sorted(C.TASK_SIGNAL))
+    ap.add_argument("--train-threads", type=int, default=2)
+    ap.add_argument("--steps", type=int, default=10, help="timed optimiser steps per factor")
+    ap.add_argument("--chunks", type=int, default=10, help="timed inferences per factor")
+    a = ap.parse_args(argv)
+    try:
+        factors = [int(x) for x in a.factors.split(",")]
+    except ValueError:
+        print(f"omniumi_learn resolution: --factors {a.factors}: expected integers like 10,5,2",
+              file=sys.stderr)
+        return 2
+    bad = [f for f in factors if f < 1 or 240 % f or 320 % f]
+    if bad or a.steps < 1 or a.chunks < 1 or a.train_threads < 1:
+        print(f"omniumi_learn resolution: factors must divide 240 and 320 ({bad}), --steps, "
+              "--chunks and --train-threads at least 1", file=sys.stderr)
+        return 2
+    print("| depth factor | image | parameters | train samples/s | inference ms/chunk |")
+    print("| --- | --- | --- | --- | --- |")
+    for f in factors:
+        cfg = C.preset(a.task, "with")
+        cfg["image_downsample"] = f
+        hw = (240 // f, 320 // f)
+        torch.manual_seed(0)
+        model = DiffusionPolicy(cfg, hw)
+        opt = torch.optim.AdamW(model.parameters(), lr=cfg["lr"])
+        g = torch.Generator().manual_seed(0)
+        b, to = cfg["batch_size"], cfg["obs_horizon"]
+        low = torch.randn(b, to, model.lowdim, generator=g)
+        img = torch.rand(b, to, *hw, generator=g) * 2 - 1
+        act = torch.rand(b, cfg["pred_horizon"], C.ACTION_DIM, generator=g) * 2 - 1
+        torch.set_num_threads(a.train_threads)
+        times = []
+        for i in range(a.steps + 2):
+            t0 = time.perf_counter()
+            loss = model.loss(low, img, act, g)
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+            if i >= 2:
+                times.append(time.perf_counter() - t0)
+        sps = b / float(np.median(times))
+        torch.set_num_threads(1)
+        model.eval()
+        inf = []
+        for i in range(a.chunks + 2):
+            t0 = time.perf_counter()
+            model.sample(low[:1], img[:1], g)
+            if i >= 2:
+                inf.append(time.perf_counter() - t0)
+        print(f"| {f} | {hw[1]} x {hw[0]} | {parameter_count(model):,} | {sps:.0f} | "
+              f"{np.median(inf) * 1e3:.1f} |", flush=True)
+    return 0
+
+
 COMMANDS = {
     "train": ("train one model into a checkpoint directory", None),
     "config": ("print the study's config of a task (JSON)", config_main),
     "bench": ("inference time per chunk of a checkpoint", bench_main),
+    "resolution": ("training and inference cost of the model per depth resolution",
+                   resolution_main),
     "study": ("record, train and evaluate the 3 tasks x with/without models", None),
 }
 

@@ -25,6 +25,8 @@ WITHOUT_REF = {"bottle_pick_place": "ref-no-grasp-force", "whiteboard_erase": "r
                "nested_cup_release": "ref-no-tactile"}
 # DART noise of the recordings (the same for every task: not tuned per task).
 NOISE = {"pos": 0.002, "width": 0.0003, "rot": 0.0, "tau": 0.5}
+# Recording order when tasks record side by side: the longest episodes first.
+RECORD_ORDER = ("whiteboard_erase", "bottle_pick_place", "nested_cup_release")
 FILES_TO_EXPORT = ("config.json", "normalizer.json", "meta.json", "weights.pt", "loss.csv",
                    "loss.png", "timing.json")
 
@@ -247,11 +249,19 @@ def main(argv=None):
     os.makedirs(a.out, exist_ok=True)
     t0 = time.perf_counter()
     try:
-        infos, cks, rows = {}, {}, []
+        infos, cks, rows, datas = {}, {}, [], {}
+        # `omniumi record` runs on one core: the tasks record side by side, the longest first.
+        from concurrent.futures import ThreadPoolExecutor
+
+        order = sorted(a.tasks, key=lambda t: RECORD_ORDER.index(t))
+        with ThreadPoolExecutor(max_workers=min(a.threads, len(order))) as pool:
+            futures = {t: pool.submit(stage_record, a, t, a.out) for t in order}
+            for task in order:
+                datas[task], infos[task] = futures[task].result()
+        infos = {t: infos[t] for t in a.tasks}
         for task in a.tasks:
-            data, infos[task] = stage_record(a, task, a.out)
             for variant in ("with", "without"):
-                cks[(task, variant)] = stage_train(a, task, variant, data, a.out)
+                cks[(task, variant)] = stage_train(a, task, variant, datas[task], a.out)
         for task in a.tasks:
             sig = C.TASK_SIGNAL[task]
             rows += [(task, cks[(task, "with")], f"learned, with {sig}"),
