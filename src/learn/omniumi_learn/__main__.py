@@ -144,6 +144,7 @@ COMMANDS = {
     "bench": ("inference time per chunk of a checkpoint", bench_main),
     "resolution": ("training and inference cost of the model per depth resolution",
                    resolution_main),
+    "standin": ("how much of the masked signal the w/o model's inputs still carry", None),
     "study": ("record, train and evaluate the 3 tasks x with/without models", None),
 }
 
@@ -164,6 +165,10 @@ def main(argv=None):
         from .train import main as train_main
 
         return train_main(rest)
+    if cmd == "standin":
+        from .standin import main as standin_main
+
+        return standin_main(rest)
     if cmd == "study":
         from .study import main as study_main
 

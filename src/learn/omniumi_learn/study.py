@@ -273,7 +273,7 @@ def main(argv=None):
         print(f"scripts/learn study: {e}", file=sys.stderr)
         return 1
     plot_curves(os.path.join(a.out, "loss_curves.png"), cks)
-    report = write_report(a, infos, cks, run_dir)
+    report = write_report(a, infos, cks, run_dir, datas)
     if a.export:
         for (task, variant), ck in cks.items():
             dst = os.path.join(a.export, f"{task}-{variant}")
@@ -285,7 +285,7 @@ def main(argv=None):
     return 0
 
 
-def write_report(a, infos, cks, run_dir):
+def write_report(a, infos, cks, run_dir, datas):
     out = ["# Learned-policy study", "",
            f"Demonstrations: the with-modality reference policy, seeds {a.train_seed}.. "
            f"(DART noise {NOISE}, noise seed {a.noise_seed}); evaluation: seeds "
@@ -310,6 +310,18 @@ def write_report(a, infos, cks, run_dir):
                    f"{timing['wall_s'] / 60:.1f} | {timing['samples_per_s']} | {loss} | "
                    f"{ms if ms is not None else '?'} |")
     out += ["", "Timing of a resumed model counts its last run only.", ""]
+    from .standin import analyse
+
+    out += ["What the w/o model's low-dimensional inputs still say about the masked signal "
+            "(`scripts/learn standin`: ridge on the other keys at t and t - 1, fitted on 80 % of "
+            "the successful demos, R^2 on the rest):", "",
+            "| task | masked | R^2 from all other inputs | best single input | its R^2 |",
+            "| --- | --- | --- | --- | --- |"]
+    for task in infos:
+        r = analyse(datas[task], task)
+        out.append(f"| {task} | {r['signal']} | {r['r2_all_inputs']} | {r['best_input']} | "
+                   f"{r['r2_best_input']} |")
+    out.append("")
     with open(os.path.join(run_dir, "summary.md")) as f:
         out.append(f.read())
     path = os.path.join(a.out, "results.md")
