@@ -148,19 +148,21 @@ add_test(NAME data.record_export_replay
 set_tests_properties(data.record_export_replay PROPERTIES LABELS integration
   ENVIRONMENT "OMNIUMI_DATA_DIR=${PROJECT_SOURCE_DIR}" PASS_REGULAR_EXPRESSION "datasets: ok")
 # Learned policies (src/learn/omniumi_learn on Debian's python3-torch): the unit tests through
-# pytest, and record -> train -> serve -> run end to end. Python is the subject, not our C++: the
-# smoke test is left out of the sanitizer build.
-add_test(NAME learn.unit
-  COMMAND ${omniumi_py} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/learn)
-set_tests_properties(learn.unit PROPERTIES LABELS unit
-  ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/src/learn;PYTHONDONTWRITEBYTECODE=1"
-  PASS_REGULAR_EXPRESSION "[0-9]+ passed" FAIL_REGULAR_EXPRESSION "[0-9]+ (failed|error)")
+# pytest, and record -> train -> serve -> run end to end. Python is the subject, not our C++: both
+# tests are left out of the sanitizer build (they run no code of ours that it instruments).
+# ctest runs them beside other tests: OpenMP threads that sleep rather than spin while they
+# wait share the cores (a training step under contention: 29 samples/s spinning, 232 passive).
 if(NOT OMNIUMI_SANITIZE)
+  add_test(NAME learn.unit
+    COMMAND ${omniumi_py} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/learn)
+  set_tests_properties(learn.unit PROPERTIES LABELS unit
+    ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/src/learn;PYTHONDONTWRITEBYTECODE=1;OMP_WAIT_POLICY=PASSIVE"
+    PASS_REGULAR_EXPRESSION "[0-9]+ passed" FAIL_REGULAR_EXPRESSION "[0-9]+ (failed|error)")
   add_test(NAME learn.smoke
     COMMAND ${omniumi_py} ${CMAKE_CURRENT_SOURCE_DIR}/learn/smoke_test.py $<TARGET_FILE:omniumi>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/learn_smoke)
   set_tests_properties(learn.smoke PROPERTIES LABELS integration TIMEOUT 300
-    ENVIRONMENT "OMNIUMI_DATA_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${PROJECT_BINARY_DIR}/python"
+    ENVIRONMENT "OMNIUMI_DATA_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${PROJECT_BINARY_DIR}/python;OMP_WAIT_POLICY=PASSIVE"
     PASS_REGULAR_EXPRESSION "learn.smoke: ok")
 endif()
 if(OMNIUMI_WITH_PYTHON)
