@@ -228,6 +228,9 @@ def main(argv=None):
     ap.add_argument("--steps", type=int, help="optimiser steps per model (default: the config's)")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--tiny", action="store_true", help="the tiny model (a quick trial)")
+    ap.add_argument("--no-eval", action="store_true",
+                    help="record and train only (the evaluation is the long stage: ~1 h on 2 "
+                         "cores when the learned policies run to their time limits)")
     ap.add_argument("--export", metavar="DIR",
                     help="copy the trained checkpoints (no optimiser state) to DIR/TASK-VARIANT")
     a = ap.parse_args(argv)
@@ -268,7 +271,7 @@ def main(argv=None):
                      (task, cks[(task, "without")], f"learned, w/o {sig}"),
                      (task, DEMONSTRATOR[task], "reference (the demonstrator)"),
                      (task, WITHOUT_REF[task], f"reference, w/o {sig}")]
-        run_dir = stage_eval(a, rows, a.out)
+        run_dir = None if a.no_eval else stage_eval(a, rows, a.out)
     except (RuntimeError, ValueError, OSError) as e:
         print(f"scripts/learn study: {e}", file=sys.stderr)
         return 1
@@ -318,12 +321,19 @@ def write_report(a, infos, cks, run_dir, datas):
             "| task | masked | R^2 from all other inputs | best single input | its R^2 |",
             "| --- | --- | --- | --- | --- |"]
     for task in infos:
-        r = analyse(datas[task], task)
+        try:
+            r = analyse(datas[task], task)
+        except ValueError as e:  # too few successful demos to fit and score
+            out.append(f"| {task} | {C.TASK_SIGNAL[task]} | - ({e}) | - | - |")
+            continue
         out.append(f"| {task} | {r['signal']} | {r['r2_all_inputs']} | {r['best_input']} | "
                    f"{r['r2_best_input']} |")
     out.append("")
-    with open(os.path.join(run_dir, "summary.md")) as f:
-        out.append(f.read())
+    if run_dir is None:
+        out.append("(not evaluated: --no-eval)")
+    else:
+        with open(os.path.join(run_dir, "summary.md")) as f:
+            out.append(f.read())
     path = os.path.join(a.out, "results.md")
     with open(path, "w") as f:
         f.write("\n".join(out) + "\n")
