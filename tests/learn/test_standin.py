@@ -1,5 +1,7 @@
 """The stand-in measurement (src/learn/omniumi_learn/standin.py) on synthetic datasets: a masked
 signal that is a function of the other inputs scores R^2 near 1, an independent one near 0."""
+import json
+
 import h5py
 import numpy as np
 import pytest
@@ -13,6 +15,8 @@ def write(path, f_int_of):
     rng = np.random.default_rng(0)
     with h5py.File(path, "w") as f:
         data = f.create_group("data")
+        data.attrs["omniumi_spec_version"] = 1
+        data.attrs["env_args"] = json.dumps({"env_name": "bottle_pick_place"})
         for i in range(10):
             d = data.create_group(f"demo_{i}")
             d.attrs["success"] = 1
@@ -21,6 +25,7 @@ def write(path, f_int_of):
             obs["tactile_z"] = obs["tactile_z"].reshape(t, 2, 16)
             cmd, width = obs["gripper_command"][:, 0], obs["gripper_width"][:, 0]
             obs["f_int"] = f_int_of(cmd, width, rng)[:, None]
+            d.create_dataset("actions", data=np.zeros((t, C.ACTION_DIM)))
             for k, v in obs.items():
                 d.create_dataset(f"obs/{k}", data=v)
 

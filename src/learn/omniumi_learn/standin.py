@@ -16,40 +16,37 @@ import sys
 import numpy as np
 
 from . import config as C
+from .data import Demos
 
 DERIVED = {"gripper_command - gripper_width": ("gripper_command", "gripper_width")}
 
 
 def load(path, task):
-    import h5py
-
+    """The successful demos through the learner's own loader (data.Demos: spec version, task,
+    finite values): the masked signal [N, w], the w/o model's inputs at t and t - 1 (the earlier
+    step repeated at a demo's start, as in training windows) and each sample's demo number."""
     sig = C.TASK_SIGNAL[task]
-    keys = [k for k, _ in C.LOWDIM_KEYS]
-    demos = []
-    with h5py.File(path, "r") as f:
-        data = f["data"]
-        for name in sorted(data, key=lambda n: int(n.split("_")[1])):
-            d = data[name]
-            if not int(d.attrs["success"]):
-                continue
-            obs = {k: np.asarray(d["obs"][k], np.float64).reshape(d["obs"][k].shape[0], -1)
-                   for k in keys}
-            demos.append(obs)
-    if len(demos) < 5:
-        raise ValueError(f"{path}: {len(demos)} successful demos; need at least 5")
-    return sig, [k for k in keys if k != sig], demos
-
-
-def features(obs, inputs):
-    cur = [obs[k] for k in inputs]
-    names = [f"{k}[{i}]" for k in inputs for i in range(obs[k].shape[1])]
+    cfg = C.preset(task, "with")
+    cfg["image"] = ""
+    demos = Demos(path, cfg)
+    if demos.demos < 5:
+        raise ValueError(f"{path}: {demos.demos} successful demos; need at least 5")
+    keys = C.lowdim_keys(cfg)
+    bounds = np.cumsum([0] + [C.LOWDIM_WIDTH[k] for k in keys])
+    col = {k: demos.lowdim[:, bounds[i]:bounds[i + 1]].astype(np.float64)
+           for i, k in enumerate(keys)}
+    inputs = [k for k in keys if k != sig]
+    cur = [col[k] for k in inputs]
+    names = [f"{k}[{i}]" for k in inputs for i in range(C.LOWDIM_WIDTH[k])]
     for n, (a, b) in DERIVED.items():
         if a in inputs and b in inputs:
-            cur.append(obs[a] - obs[b])
+            cur.append(col[a] - col[b])
             names.append(n)
     x = np.concatenate(cur, axis=1)
-    prev = np.concatenate([x[:1], x[:-1]], axis=0)  # the window's earlier step
-    return np.concatenate([x, prev], axis=1), names
+    idx = np.arange(len(demos))
+    prev = demos.windows(idx, 2, 1)[0][:, 0]
+    demo_of = np.unique(demos.first, return_inverse=True)[1]
+    return sig, np.concatenate([x, x[prev]], axis=1), names, col[sig], demo_of, demos.demos
 
 
 def r2(y, p):
@@ -58,15 +55,10 @@ def r2(y, p):
 
 
 def analyse(path, task, ridge=1e-3):
-    sig, inputs, demos = load(path, task)
-    split = int(round(0.8 * len(demos)))
-    xs, ys, names = [], [], None
-    for obs in demos:
-        x, names = features(obs, inputs)
-        xs.append(x)
-        ys.append(obs[sig])
-    xtr, ytr = np.concatenate(xs[:split]), np.concatenate(ys[:split])
-    xte, yte = np.concatenate(xs[split:]), np.concatenate(ys[split:])
+    sig, x, names, y, demo_of, n_demos = load(path, task)
+    split = int(round(0.8 * n_demos))
+    train = demo_of < split
+    xtr, ytr, xte, yte = x[train], y[train], x[~train], y[~train]
     mu, sd = xtr.mean(axis=0), xtr.std(axis=0)
     sd[sd < 1e-12] = 1.0
     ztr, zte = (xtr - mu) / sd, (xte - mu) / sd
@@ -78,15 +70,11 @@ def analyse(path, task, ridge=1e-3):
     u = np.linalg.svd(ytr - ymu, full_matrices=False)[2][0]
     ptr, pte = (ytr - ymu) @ u, (yte - ymu) @ u
     best = (None, -np.inf)
-    n_cur = len(names)
-    for j in range(n_cur):  # current step only: a named channel
-        c = np.polyfit(xtr[:, j], ptr, 1) if np.ptp(xtr[:, j]) > 0 else None
-        if c is None:
-            continue
-        s = r2(pte[:, None], np.polyval(c, xte[:, j])[:, None])
-        if s > best[1]:
-            best = (names[j], s)
-    return {"task": task, "signal": sig, "demos_fit": split, "demos_scored": len(demos) - split,
+    for j, name in enumerate(names):  # the current step's channels
+        if np.ptp(xtr[:, j]) > 0:
+            s = r2(pte[:, None], np.polyval(np.polyfit(xtr[:, j], ptr, 1), xte[:, j])[:, None])
+            best = max(best, (name, s), key=lambda b: b[1])
+    return {"task": task, "signal": sig, "demos_fit": split, "demos_scored": n_demos - split,
             "samples_scored": int(len(yte)), "r2_all_inputs": round(full, 3),
             "best_input": best[0], "r2_best_input": round(best[1], 3)}
 
@@ -103,7 +91,7 @@ def main(argv=None):
     try:
         res = analyse(a.data, a.task)
     except (OSError, KeyError, ValueError) as e:
-        print(f"omniumi_learn standin: {a.data}: {e}", file=sys.stderr)
+        print(f"omniumi_learn standin: {e}", file=sys.stderr)
         return 2
     if a.json:
         print(json.dumps(res))
