@@ -246,8 +246,13 @@ TEST(RobotModel, ArmPayloadIsOnTheFlange) {
 
 class BadUrdf : public ::testing::Test {
  protected:
+  // ctest runs each test in its own process, side by side: the file is named after the test and
+  // the process so that two tests never write the same path.
   std::string Write(const std::string& text) {
-    const std::string path = ::testing::TempDir() + "/bad_" + std::to_string(counter_++) + ".urdf";
+    const std::string path = ::testing::TempDir() + "/bad_" +
+                             ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
+                             std::to_string(::getpid()) + "_" + std::to_string(counter_++) +
+                             ".urdf";
     std::ofstream(path) << text;
     return path;
   }
