@@ -13,12 +13,14 @@ import csv
 import json
 import os
 import shutil
-import socket
 import subprocess
 import sys
 
 import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from free_port import free_port  # noqa: E402
 
 TRAIN_SEED = 900000  # the training range starts here; evaluation seeds are below 100000
 
@@ -37,14 +39,6 @@ def same_checkpoint(a, b):
         with open(os.path.join(a, n), "rb") as fa, open(os.path.join(b, n), "rb") as fb:
             assert fa.read() == fb.read(), f"{a}/{n} and {b}/{n} differ"
     return names
-
-
-def free_port():
-    s = socket.socket()
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
 
 
 def main(omniumi, repo, outdir):
