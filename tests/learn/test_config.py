@@ -35,6 +35,7 @@ def test_tiny_presets_differ_in_the_mask_alone_too():
     ({"batch": 3}, "unknown config key 'batch'"),
     ({"steps": True}, "'steps': expected int"),
     ({"image": "rgb"}, "config 'image'"),
+    ({"prediction": "v"}, "config 'prediction': expected 'epsilon' or 'sample'"),
 ])
 def test_bad_configs_name_the_key(tmp_path, change, message):
     cfg = C.preset("nested_cup_release", "with")

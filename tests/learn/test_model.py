@@ -58,3 +58,38 @@ def test_resolution_table_and_bad_factors(capsys):
     assert params[1] > params[0]
     assert main(["resolution", "--factors", "7"]) == 2  # does not divide 240 x 320
     assert main(["resolution", "--factors", "a,b"]) == 2
+
+
+def test_the_unet_learns_the_identity_of_the_last_diffusion_step():
+    # At the last step the noisy chunk is the noise itself, so predicting the noise is the
+    # identity. With the first level's skip unused (Chi et al.'s network) the same 100 steps left
+    # 0.56 of the variance; with it, 0.19 (measured when the skip was added).
+    from omniumi_learn.model import ConditionalUnet1D
+
+    torch.manual_seed(0)
+    u = ConditionalUnet1D(13, 8, [32, 64, 128], 16, 5, 4)
+    opt = torch.optim.AdamW(u.parameters(), lr=1e-3)
+    g = torch.Generator().manual_seed(0)
+    for _ in range(101):
+        x = torch.randn(32, 16, 13, generator=g)
+        loss = torch.nn.functional.mse_loss(u(x, torch.full((32,), 99), torch.zeros(32, 8)), x)
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+    assert loss.item() < 0.3
+
+
+def test_sample_prediction_trains_on_the_actions():
+    cfg = C.preset("bottle_pick_place", "with", tiny=True, prediction="sample")
+    torch.manual_seed(0)
+    m = DiffusionPolicy(cfg, (48, 64))
+    low = torch.randn(4, cfg["obs_horizon"], m.lowdim)
+    img = torch.randn(4, cfg["obs_horizon"], 48, 64)
+    act = torch.zeros(4, cfg["pred_horizon"], 13)
+    # A U-Net whose output is zero predicts these all-zero actions exactly: loss 0 for "sample",
+    # the noise's variance (about 1) for "epsilon".
+    for p in m.unet.final[-1].parameters():
+        torch.nn.init.zeros_(p)
+    assert m.loss(low, img, act, torch.Generator().manual_seed(0)).item() == 0.0
+    m.cfg = dict(cfg, prediction="epsilon")
+    assert m.loss(low, img, act, torch.Generator().manual_seed(0)).item() > 0.5

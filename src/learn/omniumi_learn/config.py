@@ -40,15 +40,16 @@ DEFAULTS = {
     "image_max_m": 1.5,  # depth clipped to [0, max] before scaling to [-1, 1]
     "image_channels": [16, 32, 64, 64],  # CNN, stride 2 each
     "image_feature": 64,
-    "down_dims": [32, 64, 128],  # 1-D U-Net widths (1.6 M parameters with the CNN)
+    "down_dims": [32, 64, 128],  # 1-D U-Net widths (1.69 M parameters with the CNN)
     "diffusion_step_embed": 64,
     "kernel_size": 5,
     "n_groups": 8,
     "train_timesteps": 100,  # DDPM, squared-cosine schedule
     "inference_steps": 16,  # DDIM, eta = 0
+    "prediction": "sample",  # what the U-Net predicts: "sample" (x0) or "epsilon" (the noise)
     "batch_size": 64,
-    "steps": 4000,  # optimiser steps (the budget: ~7 min on 2 cores)
-    "lr": 1e-4,
+    "steps": 4000,  # optimiser steps (the budget: ~15 min on 2 cores)
+    "lr": 1e-3,
     "weight_decay": 1e-6,
     "warmup_steps": 200,
     "ema_max_decay": 0.999,
@@ -103,6 +104,9 @@ def validate(cfg):
     for k in cfg["lowdim_keys"] + cfg["mask"]:
         if k not in LOWDIM_WIDTH and k not in IMAGE_KEYS:
             raise ConfigError(f"config: unknown observation key '{k}'")
+    if cfg["prediction"] not in ("epsilon", "sample"):
+        raise ConfigError(f"config 'prediction': expected 'epsilon' or 'sample', got "
+                          f"{cfg['prediction']!r}")
     if cfg["image"] not in ("",) + IMAGE_KEYS:
         raise ConfigError(f"config 'image': expected '' or one of {IMAGE_KEYS}, got {cfg['image']!r}")
     positive = ("obs_horizon", "pred_horizon", "exec_steps", "image_downsample", "image_feature",

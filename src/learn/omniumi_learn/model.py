@@ -70,13 +70,19 @@ class ConditionalUnet1D(nn.Module):
                                   CondResBlock1D(mid, mid, cdim, k, groups)])
         self.up = nn.ModuleList()
         # Every level but the deepest halves the length on the way down and doubles it on the
-        # way up (the first level's skip goes unused, as in Chi et al.'s network).
+        # way up.
         for a, b in reversed(pairs[1:]):
             self.up.append(nn.ModuleList([
                 CondResBlock1D(2 * b, a, cdim, k, groups), CondResBlock1D(a, a, cdim, k, groups),
                 nn.ConvTranspose1d(a, a, 4, 2, 1)]))
-        self.final = nn.Sequential(Conv1dBlock(down_dims[0], down_dims[0], k, groups),
-                                   nn.Conv1d(down_dims[0], action_dim, 1))
+        # Chi et al.'s network leaves the first level's skip unused, so every row of the output
+        # comes through the half-length levels; that network took ~10x the steps to learn even
+        # the identity that the last diffusion step asks for (docs/learning.md). Here the first
+        # level's features join again at full length.
+        d0 = down_dims[0]
+        self.top = nn.ModuleList([CondResBlock1D(2 * d0, d0, cdim, k, groups),
+                                  CondResBlock1D(d0, d0, cdim, k, groups)])
+        self.final = nn.Sequential(Conv1dBlock(d0, d0, k, groups), nn.Conv1d(d0, action_dim, 1))
 
     def forward(self, x, t, cond):
         """x [B, Tp, A] noisy chunk, t [B] diffusion step, cond [B, cond_dim] -> noise [B, Tp, A]."""
@@ -92,6 +98,8 @@ class ConditionalUnet1D(nn.Module):
         for r1, r2, up in self.up:
             x = torch.cat([x, skips.pop()], dim=1)
             x = up(r2(r1(x, c), c))
+        x = torch.cat([x, skips.pop()], dim=1)
+        x = self.top[1](self.top[0](x, c), c)
         return self.final(x).transpose(1, 2)
 
 
@@ -128,6 +136,7 @@ class DiffusionPolicy(nn.Module):
                                         cfg["image_feature"], g)
             feat = cfg["image_feature"]
         cond_dim = cfg["obs_horizon"] * (feat + self.lowdim)
+        self.cond_dim = cond_dim
         self.unet = ConditionalUnet1D(C.ACTION_DIM, cond_dim, cfg["down_dims"],
                                       cfg["diffusion_step_embed"], cfg["kernel_size"], g)
         T = cfg["train_timesteps"]
@@ -155,7 +164,8 @@ class DiffusionPolicy(nn.Module):
         t = torch.randint(0, self.cfg["train_timesteps"], (b,), generator=generator)
         ac = self.alphas_cumprod[t][:, None, None]
         noisy = ac.sqrt() * actions + (1 - ac).sqrt() * noise
-        return nn.functional.mse_loss(self.unet(noisy, t, cond), noise)
+        target = noise if self.cfg["prediction"] == "epsilon" else actions
+        return nn.functional.mse_loss(self.unet(noisy, t, cond), target)
 
     @torch.no_grad()
     def sample(self, lowdim, image, generator):
@@ -167,10 +177,14 @@ class DiffusionPolicy(nn.Module):
         steps = [(T // S) * i for i in reversed(range(S))]
         ac = self.alphas_cumprod
         for j, t in enumerate(steps):
-            eps = self.unet(x, torch.full((b,), t, dtype=torch.long), cond)
+            out = self.unet(x, torch.full((b,), t, dtype=torch.long), cond)
             a_t = ac[t]
             a_prev = ac[steps[j + 1]] if j + 1 < len(steps) else torch.tensor(1.0)
-            x0 = ((x - (1 - a_t).sqrt() * eps) / a_t.sqrt()).clamp(-1.0, 1.0)
+            if self.cfg["prediction"] == "epsilon":
+                x0 = (x - (1 - a_t).sqrt() * out) / a_t.sqrt()
+            else:
+                x0 = out
+            x0 = x0.clamp(-1.0, 1.0)
             eps = (x - a_t.sqrt() * x0) / (1 - a_t).sqrt()
             x = a_prev.sqrt() * x0 + (1 - a_prev).sqrt() * eps
         return x
