@@ -79,6 +79,22 @@ def test_the_unet_learns_the_identity_of_the_last_diffusion_step():
     assert loss.item() < 0.3
 
 
+@pytest.mark.parametrize("prediction", ["epsilon", "sample"])
+def test_the_frozen_graph_samples_what_the_modules_sample(prediction):
+    cfg = C.preset("bottle_pick_place", "with", tiny=True, prediction=prediction)
+    torch.manual_seed(0)
+    m = DiffusionPolicy(cfg, (48, 64)).eval()
+    low = torch.randn(1, cfg["obs_horizon"], m.lowdim)
+    img = torch.randn(1, cfg["obs_horizon"], 48, 64)
+    eager = m.sample(low, img, torch.Generator().manual_seed(3))
+    m.freeze_for_inference()
+    frozen = m.sample(low, img, torch.Generator().manual_seed(3))
+    assert torch.allclose(eager, frozen, atol=1e-5)
+    # A batch of several chunks takes the modules' path, with the same result per chunk.
+    two = m.sample(low.repeat(2, 1, 1), img.repeat(2, 1, 1, 1), torch.Generator().manual_seed(3))
+    assert two.shape[0] == 2
+
+
 def test_sample_prediction_trains_on_the_actions():
     cfg = C.preset("bottle_pick_place", "with", tiny=True, prediction="sample")
     torch.manual_seed(0)

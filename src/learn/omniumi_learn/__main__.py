@@ -33,12 +33,14 @@ def bench_main(argv):
     ap.add_argument("--checkpoint", required=True)
     ap.add_argument("--threads", type=int, default=1, help="torch threads (default 1: one core)")
     ap.add_argument("--chunks", type=int, default=50)
+    ap.add_argument("--eager", action="store_true",
+                    help="run the U-Net as Python modules, not the frozen graph serving uses")
     a = ap.parse_args(argv)
     if a.threads < 1 or a.chunks < 1:
         print("omniumi_learn bench: --threads and --chunks must be at least 1", file=sys.stderr)
         return 2
     try:
-        ck = Checkpoint(a.checkpoint, threads=a.threads)
+        ck = Checkpoint(a.checkpoint, threads=a.threads, frozen=not a.eager)
     except CheckpointError as e:
         print(f"omniumi_learn bench: {e}", file=sys.stderr)
         return 2
@@ -60,7 +62,8 @@ def bench_main(argv):
         times.append(time.perf_counter() - t0)
     t = np.array(times) * 1e3
     print(f"bench: {a.checkpoint}: {ck.meta['parameters']} parameters, "
-          f"{ck.cfg['inference_steps']} DDIM steps, {a.threads} thread(s): "
+          f"{ck.cfg['inference_steps']} DDIM steps, {'eager' if a.eager else 'frozen graph'}, "
+          f"{a.threads} thread(s): "
           f"median {np.median(t):.1f} ms per chunk (p90 {np.percentile(t, 90):.1f} ms, "
           f"{a.chunks} chunks)")
     return 0

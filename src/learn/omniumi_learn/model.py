@@ -2,6 +2,7 @@
 Diffusion Policy, as UMI and OmniUMI use it) with the observation encoding as FiLM conditioning,
 a small CNN for the depth image trained from scratch, DDPM training and DDIM inference."""
 import math
+import warnings
 
 import torch
 from torch import nn
@@ -147,6 +148,20 @@ class DiffusionPolicy(nn.Module):
                              dtype=torch.float64)
         self.register_buffer("alphas_cumprod", torch.cumprod(1 - betas, 0).float(),
                              persistent=False)
+        self._frozen_unet = None
+
+    def freeze_for_inference(self):
+        """Trace the U-Net for one chunk at a time and freeze the graph (weights folded in as
+        constants): per DDIM step it skips the Python modules' dispatch, which on small 1-D
+        signals is most of the time (docs/learning.md). `sample` uses it for batches of 1."""
+        self.eval()
+        x = torch.zeros(1, self.cfg["pred_horizon"], C.ACTION_DIM)
+        t = torch.zeros(1, dtype=torch.long)
+        c = torch.zeros(1, self.cond_dim)
+        with torch.no_grad(), warnings.catch_warnings():
+            # GroupNorm checks its input's size in Python; the sizes are fixed here.
+            warnings.simplefilter("ignore", torch.jit.TracerWarning)
+            self._frozen_unet = torch.jit.freeze(torch.jit.trace(self.unet, (x, t, c)))
 
     def condition(self, lowdim, image):
         """lowdim [B, To, D] and image [B, To, h, w] (normalised) -> [B, cond_dim]."""
@@ -176,8 +191,9 @@ class DiffusionPolicy(nn.Module):
         x = torch.randn((b, self.cfg["pred_horizon"], C.ACTION_DIM), generator=generator)
         steps = [(T // S) * i for i in reversed(range(S))]
         ac = self.alphas_cumprod
+        unet = self._frozen_unet if (self._frozen_unet is not None and b == 1) else self.unet
         for j, t in enumerate(steps):
-            out = self.unet(x, torch.full((b,), t, dtype=torch.long), cond)
+            out = unet(x, torch.full((b,), t, dtype=torch.long), cond)
             a_t = ac[t]
             a_prev = ac[steps[j + 1]] if j + 1 < len(steps) else torch.tensor(1.0)
             if self.cfg["prediction"] == "epsilon":

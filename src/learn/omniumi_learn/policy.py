@@ -22,7 +22,7 @@ class CheckpointError(ValueError):
 class Checkpoint:
     """The model of a checkpoint directory, loaded once and shared by every episode."""
 
-    def __init__(self, path, threads=1):
+    def __init__(self, path, threads=1, frozen=True):
         self.path = path
         need = ("config.json", "normalizer.json", "meta.json", "weights.pt")
         for n in need:
@@ -53,6 +53,8 @@ class Checkpoint:
             raise CheckpointError(f"{path}/weights.pt: cannot load ({type(e).__name__}: "
                                   f"{str(e).splitlines()[0] if str(e) else ''})") from None
         self.model.eval()
+        if frozen:
+            self.model.freeze_for_inference()
 
     def needs(self):
         """Spec options an episode must have on for this model (e.g. depth=1, tactile_z=1)."""
