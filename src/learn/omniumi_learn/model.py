@@ -77,8 +77,8 @@ class ConditionalUnet1D(nn.Module):
                 CondResBlock1D(2 * b, a, cdim, k, groups), CondResBlock1D(a, a, cdim, k, groups),
                 nn.ConvTranspose1d(a, a, 4, 2, 1)]))
         # Chi et al.'s network leaves the first level's skip unused, so every row of the output
-        # comes through the half-length levels; that network took ~10x the steps to learn even
-        # the identity that the last diffusion step asks for (docs/learning.md). Here the first
+        # comes through the half-length levels; that network took about 3x the steps to learn
+        # even the identity that the last diffusion step asks for (docs/learning.md). Here the first
         # level's features join again at full length.
         d0 = down_dims[0]
         self.top = nn.ModuleList([CondResBlock1D(2 * d0, d0, cdim, k, groups),
@@ -86,7 +86,8 @@ class ConditionalUnet1D(nn.Module):
         self.final = nn.Sequential(Conv1dBlock(d0, d0, k, groups), nn.Conv1d(d0, action_dim, 1))
 
     def forward(self, x, t, cond):
-        """x [B, Tp, A] noisy chunk, t [B] diffusion step, cond [B, cond_dim] -> noise [B, Tp, A]."""
+        """x [B, Tp, A] noisy chunk, t [B] diffusion step, cond [B, cond_dim] -> [B, Tp, A]:
+        the noise or the clean chunk, as the config's 'prediction' says."""
         x = x.transpose(1, 2)
         c = torch.cat([self.step_encoder(t), cond], dim=-1)
         skips = []

@@ -107,7 +107,7 @@ def make_batch(demos, norm, cfg, idx):
     return low, img, act
 
 
-def plot_loss(path, rows, title):
+def plot_loss(path, rows, title, ylabel):
     import matplotlib
 
     matplotlib.use("Agg")
@@ -118,7 +118,7 @@ def plot_loss(path, rows, title):
     ax.plot(steps, [r[1] for r in rows], lw=1.2, label="training loss (mean over the interval)")
     ax.set_yscale("log")
     ax.set_xlabel("optimiser step")
-    ax.set_ylabel("noise-prediction MSE")
+    ax.set_ylabel(ylabel)
     ax.set_title(title, fontsize=9)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
@@ -211,7 +211,9 @@ def train(data_path, cfg, out, threads=2, resume=False, stop_at=None, log=print)
         write_atomic(os.path.join(out, "loss.csv"), text.getvalue())
         if rows:
             plot_loss(os.path.join(out, "loss.png"), rows,
-                      f"{demos.task}, mask {cfg['mask'] or 'none'}: {step} steps")
+                      f"{demos.task}, mask {cfg['mask'] or 'none'}: {step} steps",
+                      "noise-prediction MSE" if cfg["prediction"] == "epsilon"
+                      else "clean-chunk (x0) MSE, normalised")
 
     model.train()
     end = cfg["steps"] if stop_at is None else min(cfg["steps"], stop_at)
