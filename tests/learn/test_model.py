@@ -90,7 +90,7 @@ def test_the_frozen_graph_samples_what_the_modules_sample(prediction):
     m.freeze_for_inference()
     frozen = m.sample(low, img, torch.Generator().manual_seed(3))
     assert torch.allclose(eager, frozen, atol=1e-5)
-    # A batch of several chunks takes the modules' path, with the same result per chunk.
+    # A batch of several chunks takes the modules' path (the graph is traced for one).
     two = m.sample(low.repeat(2, 1, 1), img.repeat(2, 1, 1, 1), torch.Generator().manual_seed(3))
     assert two.shape[0] == 2
 
