@@ -29,6 +29,7 @@ NOISE = {"pos": 0.002, "width": 0.0003, "rot": 0.0, "tau": 0.5}
 RECORD_ORDER = ("whiteboard_erase", "bottle_pick_place", "nested_cup_release")
 FILES_TO_EXPORT = ("config.json", "normalizer.json", "meta.json", "weights.pt", "loss.csv",
                    "loss.png", "timing.json")
+TRAIN_THREADS = 1  # torch threads per model
 
 
 def key_of(obj):
@@ -97,7 +98,10 @@ def stage_train(a, task, variant, data, out):
     if a.steps:
         cfg["steps"] = a.steps
     ck = os.path.join(out, "checkpoints", f"{task}-{variant}")
-    key = key_of({"dataset": file_sha256(data), "config": cfg, "threads": a.threads})
+    # Each model trains on one torch thread (the models train side by side, one per core: one
+    # thread per model is faster per core than two, and the checkpoint bytes depend on the
+    # thread count, so the key names it).
+    key = key_of({"dataset": file_sha256(data), "config": cfg, "threads": TRAIN_THREADS})
     keyfile = os.path.join(ck, "study.key")
     done = os.path.join(ck, "timing.json")
     resume = False
@@ -118,16 +122,26 @@ def stage_train(a, task, variant, data, out):
     log(f"train {task}-{variant}: mask {cfg['mask'] or 'none'}, {cfg['steps']} steps" +
         (" (resuming)" if resume else ""))
     cmd = [sys.executable, "-m", "omniumi_learn", "train", "--data", data, "--out", ck,
-           "--config", os.path.join(ck, "study-config.json"), "--threads", str(a.threads)]
+           "--config", os.path.join(ck, "study-config.json"), "--threads", str(TRAIN_THREADS)]
     with open(os.path.join(ck, "study-config.json"), "w") as f:
         f.write(C.dumps(cfg))
     if resume:
         cmd.append("--resume")
     env = dict(os.environ, PYTHONPATH=os.path.join(REPO, "src", "learn"))
-    # progress lines go to the terminal as they come
-    p = subprocess.run(cmd, env=env)
+    # Progress lines go to the terminal as they come, named by model (several train at once),
+    # and to the checkpoint's train.log.
+    name = f"{task}-{variant}"
+    with open(os.path.join(ck, "train.log"), "a") as logf, subprocess.Popen(
+            cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True) as p:
+        tail = []
+        for line in p.stdout:
+            logf.write(line)
+            logf.flush()
+            tail = (tail + [line.rstrip()])[-5:]
+            print(f"{name}: {line.rstrip()}", flush=True)
     if p.returncode != 0:
-        raise RuntimeError(f"training {task}-{variant} failed (exit {p.returncode})")
+        raise RuntimeError(f"training {name} failed (exit {p.returncode}):\n  " +
+                           "\n  ".join(tail))
     return ck
 
 
@@ -201,7 +215,8 @@ def plot_curves(path, cks):
         ax.set_xlabel("optimiser step")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
-    axes[0][0].set_ylabel("noise-prediction MSE")
+    pred = C.preset(tasks[0], "with", tiny=False).get("prediction", "sample")
+    axes[0][0].set_ylabel("x0 MSE" if pred == "sample" else "noise-prediction MSE")
     fig.tight_layout()
     fig.savefig(path, metadata={"Software": None})
     plt.close(fig)
@@ -262,9 +277,12 @@ def main(argv=None):
             for task in order:
                 datas[task], infos[task] = futures[task].result()
         infos = {t: infos[t] for t in a.tasks}
-        for task in a.tasks:
-            for variant in ("with", "without"):
-                cks[(task, variant)] = stage_train(a, task, variant, datas[task], a.out)
+        # The models train side by side, one per core (--threads of them at once).
+        with ThreadPoolExecutor(max_workers=a.threads) as pool:
+            futures = {(t, v): pool.submit(stage_train, a, t, v, datas[t], a.out)
+                       for t in a.tasks for v in ("with", "without")}
+            for k, f in futures.items():
+                cks[k] = f.result()
         for task in a.tasks:
             sig = C.TASK_SIGNAL[task]
             rows += [(task, cks[(task, "with")], f"learned, with {sig}"),
