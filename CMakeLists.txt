@@ -27,7 +27,11 @@ option(OMNIUMI_WITH_PYTHON "Build the Python module (build/python/omniumi*.so)"
        ${omniumi_python_default})
 
 if(OMNIUMI_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # -O1 and line tables only (-g1, what the sanitizers' stack traces need), after the build
+  # type's -O2 -g: the sanitized build compiles in less than half the time (src/apps/cli.cc:
+  # 248 s -> 118 s), which is most of .ci/run's wall time.
+  add_compile_options(-O1 -g1 -fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
