@@ -1,5 +1,7 @@
 # The paper's three task tables (Sec. 4.3): each task's reference policy with its modality and
-# the one without it, 50 episodes each under the task's default randomisation.
+# the one without it, then the learned diffusion policies trained with and without it
+# (models/policies, scripts/learn study), 50 episodes each under the task's default
+# randomisation.
 #   omniumi bench --suite paper          (scripts/bench runs it and prints the tables)
 # Episode k of every row runs seed `seed + k`: the policies meet the same randomisations.
 name: paper
@@ -22,3 +24,18 @@ rows:
     min_success: 0.9
   - task: nested_cup_release
     policy: ref-no-tactile
+  - task: bottle_pick_place
+    policy: models/policies/bottle_pick_place-with
+    min_success: 0.9
+  - task: bottle_pick_place
+    policy: models/policies/bottle_pick_place-without
+  - task: whiteboard_erase
+    policy: models/policies/whiteboard_erase-with
+    min_success: 0.9
+  - task: whiteboard_erase
+    policy: models/policies/whiteboard_erase-without
+  - task: nested_cup_release
+    policy: models/policies/nested_cup_release-with
+    min_success: 0.9
+  - task: nested_cup_release
+    policy: models/policies/nested_cup_release-without

@@ -36,11 +36,12 @@ void ExpectError(const std::string& text, const std::string& needle) {
 TEST(Suite, ShippedSuitesLoad) {
   const Suite paper = LoadSuite("paper");
   EXPECT_EQ(paper.name, "paper");
-  ASSERT_EQ(paper.rows.size(), 6u);
-  EXPECT_EQ(paper.total_episodes(), 300);
+  ASSERT_EQ(paper.rows.size(), 12u);  // 6 reference rows, then the 6 learned checkpoints
+  EXPECT_EQ(paper.total_episodes(), 600);
   EXPECT_EQ(paper.rows[0].key(), "bottle_pick_place/ref-grasp-force");
+  EXPECT_EQ(paper.rows[6].key(), "bottle_pick_place/models/policies/bottle_pick_place-with");
   const Suite ci = LoadSuite("ci");
-  EXPECT_EQ(ci.rows.size(), 6u);
+  EXPECT_EQ(ci.rows.size(), 9u);
   EXPECT_LT(ci.total_episodes(), 60);
   const auto names = ListSuites();
   EXPECT_NE(std::find(names.begin(), names.end(), "ci"), names.end());
@@ -123,14 +124,18 @@ TEST(Suite, TextThatIsNotUtf8AndEpisodeCountsBeyondTheBoundAreRefused) {
 TEST(Suite, OverridesApplyToTheRowsThatHaveTheKey) {
   Suite s = LoadSuite("ci");
   SuiteOverrides o;
-  o.params = {"grasp_force_N=5"};  // the bottle's and the eraser's grasp, not the cups'
+  // The bottle's and the eraser's grasp in the reference policies: not the cups', and not a
+  // learned policy's (a checkpoint has no such parameter).
+  o.params = {"grasp_force_N=5"};
   o.episodes = 2;
   ApplyOverrides(&s, o);
   for (const auto& r : s.rows) {
     EXPECT_EQ(r.episodes, 2);
     const bool has =
         std::find(r.params.begin(), r.params.end(), "grasp_force_N=5") != r.params.end();
-    EXPECT_EQ(has, r.policy == "ref-grasp-force" || r.task == "whiteboard_erase") << r.key();
+    EXPECT_EQ(has, r.policy == "ref-grasp-force" || r.policy == "ref-wrench" ||
+                       r.policy == "ref-no-wrench")
+        << r.key();
   }
   Suite t = LoadSuite("ci");
   SuiteOverrides bad;
@@ -142,7 +147,7 @@ TEST(Suite, OverridesApplyToTheRowsThatHaveTheKey) {
   SuiteOverrides only;
   only.only = "nested_cup";
   ApplyOverrides(&t, only);
-  EXPECT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.rows.size(), 3u);
   SuiteOverrides none;
   none.only = "nothing matches this";
   EXPECT_THROW(ApplyOverrides(&t, none), core::UserError);
