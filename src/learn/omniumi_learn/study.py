@@ -308,9 +308,11 @@ def main(argv=None):
 
 def write_report(a, infos, cks, run_dir, datas):
     out = ["# Learned-policy study", "",
-           f"Demonstrations: the with-modality reference policy, seeds {a.train_seed}.. "
-           f"(DART noise {NOISE}, noise seed {a.noise_seed}); evaluation: seeds "
-           f"{a.eval_seed}..{a.eval_seed + a.eval_episodes - 1}.", "",
+           f"Demonstrations: the with-modality reference policy, seeds {a.train_seed}.."
+           f"{a.train_seed + a.demos - 1} (DART noise {NOISE}, noise seed {a.noise_seed}); "
+           "evaluation: " + ("not run (--no-eval)" if run_dir is None else
+                             f"seeds {a.eval_seed}..{a.eval_seed + a.eval_episodes - 1}") + ".",
+           "",
            "| task | demos recorded | successful (used) | samples | dataset MB | record s |",
            "| --- | --- | --- | --- | --- | --- |"]
     for task, i in infos.items():
