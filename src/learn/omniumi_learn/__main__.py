@@ -148,6 +148,7 @@ COMMANDS = {
     "resolution": ("training and inference cost of the model per depth resolution",
                    resolution_main),
     "standin": ("how much of the masked signal the w/o model's inputs still carry", None),
+    "openloop": ("a checkpoint's chunks against recorded demonstrations, open loop", None),
     "study": ("record, train and evaluate the 3 tasks x with/without models", None),
 }
 
@@ -172,6 +173,10 @@ def main(argv=None):
         from .standin import main as standin_main
 
         return standin_main(rest)
+    if cmd == "openloop":
+        from .openloop import main as openloop_main
+
+        return openloop_main(rest)
     if cmd == "study":
         from .study import main as study_main
 
