@@ -19,6 +19,7 @@ import numpy as np
 
 from .data import DataError, Demos
 from .policy import Checkpoint, CheckpointError
+from .train import make_batch
 
 GROUPS = (("position mm", slice(0, 3), 1000.0), ("z mm", slice(2, 3), 1000.0),
           ("force N", slice(9, 12), 1.0), ("width mm", slice(12, 13), 1000.0))
@@ -33,21 +34,19 @@ def evaluate(ck, demos, samples, seed=0, batch=32):
     errs = []
     for s in range(0, len(idx), batch):
         part = idx[s:s + batch]
-        o, a = demos.windows(part, cfg["obs_horizon"], cfg["pred_horizon"])
-        low = torch.from_numpy(ck.norm.encode("lowdim", demos.lowdim[o]))
-        img = None
-        if demos.image is not None:
-            img = torch.from_numpy(ck.norm.image(demos.image[o]))
+        # The training batch of these samples (train.make_batch): the model's inputs and the
+        # recorded chunk, both as training sees them.
+        low, img, act = make_batch(demos, ck.norm, cfg, part)
         with torch.no_grad():
             pred = ck.model.sample(low, img, g).numpy()
-        pred = ck.norm.decode("action", pred)
-        errs.append(np.abs(pred - demos.actions[a]))
+        errs.append(np.abs(ck.norm.decode("action", pred) - ck.norm.decode("action", act.numpy())))
     e = np.concatenate(errs)  # [B, Tp, 13]
     out = {"samples": int(len(idx)), "demos": int(demos.demos)}
     for name, sl, scale in GROUPS:
         # per row: the Euclidean error of the group (one number for position, force)
         v = np.linalg.norm(e[:, :, sl], axis=2).ravel() * scale
-        out[name] = {"mean": round(float(v.mean()), 3), "p90": round(float(np.percentile(v, 90)), 3)}
+        out[name] = {"mean": round(float(v.mean()), 3),
+                     "p90": round(float(np.percentile(v, 90)), 3)}
     return out
 
 
