@@ -23,6 +23,7 @@
 #include "bench/report.h"
 #include "bench/runner.h"
 #include "bench/suite.h"
+#include "bench/sweep.h"
 #include "core/status.h"
 #include "sim/model.h"
 #include "sim/physics_state.h"
@@ -231,8 +232,8 @@ void WriteHtmlReport(const fs::path& dir, const json& suite_json, const json& su
   WriteFileAtomically("--out", dir / "report.html", bench::HtmlReport(in));
 }
 
-// summary.json, summary.md, junit.xml, gate.json (and the gate) and report.html from all
-// records of the run.
+// summary.json, summary.md, junit.xml, gate.json (and the gate), report.html and, where rows
+// form sweeps, sweep.md and sweep.json, from all records of the run.
 Outputs WriteOutputs(const fs::path& dir, const bench::Suite& suite, const std::vector<json>& recs,
                      const std::string& baseline, bool update_baseline, double alpha, double wall_s,
                      const std::string& note = "") {
@@ -240,6 +241,10 @@ Outputs WriteOutputs(const fs::path& dir, const bench::Suite& suite, const std::
   o.summary = bench::Summarize(suite, recs);
   WriteFileAtomically("--out", dir / "summary.json", o.summary.dump(2) + "\n");
   WriteFileAtomically("--out", dir / "summary.md", bench::MarkdownTables(o.summary));
+  if (const std::string md = bench::SweepMarkdown(o.summary); !md.empty()) {
+    WriteFileAtomically("--out", dir / "sweep.md", md);
+    WriteFileAtomically("--out", dir / "sweep.json", bench::SweepJson(o.summary).dump(2) + "\n");
+  }
   if (!baseline.empty() && !update_baseline) {
     o.gate = bench::CheckBaseline(o.summary, ReadJsonFile(baseline, "--baseline"), baseline, alpha);
     o.gated = true;
@@ -280,13 +285,12 @@ void RewriteEpisodes(const fs::path& path, const std::vector<json>& recs) {
 int Report(const fs::path& dir, const Outputs& o, const std::string& baseline, bool updated) {
   std::printf("%s", bench::MarkdownTables(o.summary).c_str());
   int code = 0;
-  for (const auto& r : o.summary.at("rows")) {
-    if (r.at("success_rate").get<double>() < r.at("min_success").get<double>()) {
-      std::printf("below threshold: %s success %.0f %% < %.0f %%\n",
-                  r.at("key").get<std::string>().c_str(), 100 * r.at("success_rate").get<double>(),
-                  100 * r.at("min_success").get<double>());
-      code = 1;
-    }
+  if (o.summary.contains("gaps"))
+    for (const auto& g : o.summary.at("gaps"))
+      if (g.at("shown").get<bool>()) std::printf("%s: shown\n", bench::GapText(g).c_str());
+  for (const auto& f : bench::BoundFailures(o.summary)) {
+    std::printf("FAILED: %s\n", f.c_str());
+    code = 1;
   }
   if (o.gated) {
     for (const auto& n : o.gate.notes) std::printf("gate: %s\n", n.c_str());
@@ -320,7 +324,11 @@ int CmdBench(const BenchArgs& a) {
   ov.params = a.params;
   ov.only = a.only;
   ov.gains_file = a.gains;
-  bench::ApplyOverrides(&suite, ov);
+  ov.sweeps = a.sweeps;
+  std::vector<std::string> notes;
+  bench::ApplyOverrides(&suite, ov, &notes);
+  if (root)
+    for (const auto& n : notes) std::fprintf(stderr, "bench: %s\n", n.c_str());
   const auto [shard_i, shard_n] = ParseShard(a.shard);
   const sim::GlBackend gl = sim::ParseGlBackend(a.gl);
   bench::VideoPicker::Spec video_spec;
@@ -460,6 +468,12 @@ int CmdBench(const BenchArgs& a) {
     const Outputs o =
         WriteOutputs(dir, suite, records, a.baseline, a.update_baseline, a.alpha, wall);
     code = Report(dir, o, a.baseline, a.update_baseline);
+    if (fs::exists(dir / "sweep.json") && !a.no_plot) {
+      if (RunPlotScript("plot_sweep.py", dir.string()) == 0)
+        std::printf("sweep: %s/sweep.md, sweep.png\n", dir.c_str());
+    } else if (fs::exists(dir / "sweep.json")) {
+      std::printf("sweep: %s/sweep.md\n", dir.c_str());
+    }
     std::printf("%d episodes in %s (%.2f episodes/s, %.1f s simulated per wall second)\n", ran,
                 Duration(wall).c_str(), timing["episodes_per_s"].get<double>(),
                 timing["sim_seconds_per_wall_second"].get<double>());
@@ -621,6 +635,8 @@ int CmdMerge(const MergeArgs& a) {
   const Outputs o = WriteOutputs(dir, suite, recs, a.baseline, false, a.alpha, wall,
                                  "merged from " + std::to_string(a.dirs.size()) + " directories");
   if (copied > 0) std::printf("merge: %d videos copied into %s/videos\n", copied, dir.c_str());
+  if (fs::exists(dir / "sweep.json") && RunPlotScript("plot_sweep.py", dir.string()) == 0)
+    std::printf("sweep: %s/sweep.md, sweep.png\n", dir.c_str());
   std::printf("merged %zu episodes from %zu directories\n", recs.size(), a.dirs.size());
   return Report(dir, o, a.baseline, false);
 }

@@ -16,7 +16,8 @@ struct BenchArgs {
   bool has_seed = false;
   std::uint64_t seed = 0;
   std::vector<std::string> params;
-  bool resume = false, update_baseline = false;
+  std::vector<std::string> sweeps;  // KEY=v1,v2,...: each a grid axis
+  bool resume = false, update_baseline = false, no_plot = false;
   double alpha = 0.05;
   std::string videos = "failures", video_size = "320x240";
   int videos_per_row = 2;

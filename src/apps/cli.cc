@@ -29,6 +29,7 @@
 #include "apps/render_cmds.h"
 #include "apps/task_cmds.h"
 #include "apps/tune_cmds.h"
+#include "bench/suite.h"
 #include "core/status.h"
 #include "sim/cameras.h"
 #include "sim/ft_calibration.h"
@@ -134,6 +135,10 @@ int CmdList() {
     std::printf("  %-16s %s\n", s.name.c_str(), s.description.c_str());
   }
   std::cout << DescribeTasks();
+  std::cout << "sweep keys (bench --sweep KEY=v1,v2,... or a suite row's sweep: {KEY: [...]}): "
+               "every --param key above, and the controller gains (sim/gains.h; default: the "
+               "scene's and the task's):\n";
+  for (const auto& k : bench::GainsKeys()) std::printf("      %s\n", k.c_str());
   return 0;
 }
 
@@ -545,9 +550,16 @@ int RunCli(int argc, const char* const* argv) {
   bench->add_option("--out", ba.out, "Results directory (default results/bench-SUITE-UTCTIME)");
   auto* seed_opt = bench->add_option("--seed", ba.seed, "Suite seed (episode k runs seed+k)");
   bench->add_option("--param", ba.params,
-                    "key=value for every row whose task or policy has the key (repeatable)");
+                    "key=value for every row whose task, policy or gains has the key "
+                    "(repeatable)");
   bench->add_option("--gains", ba.gains,
                     "Controller gains for every episode (YAML, e.g. best.yaml of 'omniumi tune')");
+  bench->add_option(
+      "--sweep", ba.sweeps,
+      "KEY=v1,v2,...: run every row that has KEY (a task or policy --param key, or "
+      "gains.SECTION.FIELD; 'omniumi list' shows them) once per value, on the same seeds; "
+      "several make a grid. Writes sweep.md and sweep.png (success versus value, Wilson 95 %)");
+  bench->add_flag("--no-plot", ba.no_plot, "Write no sweep.png (no matplotlib needed)");
   bench->add_option("--only", ba.only, "Only the rows whose task/policy[label] contains TEXT");
   bench->add_flag("--resume", ba.resume,
                   "Finish the run in --out: skip the episodes episodes.jsonl already has");

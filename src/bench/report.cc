@@ -63,14 +63,83 @@ nlohmann::json Summarize(const Suite& suite, std::vector<nlohmann::json> episode
                     {"metrics", metrics},
                     {"metric_episodes", counts},
                     {"sim_seconds", sim}});
+    // Only where set: summaries of suites without it stay byte for byte as they were.
+    if (row.max_success < 1.0) rows.back()["max_success"] = row.max_success;
   }
-  return {{"format", "omniumi.bench.summary/1"},
-          {"suite", suite.name},
-          {"seed", suite.seed},
-          {"episodes", done},
-          {"planned", suite.total_episodes()},
-          {"complete", done == suite.total_episodes()},
-          {"rows", rows}};
+  nlohmann::json out = {{"format", "omniumi.bench.summary/1"},
+                        {"suite", suite.name},
+                        {"seed", suite.seed},
+                        {"episodes", done},
+                        {"planned", suite.total_episodes()},
+                        {"complete", done == suite.total_episodes()},
+                        {"rows", rows}};
+  if (!suite.gaps.empty()) {
+    nlohmann::json gaps = nlohmann::json::array();
+    for (const auto& g : suite.gaps) {
+      const auto count = [&](const std::string& key) {
+        int k = 0;
+        for (const auto* e : by_row[key])
+          if (e->at("success").get<bool>()) ++k;
+        return std::make_pair(k, static_cast<int>(by_row[key].size()));
+      };
+      const auto [k1, n1] = count(g.better);
+      const auto [k0, n0] = count(g.than);
+      const auto ci = NewcombeDifference(k1, n1, k0, n0);
+      gaps.push_back(
+          {{"better", g.better},
+           {"than", g.than},
+           {"by", g.by},
+           {"better_successes", k1},
+           {"better_episodes", n1},
+           {"than_successes", k0},
+           {"than_episodes", n0},
+           {"difference",
+            n1 > 0 && n0 > 0 ? static_cast<double>(k1) / n1 - static_cast<double>(k0) / n0 : 0.0},
+           {"ci95", {ci.first, ci.second}},
+           {"shown", n1 > 0 && n0 > 0 && ci.first > g.by}});
+    }
+    out["gaps"] = gaps;
+  }
+  return out;
+}
+
+std::vector<std::string> BoundFailures(const nlohmann::json& summary) {
+  std::vector<std::string> out;
+  char buf[512];
+  for (const auto& r : summary.at("rows")) {
+    const double rate = r.at("success_rate").get<double>();
+    const int k = r.at("successes").get<int>(), n = r.at("episodes").get<int>();
+    const std::string key = r.at("key").get<std::string>();
+    if (rate < r.at("min_success").get<double>()) {
+      std::snprintf(buf, sizeof buf, "%s: success %d/%d (%.0f %%) below its min_success %.0f %%",
+                    key.c_str(), k, n, 100.0 * rate, 100.0 * r.at("min_success").get<double>());
+      out.emplace_back(buf);
+    }
+    if (r.contains("max_success") && rate > r.at("max_success").get<double>()) {
+      std::snprintf(buf, sizeof buf, "%s: success %d/%d (%.0f %%) above its max_success %.0f %%",
+                    key.c_str(), k, n, 100.0 * rate, 100.0 * r.at("max_success").get<double>());
+      out.emplace_back(buf);
+    }
+  }
+  if (summary.contains("gaps"))
+    for (const auto& g : summary.at("gaps")) {
+      if (g.at("shown").get<bool>()) continue;
+      out.push_back(GapText(g) + ": not shown");
+    }
+  return out;
+}
+
+std::string GapText(const nlohmann::json& g) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "gap %s (%d/%d) over %s (%d/%d): %+.0f points, 95 %% [%+.0f, %+.0f], needs the "
+                "lower end above %+.0f",
+                g.at("better").get<std::string>().c_str(), g.at("better_successes").get<int>(),
+                g.at("better_episodes").get<int>(), g.at("than").get<std::string>().c_str(),
+                g.at("than_successes").get<int>(), g.at("than_episodes").get<int>(),
+                100.0 * g.at("difference").get<double>(), 100.0 * g.at("ci95")[0].get<double>(),
+                100.0 * g.at("ci95")[1].get<double>(), 100.0 * g.at("by").get<double>());
+  return buf;
 }
 
 std::string RateText(int k, int n) {
@@ -304,6 +373,11 @@ std::string JUnitXml(const nlohmann::json& summary, const GateResult* gate, doub
                     100.0 * rate, 100.0 * min);
       why.push_back(buf);
     }
+    if (r.contains("max_success") && rate > r.at("max_success").get<double>()) {
+      std::snprintf(buf, sizeof buf, "success %d/%d (%.0f %%) above the ceiling %.0f %%", k, n,
+                    100.0 * rate, 100.0 * r.at("max_success").get<double>());
+      why.push_back(buf);
+    }
     if (const auto it = flagged.find(key); it != flagged.end()) {
       const auto& g = *it->second;
       std::snprintf(buf, sizeof buf,
@@ -321,6 +395,21 @@ std::string JUnitXml(const nlohmann::json& summary, const GateResult* gate, doub
     cases << "      <system-out>" << MarkupEscape(Rate(k, n)) << "</system-out>\n";
     cases << "    </testcase>\n";
   }
+  if (summary.contains("gaps"))
+    for (const auto& g : summary.at("gaps")) {
+      ++tests;
+      cases << "    <testcase classname=\"omniumi.gaps\" name=\""
+            << MarkupEscape(g.at("better").get<std::string>() + " > " +
+                            g.at("than").get<std::string>())
+            << "\">\n";
+      if (!g.at("shown").get<bool>()) {
+        ++failures;
+        cases << "      <failure message=\"" << MarkupEscape(GapText(g) + ": not shown")
+              << "\"/>\n";
+      }
+      cases << "      <system-out>" << MarkupEscape(GapText(g)) << "</system-out>\n";
+      cases << "    </testcase>\n";
+    }
   std::ostringstream os;
   const auto suite = MarkupEscape(summary.at("suite").get<std::string>());
   os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"omniumi bench\" tests=\""

@@ -31,6 +31,12 @@ std::vector<TaskTable> PaperTables(const nlohmann::json& summary);
 // "83 % [44, 97] (5/6)"; "-" for n = 0.
 std::string RateText(int k, int n);
 
+// What fails a run besides the gate: rows below min_success or above max_success, and the
+// suite's gaps that the run does not show; one line each.
+std::vector<std::string> BoundFailures(const nlohmann::json& summary);
+// "gap A (k/n) over B (k/n): +40 points, 95 % [+5, +70], needs the lower end above +10".
+std::string GapText(const nlohmann::json& gap);
+
 // One table per task: policy, success, each outcome's rate, the task's metric columns.
 std::string MarkdownTables(const nlohmann::json& summary);
 

@@ -127,7 +127,8 @@ nlohmann::json RunEpisode(const Suite& suite, const EpisodeJob& job, sim::ModelC
   try {
     auto task = tasks::MakeTask(row.task);
     auto policy = policy::MakePolicy(row.policy, row.task);
-    for (const auto& kv : row.params) tasks::ApplyParam(*task, *policy, kv);
+    for (const auto& kv : row.params)
+      if (!IsGainsKey(kv.substr(0, kv.find('=')))) tasks::ApplyParam(*task, *policy, kv);
     tasks::RunOptions opt;
     opt.gl = gl;
     opt.models = models;
@@ -142,8 +143,8 @@ nlohmann::json RunEpisode(const Suite& suite, const EpisodeJob& job, sim::ModelC
       };
     }
     std::optional<sim::Gains> gains;
-    if (!suite.gains.empty()) {
-      gains = sim::ParseGains(suite.gains, "--gains");
+    if (const std::string text = RowGains(suite, row); !text.empty()) {
+      gains = sim::ParseGains(text, "--gains");
       opt.gains = &*gains;
     }
     const tasks::EpisodeResult r = task->Run(*policy, job.seed, opt);

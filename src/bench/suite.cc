@@ -1,7 +1,9 @@
 #include "bench/suite.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <type_traits>
@@ -34,9 +36,16 @@ nlohmann::json Suite::ToJson() const {
                       {"params", r.params},
                       {"episodes", r.episodes},
                       {"min_success", r.min_success}});
+    // Only where set, so that run.json of suites without it stays as it was (--resume).
+    if (r.max_success < 1.0) rows_j.back()["max_success"] = r.max_success;
   }
   nlohmann::json j = {{"name", name}, {"seed", seed}, {"rows", rows_j}};
   if (!gains.empty()) j["gains"] = gains;
+  if (!gaps.empty()) {
+    j["gaps"] = nlohmann::json::array();
+    for (const auto& g : gaps)
+      j["gaps"].push_back({{"better", g.better}, {"than", g.than}, {"by", g.by}});
+  }
   return j;
 }
 
@@ -52,9 +61,14 @@ Suite Suite::FromJson(const nlohmann::json& j) {
     row.params = r.at("params").get<std::vector<std::string>>();
     row.episodes = r.at("episodes").get<int>();
     row.min_success = r.at("min_success").get<double>();
+    if (r.contains("max_success")) row.max_success = r.at("max_success").get<double>();
     s.rows.push_back(row);
   }
   if (j.contains("gains")) s.gains = j.at("gains").get<std::string>();
+  if (j.contains("gaps"))
+    for (const auto& g : j.at("gaps"))
+      s.gaps.push_back({g.at("better").get<std::string>(), g.at("than").get<std::string>(),
+                        g.at("by").get<double>()});
   return s;
 }
 
@@ -72,11 +86,43 @@ constexpr int kMaxEpisodes = 10'000'000;
 
 fs::path SuiteDir() { return fs::path(sim::DataDir()) / "benchmarks" / "suites"; }
 
+std::string KeyOf(const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  return eq == std::string::npos ? assignment : assignment.substr(0, eq);
+}
+
 // Checks that the row's names and parameters make an episode (the same calls a run makes).
-void CheckRow(const SuiteRow& row) {
+void CheckRow(const SuiteRow& row, const std::string& suite_gains = "") {
   auto task = tasks::MakeTask(row.task);
   auto policy = policy::MakePolicy(row.policy, row.task);
-  for (const auto& kv : row.params) tasks::ApplyParam(*task, *policy, kv);
+  for (const auto& kv : row.params)
+    if (!IsGainsKey(KeyOf(kv))) tasks::ApplyParam(*task, *policy, kv);
+  Suite s;
+  s.gains = suite_gains;
+  (void)RowGains(s, row);
+}
+
+// Whether two sets of swept "k=v" words (space-separated) agree on every key they share.
+bool Agree(const std::string& a, const std::string& b) {
+  const auto words = [](const std::string& t) {
+    std::map<std::string, std::string> m;
+    std::istringstream in(t);
+    for (std::string w; in >> w;) m[KeyOf(w)] = w;
+    return m;
+  };
+  const auto ma = words(a), mb = words(b);
+  for (const auto& [k, w] : ma)
+    if (mb.count(k) && mb.at(k) != w) return false;
+  return true;
+}
+
+// The gains a sweep or a param can set: section.field of sim/gains.h's scalar fields.
+const std::vector<std::string>& GainsFields() {
+  static const std::vector<std::string> k = {
+      "virtual_target.k_min", "virtual_target.k_max", "virtual_target.f_scale",
+      "virtual_target.shape", "hybrid.damping_ratio", "bilateral.kp",
+      "bilateral.kd",         "bilateral.a",          "bilateral.b_l"};
+  return k;
 }
 
 template <typename T>
@@ -92,6 +138,145 @@ T Scalar(const YAML::Node& n, const std::string& what) {
 }
 
 }  // namespace
+
+bool IsGainsKey(const std::string& key) { return key.starts_with("gains."); }
+
+std::vector<std::string> GainsKeys() {
+  std::vector<std::string> out;
+  for (const auto& f : GainsFields()) out.push_back("gains." + f);
+  return out;
+}
+
+bool RowHasKey(const SuiteRow& row, const std::string& key) {
+  if (IsGainsKey(key)) {
+    const auto& f = GainsFields();
+    return std::find(f.begin(), f.end(), key.substr(6)) != f.end();
+  }
+  auto task = tasks::MakeTask(row.task);
+  auto policy = policy::MakePolicy(row.policy, row.task);
+  return task->params().Has(key) || policy->params().Has(key);
+}
+
+std::string RowGains(const Suite& suite, const SuiteRow& row) {
+  std::vector<std::string> sets;
+  for (const auto& kv : row.params)
+    if (IsGainsKey(KeyOf(kv))) sets.push_back(kv);
+  if (sets.empty()) return suite.gains;
+  YAML::Node root = suite.gains.empty() ? YAML::Node(YAML::NodeType::Map)
+                                        : sim::ParseYamlText(suite.gains, "--gains");
+  for (const auto& kv : sets) {
+    const std::string key = KeyOf(kv);
+    const auto& f = GainsFields();
+    if (kv.find('=') == std::string::npos ||
+        std::find(f.begin(), f.end(), key.substr(6)) == f.end()) {
+      std::string known;
+      for (const auto& k : GainsKeys()) known += (known.empty() ? "" : ", ") + k;
+      throw UserError("--param " + kv + ": not a gains key=value (gains keys: " + known + ")");
+    }
+    const std::string field = key.substr(6), value = kv.substr(kv.find('=') + 1);
+    const auto dot = field.find('.');
+    root[field.substr(0, dot)][field.substr(dot + 1)] = value;
+  }
+  YAML::Emitter out;
+  out << root;
+  const std::string text = std::string(out.c_str()) + "\n";
+  try {
+    (void)sim::ParseGains(text, "gains");
+  } catch (const UserError& e) {
+    throw UserError(std::string("--param ") + sets.back() + ": " + e.what());
+  }
+  return text;
+}
+
+SweepAxis ParseSweep(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw UserError("--sweep " + text + ": expected KEY=v1,v2,... (e.g. p_min_Pa=500,700,900)");
+  SweepAxis a;
+  a.key = text.substr(0, eq);
+  std::set<std::string> seen;
+  std::size_t pos = eq + 1;
+  while (true) {
+    const std::size_t comma = text.find(',', pos);
+    const std::string v =
+        text.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+    if (v.empty()) throw UserError("--sweep " + text + ": an empty value");
+    if (!seen.insert(v).second)
+      throw UserError("--sweep " + text + ": value " + v + " appears twice");
+    a.values.push_back(v);
+    if (comma == std::string::npos) break;
+    pos = comma + 1;
+  }
+  return a;
+}
+
+void ApplySweeps(Suite* suite, const std::vector<SweepAxis>& axes, const std::string& where) {
+  if (axes.empty()) return;
+  std::set<std::string> keys;
+  for (const auto& a : axes) {
+    if (!keys.insert(a.key).second) throw UserError(where + " " + a.key + ": swept twice");
+    if (a.values.empty()) throw UserError(where + " " + a.key + ": no values");
+    bool any = false;
+    for (const auto& r : suite->rows) any = any || RowHasKey(r, a.key);
+    if (!any)
+      throw UserError(where + " " + a.key +
+                      ": no task, policy or gains of the suite's rows has this key (see "
+                      "'omniumi list')");
+  }
+  std::vector<SuiteRow> out;
+  // Old row key -> (the label part the sweep added, the new row key); unswept rows: ("", key).
+  std::map<std::string, std::vector<std::pair<std::string, std::string>>> made;
+  std::set<std::string> row_keys;
+  std::int64_t total = 0;
+  for (const auto& r : suite->rows) {
+    std::vector<const SweepAxis*> mine;
+    for (const auto& a : axes)
+      if (RowHasKey(r, a.key)) mine.push_back(&a);
+    std::vector<std::size_t> idx(mine.size(), 0);
+    while (true) {
+      SuiteRow x = r;
+      std::string added;
+      for (std::size_t i = 0; i < mine.size(); ++i) {
+        const std::string kv = mine[i]->key + "=" + mine[i]->values[idx[i]];
+        x.params.push_back(kv);
+        added += (added.empty() ? "" : " ") + kv;
+      }
+      if (!added.empty()) x.label = r.label.empty() ? added : r.label + " " + added;
+      try {
+        CheckRow(x, suite->gains);
+      } catch (const UserError& e) {
+        throw UserError(where + ": " + r.key() + ": " + e.what());
+      }
+      if (!row_keys.insert(x.key()).second)
+        throw UserError(where + ": row " + x.key() + " appears twice");
+      total += x.episodes;
+      if (total > kMaxEpisodes)
+        throw UserError(where + ": the sweep makes more than " + std::to_string(kMaxEpisodes) +
+                        " episodes");
+      made[r.key()].push_back({added, x.key()});
+      out.push_back(std::move(x));
+      int k = static_cast<int>(mine.size()) - 1;
+      while (k >= 0 && ++idx[static_cast<std::size_t>(k)] ==
+                           mine[static_cast<std::size_t>(k)]->values.size()) {
+        idx[static_cast<std::size_t>(k)] = 0;
+        --k;
+      }
+      if (k < 0) break;
+    }
+  }
+  suite->rows = std::move(out);
+  // A gap holds at every point of the sweep: pairs of rows with the same swept values, or every
+  // swept row against an unswept one.
+  std::vector<SuiteGap> gaps;
+  for (const auto& g : suite->gaps) {
+    const auto& a = made.at(g.better);
+    const auto& b = made.at(g.than);
+    for (const auto& [la, ka] : a)
+      for (const auto& [lb, kb] : b)
+        if (Agree(la, lb)) gaps.push_back({ka, kb, g.by});
+  }
+  suite->gaps = std::move(gaps);
+}
 
 std::vector<std::string> ListSuites() {
   std::vector<std::string> names;
@@ -118,12 +303,13 @@ Suite LoadSuite(const std::string& name_or_file) {
   const std::string where = path.string();
   const YAML::Node root = sim::ParseYamlFile(where);
   if (!root.IsMap()) throw UserError(where + ": expected a mapping with name, seed and rows");
-  static const std::set<std::string> kTop = {"name", "description", "seed", "episodes", "rows"};
+  static const std::set<std::string> kTop = {"name",     "description", "seed",
+                                             "episodes", "rows",        "gaps"};
   for (const auto& kv : root) {
     const auto k = sim::KeyText(kv.first, where);
     if (!kTop.count(k))
       throw UserError(where + ": unknown key '" + k + "' (known: name, description, seed, " +
-                      "episodes, rows)");
+                      "episodes, rows, gaps)");
   }
   Suite s;
   s.source = where;
@@ -138,8 +324,9 @@ Suite LoadSuite(const std::string& name_or_file) {
   const YAML::Node rows = root["rows"];
   if (!rows || !rows.IsSequence() || rows.size() == 0)
     throw UserError(where + ": rows: expected a non-empty list of {task, policy or policies}");
-  static const std::set<std::string> kRow = {"task",   "policy",   "policies",   "label",
-                                             "params", "episodes", "min_success"};
+  static const std::set<std::string> kRow = {"task",  "policy",      "policies",
+                                             "label", "params",      "episodes",
+                                             "sweep", "min_success", "max_success"};
   std::set<std::string> keys;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const std::string at = where + ": rows[" + std::to_string(i) + "]";
@@ -149,8 +336,8 @@ Suite LoadSuite(const std::string& name_or_file) {
       const auto k = sim::KeyText(kv.first, at);
       if (!kRow.count(k))
         throw UserError(at + ": unknown key '" + k +
-                        "' (known: task, policy, policies, label, params, episodes, " +
-                        "min_success)");
+                        "' (known: task, policy, policies, label, params, episodes, sweep, " +
+                        "min_success, max_success)");
     }
     if (!r["task"]) throw UserError(at + ": task is missing");
     std::vector<std::string> policies;
@@ -179,6 +366,31 @@ Suite LoadSuite(const std::string& name_or_file) {
       if (!(base.min_success >= 0.0 && base.min_success <= 1.0))
         throw UserError(at + ": min_success must be in [0, 1]");
     }
+    if (r["max_success"]) {
+      base.max_success = Scalar<double>(r["max_success"], at + ": max_success");
+      if (!(base.max_success >= base.min_success && base.max_success <= 1.0))
+        throw UserError(at + ": max_success must be in [min_success, 1]");
+    }
+    std::vector<SweepAxis> axes;
+    if (r["sweep"]) {
+      if (!r["sweep"].IsMap() || r["sweep"].size() == 0)
+        throw UserError(at + ": sweep: expected a mapping KEY: [v1, v2, ...]");
+      for (const auto& kv : r["sweep"]) {
+        SweepAxis a;
+        a.key = sim::KeyText(kv.first, at + ": sweep");
+        if (!kv.second.IsSequence() || kv.second.size() == 0)
+          throw UserError(at + ": sweep: " + a.key + ": expected a non-empty list of values");
+        std::set<std::string> seen;
+        for (const auto& v : kv.second) {
+          a.values.push_back(Scalar<std::string>(v, at + ": sweep: " + a.key));
+          if (!seen.insert(a.values.back()).second)
+            throw UserError(at + ": sweep: " + a.key + ": value " + a.values.back() +
+                            " appears twice");
+        }
+        axes.push_back(std::move(a));
+      }
+    }
+    Suite expanded;
     for (const auto& p : policies) {
       if (s.total_episodes() > kMaxEpisodes - base.episodes)
         throw UserError(at + ": the suite has more than " + std::to_string(kMaxEpisodes) +
@@ -190,21 +402,66 @@ Suite LoadSuite(const std::string& name_or_file) {
       } catch (const UserError& e) {
         throw UserError(at + ": " + e.what());
       }
+      expanded.rows.push_back(row);
+    }
+    ApplySweeps(&expanded, axes, at + ": sweep");
+    for (auto& row : expanded.rows) {
+      if (s.total_episodes() > kMaxEpisodes - row.episodes)
+        throw UserError(at + ": the suite has more than " + std::to_string(kMaxEpisodes) +
+                        " episodes in all");
       if (!keys.insert(row.key()).second)
         throw UserError(at + ": row " + row.key() + " appears twice (give one a label)");
-      s.rows.push_back(row);
+      s.rows.push_back(std::move(row));
+    }
+  }
+  if (const YAML::Node gaps = root["gaps"]) {
+    if (!gaps.IsSequence())
+      throw UserError(where + ": gaps: expected a list of {better, than, by}");
+    for (std::size_t i = 0; i < gaps.size(); ++i) {
+      const std::string at = where + ": gaps[" + std::to_string(i) + "]";
+      const YAML::Node g = gaps[i];
+      if (!g.IsMap()) throw UserError(at + ": expected a mapping {better, than, by}");
+      for (const auto& kv : g) {
+        const auto k = sim::KeyText(kv.first, at);
+        if (k != "better" && k != "than" && k != "by")
+          throw UserError(at + ": unknown key '" + k + "' (known: better, than, by)");
+      }
+      SuiteGap gap;
+      for (const char* k : {"better", "than"})
+        if (!g[k]) throw UserError(at + ": " + k + " is missing (a row key task/policy[label])");
+      gap.better = Scalar<std::string>(g["better"], at + ": better");
+      gap.than = Scalar<std::string>(g["than"], at + ": than");
+      if (g["by"]) gap.by = Scalar<double>(g["by"], at + ": by");
+      if (!(gap.by >= 0.0 && gap.by < 1.0)) throw UserError(at + ": by must be in [0, 1)");
+      for (const std::string* k : {&gap.better, &gap.than})
+        if (!keys.count(*k)) throw UserError(at + ": no row " + *k + " in this suite");
+      if (gap.better == gap.than) throw UserError(at + ": better and than are the same row");
+      s.gaps.push_back(gap);
     }
   }
   return s;
 }
 
-void ApplyOverrides(Suite* suite, const SuiteOverrides& o) {
+void ApplyOverrides(Suite* suite, const SuiteOverrides& o, std::vector<std::string>* notes) {
   if (!o.only.empty()) {
     std::vector<SuiteRow> kept;
+    std::set<std::string> kept_keys;
     for (const auto& r : suite->rows)
-      if (r.key().find(o.only) != std::string::npos) kept.push_back(r);
+      if (r.key().find(o.only) != std::string::npos) {
+        kept.push_back(r);
+        kept_keys.insert(r.key());
+      }
     if (kept.empty()) throw UserError("--only " + o.only + ": matches no row of " + suite->name);
     suite->rows = kept;
+    std::vector<SuiteGap> gaps;
+    for (const auto& g : suite->gaps) {
+      if (kept_keys.count(g.better) && kept_keys.count(g.than))
+        gaps.push_back(g);
+      else if (notes != nullptr)
+        notes->push_back("--only " + o.only + " leaves out the gap " + g.better + " > " + g.than +
+                         " (one of its rows is not run)");
+    }
+    suite->gaps = gaps;
   }
   if (o.episodes > 0) {
     if (static_cast<std::int64_t>(o.episodes) * static_cast<std::int64_t>(suite->rows.size()) >
@@ -221,6 +478,7 @@ void ApplyOverrides(Suite* suite, const SuiteOverrides& o) {
     std::ostringstream text;
     text << in.rdbuf();
     suite->gains = text.str();
+    for (const auto& r : suite->rows) (void)RowGains(*suite, r);  // rows' gains.* on top of it
   }
   for (const auto& kv : o.params) {
     const auto eq = kv.find('=');
@@ -229,16 +487,19 @@ void ApplyOverrides(Suite* suite, const SuiteOverrides& o) {
     const std::string key = kv.substr(0, eq);
     bool used = false;
     for (auto& r : suite->rows) {
-      auto task = tasks::MakeTask(r.task);
-      auto policy = policy::MakePolicy(r.policy, r.task);
-      if (!task->params().Has(key) && !policy->params().Has(key)) continue;
-      for (const auto& p : r.params) tasks::ApplyParam(*task, *policy, p);
-      tasks::ApplyParam(*task, *policy, kv);  // range check
-      r.params.push_back(kv);
+      if (!RowHasKey(r, key)) continue;
+      SuiteRow x = r;
+      x.params.push_back(kv);
+      CheckRow(x, suite->gains);  // range check
+      r = std::move(x);
       used = true;
     }
-    if (!used) throw UserError("--param " + key + ": no task or policy of the suite has this key");
+    if (!used)
+      throw UserError("--param " + key + ": no task, policy or gains of the suite has this key");
   }
+  std::vector<SweepAxis> axes;
+  for (const auto& text : o.sweeps) axes.push_back(ParseSweep(text));
+  ApplySweeps(suite, axes);
 }
 
 std::vector<EpisodeJob> AllJobs(const Suite& suite) {

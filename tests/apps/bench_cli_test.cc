@@ -219,5 +219,59 @@ TEST(BenchCli, BadInputIsAOneLineErrorAndKeepsResults) {
   fs::remove_all(b);
 }
 
+TEST(BenchCli, SweepsAreTheSameForAnyThreadCountResumeAndNameABadKey) {
+  const fs::path one = Dir("sw1"), two = Dir("sw2");
+  const std::vector<std::string> sweep = {
+      "bench",    "--suite", kSmall, "--episodes", "1", "--sweep", "drop_distance_m=0.04,0.06",
+      "--videos", "none"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = sweep;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return Cli(args);
+  };
+  CliResult r = with({"--threads", "1", "--out", one.string()});
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  r = with({"--threads", "2", "--out", two.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("sweep: " + two.string() + "/sweep.md, sweep.png"), std::string::npos)
+      << r.out;
+  for (const char* f : {"summary.json", "sweep.md", "sweep.json", "sweep.png"}) {
+    const std::string a = Slurp(one / f);
+    EXPECT_FALSE(a.empty()) << f;
+    EXPECT_EQ(a, Slurp(two / f)) << f << " differs between 1 and 2 threads";
+  }
+  const auto sw = nlohmann::json::parse(Slurp(one / "sweep.json"));
+  ASSERT_EQ(sw["sweeps"].size(), 2u);  // one per policy
+  EXPECT_EQ(sw["sweeps"][0]["key"], "drop_distance_m");
+  EXPECT_EQ(sw["sweeps"][0]["points"].size(), 2u);
+  const std::string md = Slurp(one / "sweep.md");
+  EXPECT_NE(md.find("| drop_distance_m | ref-tactile | ref-no-tactile |"), std::string::npos) << md;
+  // Resume: the run with its last record cut finishes to the same files; another sweep in the
+  // same directory is refused.
+  const std::string log = Slurp(one / "episodes.jsonl");
+  const auto cut = log.rfind('\n', log.size() - 2);
+  std::ofstream(one / "episodes.jsonl", std::ios::trunc) << log.substr(0, cut + 1);
+  r = with({"--threads", "2", "--out", one.string(), "--resume"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("4 episodes (3 done before)"), std::string::npos) << r.err;
+  for (const char* f : {"summary.json", "sweep.md", "sweep.json", "sweep.png"})
+    EXPECT_EQ(Slurp(one / f), Slurp(two / f)) << f << " differs after --resume";
+  testing::ExpectOneLineUserError(
+      Cli({"bench", "--suite", kSmall, "--episodes", "1", "--sweep", "drop_distance_m=0.04,0.07",
+           "--out", one.string(), "--resume"}),
+      "another suite");
+  // A bad key or value: exit 2 naming it, nothing written.
+  const fs::path none = Dir("sw_bad");
+  testing::ExpectOneLineUserError(
+      Cli({"bench", "--suite", kSmall, "--sweep", "wobble=1,2", "--out", none.string()}),
+      "--sweep wobble");
+  testing::ExpectOneLineUserError(Cli({"bench", "--suite", kSmall, "--sweep",
+                                       "drop_distance_m=0.05,-1", "--out", none.string()}),
+                                  "drop_distance_m");
+  EXPECT_FALSE(fs::exists(none));
+  fs::remove_all(one);
+  fs::remove_all(two);
+}
+
 }  // namespace
 }  // namespace omniumi::app

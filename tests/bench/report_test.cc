@@ -102,5 +102,44 @@ TEST(Gate, FlagsOnlySignificantDrops) {
   EXPECT_NE(xml.find("below the threshold 50 %"), std::string::npos) << xml;
 }
 
+TEST(Gap, FailsTheRunWhenTheSuiteCannotShowIt) {
+  Suite s = TwoRows(10);
+  s.rows[0].min_success = 0.0;
+  s.rows[1].min_success = 0.0;
+  s.gaps = {{"nested_cup_release/ref-tactile", "nested_cup_release/ref-no-tactile", 0.1}};
+  // Untouched summaries of suites without gaps or ceilings carry neither.
+  const json plain = Summarize(TwoRows(10), Records(TwoRows(10), 9, 3));
+  EXPECT_FALSE(plain.contains("gaps"));
+  EXPECT_FALSE(plain["rows"][0].contains("max_success"));
+  // 9/10 over 3/10: Newcombe's [+17, +81] points, above +10: shown.
+  const json wide = Summarize(s, Records(s, 9, 3));
+  ASSERT_EQ(wide["gaps"].size(), 1u);
+  EXPECT_TRUE(wide["gaps"][0]["shown"].get<bool>());
+  EXPECT_NEAR(wide["gaps"][0]["ci95"][0].get<double>(), 0.1705, 5e-5);
+  EXPECT_NEAR(wide["gaps"][0]["difference"].get<double>(), 0.6, 1e-12);
+  EXPECT_TRUE(BoundFailures(wide).empty());
+  // 9/10 over 6/10: +30 points, but the interval reaches below +10: the gap fails the run.
+  const json narrow = Summarize(s, Records(s, 9, 6));
+  EXPECT_FALSE(narrow["gaps"][0]["shown"].get<bool>());
+  const auto f = BoundFailures(narrow);
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_NE(f[0].find("gap nested_cup_release/ref-tactile (9/10) over "
+                      "nested_cup_release/ref-no-tactile (6/10): +30 points"),
+            std::string::npos)
+      << f[0];
+  const std::string xml = JUnitXml(narrow, nullptr, 1.0);
+  EXPECT_NE(xml.find("tests=\"3\" failures=\"1\""), std::string::npos) << xml;
+  EXPECT_NE(xml.find("classname=\"omniumi.gaps\""), std::string::npos) << xml;
+  // A baseline that must not get better: above its ceiling fails, at it passes.
+  s.gaps.clear();
+  s.rows[1].max_success = 0.3;
+  EXPECT_TRUE(BoundFailures(Summarize(s, Records(s, 9, 3))).empty());
+  const auto above = BoundFailures(Summarize(s, Records(s, 9, 4)));
+  ASSERT_EQ(above.size(), 1u);
+  EXPECT_NE(above[0].find("above its max_success 30 %"), std::string::npos) << above[0];
+  EXPECT_NE(JUnitXml(Summarize(s, Records(s, 9, 4)), nullptr, 1.0).find("above the ceiling"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace omniumi::bench

@@ -18,6 +18,24 @@ TEST(Wilson, MatchesTheClosedForm) {
   EXPECT_EQ(none.second, 0.0);
 }
 
+TEST(NewcombeDifference, MatchesNewcombesPublishedIntervals) {
+  // Newcombe (1998), Stat. Med. 17:873-890, Table II, method 10 (hybrid score), to 4 places.
+  struct Case {
+    int k1, n1, k0, n0;
+    double lo, hi;
+  };
+  for (const Case& c : {Case{56, 70, 48, 80, 0.0524, 0.3339}, Case{9, 10, 3, 10, 0.1705, 0.8090},
+                        Case{6, 7, 2, 7, 0.0582, 0.8062}, Case{5, 56, 0, 29, -0.0381, 0.1926},
+                        Case{0, 10, 0, 20, -0.1611, 0.2775}, Case{0, 10, 0, 10, -0.2775, 0.2775}}) {
+    const auto [lo, hi] = NewcombeDifference(c.k1, c.n1, c.k0, c.n0);
+    EXPECT_NEAR(lo, c.lo, 5e-5) << c.k1 << "/" << c.n1 << " - " << c.k0 << "/" << c.n0;
+    EXPECT_NEAR(hi, c.hi, 5e-5) << c.k1 << "/" << c.n1 << " - " << c.k0 << "/" << c.n0;
+  }
+  const auto none = NewcombeDifference(3, 0, 1, 5);
+  EXPECT_EQ(none.first, 0.0);
+  EXPECT_EQ(none.second, 0.0);
+}
+
 TEST(FisherLowerP, HypergeometricTail) {
   // 0/4 now vs 4/4 before: the one table of 8 with 4 successes this extreme, 1 / C(8, 4).
   EXPECT_NEAR(FisherLowerP(0, 4, 4, 4), 1.0 / 70.0, 1e-12);

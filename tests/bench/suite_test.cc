@@ -169,5 +169,135 @@ TEST(Suite, GainsTravelWithTheSuiteIntoRunJson) {
   EXPECT_THROW(ApplyOverrides(&suite, o), core::UserError);
 }
 
+TEST(Sweep, EveryRowWithTheKeyRunsAtEveryValueOnTheSameSeeds) {
+  const SweepAxis a = ParseSweep("grasp_force_N=5,10,20");
+  EXPECT_EQ(a.key, "grasp_force_N");
+  EXPECT_EQ(a.values, (std::vector<std::string>{"5", "10", "20"}));
+  for (const char* bad :
+       {"grasp_force_N", "=1,2", "grasp_force_N=", "grasp_force_N=1,,2", "grasp_force_N=1,2,1"})
+    EXPECT_THROW(ParseSweep(bad), core::UserError) << bad;
+
+  Suite s = LoadSuite("ci");
+  s.gaps = {{"bottle_pick_place/ref-grasp-force", "bottle_pick_place/ref-no-grasp-force", 0.2}};
+  SuiteOverrides o;
+  o.only = "bottle_pick_place/ref";
+  o.sweeps = {"grasp_force_N=5,10", "gains.virtual_target.k_max=1500,2500"};
+  ApplyOverrides(&s, o);
+  // ref-grasp-force has both keys (a 2 x 2 grid, the first axis slowest); ref-no-grasp-force
+  // only the gains (2 rows).
+  std::vector<std::string> keys;
+  for (const auto& r : s.rows) keys.push_back(r.key());
+  EXPECT_EQ(keys, (std::vector<std::string>{
+                      "bottle_pick_place/ref-grasp-force[grasp_force_N=5 "
+                      "gains.virtual_target.k_max=1500]",
+                      "bottle_pick_place/ref-grasp-force[grasp_force_N=5 "
+                      "gains.virtual_target.k_max=2500]",
+                      "bottle_pick_place/ref-grasp-force[grasp_force_N=10 "
+                      "gains.virtual_target.k_max=1500]",
+                      "bottle_pick_place/ref-grasp-force[grasp_force_N=10 "
+                      "gains.virtual_target.k_max=2500]",
+                      "bottle_pick_place/ref-no-grasp-force[gains.virtual_target.k_max=1500]",
+                      "bottle_pick_place/ref-no-grasp-force[gains.virtual_target.k_max=2500]"}));
+  EXPECT_EQ(s.rows[1].params,
+            (std::vector<std::string>{"grasp_force_N=5", "gains.virtual_target.k_max=2500"}));
+  // The same seeds at every value.
+  for (const auto& j : AllJobs(s)) EXPECT_EQ(j.seed, s.seed + static_cast<std::uint64_t>(j.index));
+  // The gains reach the row's episodes on top of the suite's gains file.
+  EXPECT_EQ(RowGains(s, s.rows[1]), "virtual_target:\n  k_max: 2500\n");
+  EXPECT_EQ(RowGains(s, s.rows[1]).find("k_min"), std::string::npos);
+  // The gap holds at each gains value: pairs that agree on k_max.
+  ASSERT_EQ(s.gaps.size(), 4u);
+  for (const auto& g : s.gaps) {
+    const auto kmax = [](const std::string& k) { return k.substr(k.find("k_max=")); };
+    EXPECT_EQ(kmax(g.better), kmax(g.than)) << g.better << " vs " << g.than;
+  }
+  // The run.json round trip keeps what the sweep made (--resume compares it).
+  EXPECT_EQ(Suite::FromJson(s.ToJson()).ToJson(), s.ToJson());
+
+  // A key no row has, or a value out of range, names the key.
+  for (const char* bad : {"wobble=1,2", "grasp_force_N=5,500", "gains.virtual_target.k_mx=1",
+                          "gains.virtual_target.k_max=-3"}) {
+    Suite t = LoadSuite("ci");
+    SuiteOverrides b;
+    b.sweeps = {bad};
+    try {
+      ApplyOverrides(&t, b);
+      ADD_FAILURE() << "no error for --sweep " << bad;
+    } catch (const core::UserError& e) {
+      const std::string key = std::string(bad).substr(0, std::string(bad).find('='));
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(Sweep, SuiteRowsSweepAndGapsAreCheckedAtLoad) {
+  const std::string path = Write("sweep", R"(name: sw
+seed: 5
+episodes: 2
+rows:
+  - task: nested_cup_release
+    policies: [ref-tactile, ref-no-tactile]
+    sweep: {wall_stiffness_max: [400, 1000]}
+  - task: whiteboard_erase
+    policies: [ref-wrench, ref-no-wrench]
+    sweep: {press_force_N: [5, 10]}
+    max_success: 0.9
+gaps:
+  - {better: "nested_cup_release/ref-tactile[wall_stiffness_max=400]",
+     than: "nested_cup_release/ref-no-tactile[wall_stiffness_max=400]", by: 0.1}
+)");
+  const Suite s = LoadSuite(path);
+  std::vector<std::string> keys;
+  for (const auto& r : s.rows) keys.push_back(r.key());
+  // ref-no-wrench has no press_force_N: it runs once, as it is.
+  EXPECT_EQ(keys,
+            (std::vector<std::string>{"nested_cup_release/ref-tactile[wall_stiffness_max=400]",
+                                      "nested_cup_release/ref-tactile[wall_stiffness_max=1000]",
+                                      "nested_cup_release/ref-no-tactile[wall_stiffness_max=400]",
+                                      "nested_cup_release/ref-no-tactile[wall_stiffness_max=1000]",
+                                      "whiteboard_erase/ref-wrench[press_force_N=5]",
+                                      "whiteboard_erase/ref-wrench[press_force_N=10]",
+                                      "whiteboard_erase/ref-no-wrench"}));
+  EXPECT_DOUBLE_EQ(s.rows.back().max_success, 0.9);
+  ASSERT_EQ(s.gaps.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.gaps[0].by, 0.1);
+  const Suite back = Suite::FromJson(s.ToJson());
+  EXPECT_EQ(back.ToJson(), s.ToJson());
+  // Suites without ceilings or gaps keep run.json as it was.
+  const auto ci = LoadSuite("ci").ToJson();
+  EXPECT_FALSE(ci.contains("gaps"));
+  EXPECT_FALSE(ci["rows"][0].contains("max_success"));
+  // --only that leaves out a gap's row drops the gap, with a note.
+  Suite only = s;
+  SuiteOverrides o;
+  o.only = "ref-tactile";
+  std::vector<std::string> notes;
+  ApplyOverrides(&only, o, &notes);
+  EXPECT_TRUE(only.gaps.empty());
+  ASSERT_EQ(notes.size(), 1u);
+
+  const std::string head = "name: x\nepisodes: 1\nrows:\n  - task: nested_cup_release\n";
+  ExpectError(head + "    policy: ref-tactile\n    sweep: {wobble: [1, 2]}\n", "wobble");
+  ExpectError(head + "    policy: ref-tactile\n    sweep: {drop_distance_m: []}\n",
+              "non-empty list");
+  ExpectError(head + "    policy: ref-tactile\n    sweep: {drop_distance_m: [0.05, 0.05]}\n",
+              "appears twice");
+  ExpectError(head + "    policy: ref-tactile\n    max_success: 1.5\n", "max_success");
+  ExpectError(head + "    policy: ref-tactile\n    min_success: 0.5\n    max_success: 0.4\n",
+              "max_success");
+  ExpectError(head + "    policy: ref-tactile\ngaps:\n  - {better: a, than: b}\n", "no row a");
+  ExpectError(head +
+                  "    policy: ref-tactile\ngaps:\n  - {better: nested_cup_release/ref-tactile, "
+                  "than: nested_cup_release/ref-tactile}\n",
+              "the same row");
+  ExpectError(head +
+                  "    policies: [ref-tactile, ref-no-tactile]\ngaps:\n  - {better: "
+                  "nested_cup_release/ref-tactile, than: nested_cup_release/ref-no-tactile, by: "
+                  "1}\n",
+              "by must be in");
+  ExpectError(head + "    policy: ref-tactile\ngaps:\n  - {better: a, than: b, over: 2}\n",
+              "unknown key 'over'");
+}
+
 }  // namespace
 }  // namespace omniumi::bench
