@@ -39,3 +39,10 @@ rows:
     min_success: 0.9
   - task: nested_cup_release
     policy: models/policies/nested_cup_release-without
+# The ablation gaps as the paper states them: each fails the run when this suite no longer shows
+# it (the lower end of the 95 % interval of the difference above 0). The learned pairs are not
+# gated: their study (docs/learning.md) shows no gap.
+gaps:
+  - {better: bottle_pick_place/ref-grasp-force, than: bottle_pick_place/ref-no-grasp-force}
+  - {better: whiteboard_erase/ref-wrench, than: whiteboard_erase/ref-no-wrench}
+  - {better: nested_cup_release/ref-tactile, than: nested_cup_release/ref-no-tactile}

@@ -264,9 +264,11 @@ gaps:
   const Suite back = Suite::FromJson(s.ToJson());
   EXPECT_EQ(back.ToJson(), s.ToJson());
   // Suites without ceilings or gaps keep run.json as it was.
-  const auto ci = LoadSuite("ci").ToJson();
-  EXPECT_FALSE(ci.contains("gaps"));
-  EXPECT_FALSE(ci["rows"][0].contains("max_success"));
+  Suite plain = LoadSuite("ci");
+  EXPECT_EQ(plain.gaps.size(), 3u);  // the reference ablations
+  plain.gaps.clear();
+  EXPECT_FALSE(plain.ToJson().contains("gaps"));
+  EXPECT_FALSE(plain.ToJson()["rows"][0].contains("max_success"));
   // --only that leaves out a gap's row drops the gap, with a note.
   Suite only = s;
   SuiteOverrides o;
