@@ -33,7 +33,8 @@ omniumi_test(gl_context_test SOURCES sim/gl_context_test.cc DEPS omniumi_sim LAB
              NO_LEAK_CHECK)
 omniumi_test(film_video_test SOURCES sim/film_video_test.cc DEPS omniumi_sim LABEL integration
              NO_LEAK_CHECK)
-omniumi_test(tasks_unit_test SOURCES tasks/metrics_test.cc tasks/ink_test.cc tasks/action_noise_test.cc DEPS omniumi_tasks
+omniumi_test(tasks_unit_test SOURCES tasks/metrics_test.cc tasks/ink_test.cc tasks/action_noise_test.cc
+             tasks/ref_policies_test.cc DEPS omniumi_tasks
              LABEL unit)
 omniumi_test(tasks_test SOURCES tasks/task_test.cc tasks/device_fault_test.cc DEPS omniumi_tasks
              LABEL integration)

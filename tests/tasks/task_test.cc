@@ -121,12 +121,14 @@ TEST(CupTask, WithTactileTheInnerCupDropsAndTheOuterStays) {
   EXPECT_EQ(r.outcome, "selective_release");
   EXPECT_GT(r.metrics.at("opening_at_inner_drop_m"), 0.0);
   EXPECT_EQ(r.metrics.at("mujoco_warnings"), 0.0);
-  // Without tactile the episode ends in one of the three outcomes too.
+  // Without tactile: what the policy commands is checked in ref_policies_test.cc; here, that
+  // the episode runs clean and is the same on the same seed.
   auto without = MakeReferencePolicy("ref-no-tactile");
   const EpisodeResult b = task->Run(*without, 2);
-  EXPECT_TRUE(b.outcome == "selective_release" || b.outcome == "both_retained" ||
-              b.outcome == "both_dropped")
-      << b.outcome;
+  EXPECT_NE(b.outcome, "error") << b.reason;
+  EXPECT_EQ(b.metrics.at("mujoco_warnings"), 0.0);
+  EXPECT_EQ(b.metrics.at("controller_faults"), 0.0);
+  EXPECT_EQ(task->Run(*without, 2).metrics, b.metrics);
 }
 
 TEST(WhiteboardTask, WithTheWrenchTheDrawingsGoWithoutThemTheyStay) {

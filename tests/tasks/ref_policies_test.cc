@@ -1,0 +1,75 @@
+// The cup task's reference policies read only what their names allow: ref-no-tactile's command
+// is the same whatever the marker fields say, opens by its demonstrated opening and holds;
+// ref-tactile stops loosening where the markers step and tightens by its margin. Driven with
+// constructed observations (no physics), so each check is about the policy alone.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include "tasks/ref_policies.h"
+#include "tasks/task.h"
+
+namespace omniumi::tasks {
+namespace {
+
+constexpr double kStartWidth = 0.05;  // m, the start-up squeeze's command
+
+// The width the policy commands each 10 Hz period for 20 s; the gripper follows its command,
+// and `markers(t)` is the pads' marker motion (m, each marker, both pads).
+template <typename Markers>
+std::vector<double> Commands(Policy& policy, Markers markers) {
+  policy.Reset(3);
+  std::vector<double> out;
+  TaskObservation o;
+  o.gripper_command = kStartWidth;
+  for (int k = 0; k <= 200; ++k) {
+    o.t = 0.1 * k;
+    o.frame.tactile_left.setConstant(markers(o.t));
+    o.frame.tactile_right.setConstant(markers(o.t));
+    const ActionChunk c = policy.Act(o);
+    EXPECT_EQ(c.size(), 1u);
+    out.push_back(c.at(0).w_g);
+    o.gripper_command = c.at(0).w_g;
+    o.gripper_width = c.at(0).w_g;
+  }
+  return out;
+}
+
+TEST(CupPolicies, WithoutTactileTheCommandIgnoresTheMarkersOpensByItsOpeningAndHolds) {
+  auto p = MakeReferencePolicy("ref-no-tactile");
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 2e-4);
+  const auto quiet = Commands(*p, [](double) { return 1e-4; });
+  const auto noisy = Commands(*p, [&](double) { return u(rng); });
+  const auto stepped = Commands(*p, [](double t) { return t < 3.0 ? 1e-4 : 2e-5; });
+  EXPECT_EQ(quiet, noisy);
+  EXPECT_EQ(quiet, stepped);
+  // 0.5 mm/s of width, up to the demonstrations' 4.55 mm, then held.
+  EXPECT_NEAR(quiet[1] - quiet[0], 0.00005, 1e-12);
+  for (std::size_t i = 1; i < quiet.size(); ++i) EXPECT_GE(quiet[i], quiet[i - 1]);
+  EXPECT_NEAR(quiet.back(), kStartWidth + 0.00455, 1e-12);
+  EXPECT_NEAR(quiet[100], kStartWidth + 0.00455, 1e-12);  // reached by 10 s
+  EXPECT_LT(quiet[85], kStartWidth + 0.00455);            // and not before 8.5 s
+}
+
+TEST(CupPolicies, WithTactileTheMarkersStepStopsTheLoosening) {
+  auto p = MakeReferencePolicy("ref-tactile");
+  // The inner cup leaves at 3 s: the load on the pads falls to a fifth.
+  const auto stepped = Commands(*p, [](double t) { return t < 3.0 ? 1e-4 : 2e-5; });
+  const auto quiet = Commands(*p, [](double) { return 1e-4; });
+  ASSERT_NE(stepped, quiet);  // it reads the markers
+  // Loosening until the step, 0.3 mm tighter on it, then held.
+  const double at_step = stepped[29];
+  EXPECT_NEAR(at_step, kStartWidth + 30 * 0.00005, 1e-9);
+  EXPECT_NEAR(stepped[30], at_step - 0.0003, 1e-9);
+  EXPECT_EQ(stepped.back(), stepped[30]);
+  // Without a step it keeps loosening (to the gripper's open width).
+  EXPECT_GT(quiet.back(), stepped.back() + 0.005);
+  // A slow fall of a few per cent per period is loosening, not the inner cup: no stop.
+  const auto slow = Commands(*p, [](double t) { return 1e-4 * (1.0 - 0.02 * t); });
+  EXPECT_EQ(slow, quiet);
+}
+
+}  // namespace
+}  // namespace omniumi::tasks
