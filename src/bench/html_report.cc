@@ -336,6 +336,26 @@ std::string HtmlReport(const HtmlReportInput& in) {
     o << "</table>\n";
     for (const auto& n : in.gate->notes) o << "<p class=\"meta\">" << Esc(n) << "</p>\n";
   }
+  if (summary.contains("gaps")) {
+    o << "<h3 id=\"gaps\">Gaps the suite asserts</h3>\n<p class=\"meta\">Row A must succeed more "
+         "often than row B: the lower end of the 95 % interval of the difference (Newcombe's "
+         "hybrid score) above the stated margin.</p>\n<table id=\"gaps-table\"><tr><th>better"
+         "</th><th>than</th><th>difference, 95 %</th><th>needs</th><th>verdict</th></tr>\n";
+    for (const auto& g : summary.at("gaps")) {
+      const bool shown = g.at("shown").get<bool>();
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "%+.0f points [%+.0f, %+.0f]",
+                    100.0 * g.at("difference").get<double>(), 100.0 * g.at("ci95")[0].get<double>(),
+                    100.0 * g.at("ci95")[1].get<double>());
+      o << "<tr><td>" << Esc(g.at("better").get<std::string>()) << " ("
+        << g.at("better_successes").get<int>() << "/" << g.at("better_episodes").get<int>()
+        << ")</td><td>" << Esc(g.at("than").get<std::string>()) << " ("
+        << g.at("than_successes").get<int>() << "/" << g.at("than_episodes").get<int>()
+        << ")</td><td>" << buf << "</td><td>&gt; " << Num(100.0 * g.at("by").get<double>())
+        << "</td><td>" << (shown ? "shown" : "<b>not shown</b>") << "</td></tr>\n";
+    }
+    o << "</table>\n";
+  }
 
   // Records by row, in index order.
   std::map<std::string, std::vector<const json*>> by_row;

@@ -104,6 +104,23 @@ TEST(HtmlReport, HoldsTheTablesGateStripsAndPlots) {
 
   in.gate = nullptr;
   EXPECT_NE(HtmlReport(in).find(">not gated</span>"), std::string::npos);
+  EXPECT_EQ(html.find("id=\"gaps\""), std::string::npos);  // the suite asserts none
+  // A gap the suite asserts: its counts, interval and verdict.
+  in.summary["gaps"] = {{{"better", "a/x"},
+                         {"than", "a/y"},
+                         {"by", 0.1},
+                         {"better_successes", 9},
+                         {"better_episodes", 10},
+                         {"than_successes", 6},
+                         {"than_episodes", 10},
+                         {"difference", 0.3},
+                         {"ci95", {-0.0641, 0.6005}},
+                         {"shown", false}}};
+  const std::string gaps = HtmlReport(in);
+  EXPECT_NE(gaps.find("<tr><td>a/x (9/10)</td><td>a/y (6/10)</td><td>+30 points [-6, +60]</td>"
+                      "<td>&gt; 10</td><td><b>not shown</b></td></tr>"),
+            std::string::npos)
+      << gaps.substr(gaps.find("id=\"gaps\""), 800);
 }
 
 TEST(HtmlReport, FindsSweepsOnlyWhereOneNumericParameterVaries) {
