@@ -11,27 +11,16 @@ import json
 import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from plotkit import out_dir, plt, save
 
 COLORS = {"human": "#222222", "teleop": "#c44e52", "omniumi": "#4c72b0"}
 CHANNELS = [("grasp_force", "grasp force (N)"), ("fz", "F_z (N)"), ("tactile", "tactile ||Δm||₂ (µm)")]
 
 
-def save(fig, path):
-    tmp = path + ".tmp.png"
-    fig.savefig(tmp)
-    os.replace(tmp, path)
-    plt.close(fig)
-
-
 def main() -> int:
-    if len(sys.argv) != 2:
-        print(__doc__.strip(), file=sys.stderr)
+    out = out_dir(__doc__)
+    if out is None:
         return 2
-    out = sys.argv[1]
     with open(os.path.join(out, "summary.json")) as f:
         s = json.load(f)
     with open(os.path.join(out, "traces.csv"), newline="") as f:

@@ -8,18 +8,14 @@ import csv
 import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from plotkit import out_dir, plt, save
 import numpy as np  # noqa: E402
 
 
 def main() -> int:
-    if len(sys.argv) != 2:
-        print(__doc__.strip(), file=sys.stderr)
+    out = out_dir(__doc__)
+    if out is None:
         return 2
-    out = sys.argv[1]
     path = os.path.join(out, "samples.csv")
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
@@ -44,10 +40,7 @@ def main() -> int:
     axes[0].set_ylabel("force in the sensor frame [N]")
     fig.suptitle("omniumi calibrate-ft: F/T payload identification and gravity compensation")
     fig.tight_layout()
-    png = os.path.join(out, "forces.png")
-    tmp = png + ".tmp.png"
-    fig.savefig(tmp, dpi=120)
-    os.replace(tmp, png)
+    save(fig, os.path.join(out, "forces.png"), dpi=120)
     return 0
 
 

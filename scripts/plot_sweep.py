@@ -10,17 +10,13 @@ import json
 import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from plotkit import out_dir, plt, save
 
 
 def main() -> int:
-    if len(sys.argv) != 2:
-        print(__doc__.strip(), file=sys.stderr)
+    out = out_dir(__doc__)
+    if out is None:
         return 2
-    out = sys.argv[1]
     path = os.path.join(out, "sweep.json")
     with open(path) as f:
         doc = json.load(f)
@@ -61,10 +57,7 @@ def main() -> int:
         axes[i // cols][i % cols].axis("off")
     fig.suptitle(f"omniumi bench: suite {doc['suite']}, seed {doc['seed']}", fontsize=11)
     fig.tight_layout()
-    png = os.path.join(out, "sweep.png")
-    tmp = png + ".tmp.png"
-    fig.savefig(tmp, metadata={"Software": None})
-    os.replace(tmp, png)
+    save(fig, os.path.join(out, "sweep.png"))
     return 0
 
 

@@ -10,17 +10,13 @@ import json
 import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from plotkit import out_dir, plt, save
 
 
 def main() -> int:
-    if len(sys.argv) != 2:
-        print(__doc__.strip(), file=sys.stderr)
+    out = out_dir(__doc__)
+    if out is None:
         return 2
-    out = sys.argv[1]
     path = os.path.join(out, "convergence.csv")
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))
@@ -55,10 +51,7 @@ def main() -> int:
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    png = os.path.join(out, "convergence.png")
-    tmp = png + ".tmp.png"
-    fig.savefig(tmp)
-    os.replace(tmp, png)
+    save(fig, os.path.join(out, "convergence.png"))
     return 0
 
 
