@@ -47,17 +47,36 @@ constexpr double kFingerRange =
 //   ref-no-grasp-force  has only the width: closes until the fingers stall on the bottle and
 //                       then commands the width its demonstrations show at the grasp, the stall
 //                       width less the 0.4 mm the pads compress under the demonstrators' ~10 N
-//                       (a rigid bottle gives the width no other trace of the force).
+//                       (a rigid bottle gives the width no other trace of the force);
+// and two more without force sensing, the ones an engineer without it would field first:
+//   ref-stall-hold      reads the encoder: closes until the fingers stall and holds the command
+//                       it had reached then (well inside the bottle: the position loop keeps
+//                       squeezing);
+//   ref-full-close      reads the encoder only to know when the grasp is done: commands the
+//                       gripper fully closed (the position loop at its current limit) and keeps
+//                       it so until the release.
 class BottlePolicy final : public Policy {
  public:
-  explicit BottlePolicy(bool use_force)
-      : Policy(use_force ? std::vector<ParamDoc>{{"grasp_force_N", 10.0, 0.5, 40.0,
-                                                  "grasp force it regulates to (N)"}}
-                         : std::vector<ParamDoc>{}),
-        use_force_(use_force),
+  enum class Mode { kForce, kDemoWidth, kStallHold, kFullClose };
+  explicit BottlePolicy(Mode mode)
+      : Policy(mode == Mode::kForce ? std::vector<ParamDoc>{{"grasp_force_N", 10.0, 0.5, 40.0,
+                                                             "grasp force it regulates to (N)"}}
+                                    : std::vector<ParamDoc>{}),
+        use_force_(mode == Mode::kForce),
+        mode_(mode),
         move_(kSpeed, kDt) {}
   [[nodiscard]] std::string name() const override {
-    return use_force_ ? "ref-grasp-force" : "ref-no-grasp-force";
+    switch (mode_) {
+      case Mode::kForce:
+        return "ref-grasp-force";
+      case Mode::kDemoWidth:
+        return "ref-no-grasp-force";
+      case Mode::kStallHold:
+        return "ref-stall-hold";
+      case Mode::kFullClose:
+        return "ref-full-close";
+    }
+    return "";
   }
   [[nodiscard]] bool wants_depth() const override { return true; }
   void Reset(std::uint64_t) override {
@@ -109,9 +128,9 @@ class BottlePolicy final : public Policy {
             // Stalled: the command is well inside the measured width and the width stopped.
             if (w - width_ > 0.002 && std::abs(w - last_width_) < 0.0002) {
               contact_ = true;
-              width_ = w - kDemoSqueeze;
+              if (mode_ == Mode::kDemoWidth) width_ = w - kDemoSqueeze;
             } else {
-              width_ -= 0.004;
+              width_ = mode_ == Mode::kFullClose ? 0.0 : width_ - 0.004;
             }
           } else if (++stable_ >= 5) {
             Next(Phase::kLift);
@@ -167,6 +186,7 @@ class BottlePolicy final : public Policy {
   }
 
   bool use_force_;
+  Mode mode_;
   WaypointFollower move_;
   Phase phase_ = Phase::kLocate;
   double force_ = 0.0;  // N, grasp_force_N
@@ -506,6 +526,10 @@ const std::vector<PolicyInfo>& ReferencePolicies() {
        "depth-located grasp, grasp force from motor current regulated to 10 N"},
       {"ref-no-grasp-force", "bottle_pick_place",
        "same motion, width only: closes to the demonstrated grasp width"},
+      {"ref-stall-hold", "bottle_pick_place",
+       "same motion, encoder only: closes until the fingers stall, holds that command"},
+      {"ref-full-close", "bottle_pick_place",
+       "same motion, no grasp sensing: commands the gripper fully closed (current limit)"},
       {"ref-wrench", "whiteboard_erase",
        "depth-fitted board, 10 N normal force predicted and corrected by the F/T sensor"},
       {"ref-no-wrench", "whiteboard_erase",
@@ -527,8 +551,11 @@ void RequirePolicyOfTask(const std::string& policy, const std::string& task) {
 }
 
 std::unique_ptr<Policy> MakeReferencePolicy(const std::string& name) {
-  if (name == "ref-grasp-force") return std::make_unique<BottlePolicy>(true);
-  if (name == "ref-no-grasp-force") return std::make_unique<BottlePolicy>(false);
+  using Bottle = BottlePolicy::Mode;
+  if (name == "ref-grasp-force") return std::make_unique<BottlePolicy>(Bottle::kForce);
+  if (name == "ref-no-grasp-force") return std::make_unique<BottlePolicy>(Bottle::kDemoWidth);
+  if (name == "ref-stall-hold") return std::make_unique<BottlePolicy>(Bottle::kStallHold);
+  if (name == "ref-full-close") return std::make_unique<BottlePolicy>(Bottle::kFullClose);
   if (name == "ref-wrench") return std::make_unique<WhiteboardPolicy>(true);
   if (name == "ref-no-wrench") return std::make_unique<WhiteboardPolicy>(false);
   if (name == "ref-tactile") return std::make_unique<CupPolicy>(true);

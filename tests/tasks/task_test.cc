@@ -113,6 +113,20 @@ TEST(BottleTask, WithGraspForcePlacesWithoutItSlipsAndSeedsRepeat) {
   EXPECT_EQ(a2.metrics, a.metrics);
 }
 
+TEST(BottleTask, WithoutForceSensingAFirmerGraspHoldsTheRigidBottleToo) {
+  // The strongest modality-free baselines: squeezing harder than the 10 N the force policy
+  // regulates costs nothing here (README "Against the strongest modality-free baselines").
+  auto task = MakeTask("bottle_pick_place");
+  for (const char* name : {"ref-stall-hold", "ref-full-close"}) {
+    auto p = MakeReferencePolicy(name);
+    const EpisodeResult r = task->Run(*p, 5);
+    EXPECT_TRUE(r.success) << name << ": " << r.outcome << ": " << r.reason;
+    EXPECT_GT(r.metrics.at("mean_pad_force_N"), 15.0) << name;  // firmer than ref-grasp-force
+    EXPECT_LT(r.metrics.at("slip_m"), 0.005) << name;
+    EXPECT_EQ(r.metrics.at("mujoco_warnings"), 0.0) << name;
+  }
+}
+
 TEST(CupTask, WithTactileTheInnerCupDropsAndTheOuterStays) {
   auto task = MakeTask("nested_cup_release");
   auto with = MakeReferencePolicy("ref-tactile");
