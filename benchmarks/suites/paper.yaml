@@ -39,6 +39,11 @@ rows:
     min_success: 0.9
   - task: nested_cup_release
     policy: models/policies/nested_cup_release-without
+  # The strongest modality-free baselines (#18): what an engineer without the sensor would field
+  # first, each labelled with what it reads.
+  - task: bottle_pick_place
+    policies: [ref-stall-hold, ref-full-close]
+    label: encoder
 # The ablation gaps as the paper states them: each fails the run when this suite no longer shows
 # it (the lower end of the 95 % interval of the difference above 0). The learned pairs are not
 # gated: their study (docs/learning.md) shows no gap.

@@ -36,8 +36,10 @@ void ExpectError(const std::string& text, const std::string& needle) {
 TEST(Suite, ShippedSuitesLoad) {
   const Suite paper = LoadSuite("paper");
   EXPECT_EQ(paper.name, "paper");
-  ASSERT_EQ(paper.rows.size(), 12u);  // 6 reference rows, then the 6 learned checkpoints
-  EXPECT_EQ(paper.total_episodes(), 600);
+  // 6 reference rows, the 6 learned checkpoints, then the strongest modality-free baselines.
+  ASSERT_EQ(paper.rows.size(), 14u);
+  EXPECT_EQ(paper.total_episodes(), 700);
+  EXPECT_EQ(paper.rows[12].key(), "bottle_pick_place/ref-stall-hold[encoder]");
   EXPECT_EQ(paper.rows[0].key(), "bottle_pick_place/ref-grasp-force");
   EXPECT_EQ(paper.rows[6].key(), "bottle_pick_place/models/policies/bottle_pick_place-with");
   const Suite ci = LoadSuite("ci");
