@@ -209,7 +209,11 @@ class BottlePolicy final : public Policy {
 //                   3.9-4.9 mm), then holds.
 class CupPolicy final : public Policy {
  public:
-  explicit CupPolicy(bool use_tactile) : tactile_(use_tactile) {}
+  explicit CupPolicy(bool use_tactile)
+      : Policy(use_tactile ? std::vector<ParamDoc>{}
+                           : std::vector<ParamDoc>{{"opening_m", kDemoOpening, 0.0, 0.02,
+                                                    "width it opens by, then holds (m)"}}),
+        tactile_(use_tactile) {}
   [[nodiscard]] std::string name() const override {
     return tactile_ ? "ref-tactile" : "ref-no-tactile";
   }
@@ -217,6 +221,7 @@ class CupPolicy final : public Policy {
     started_ = false;
     stopped_ = false;
     prev_load_ = 0.0;
+    opening_ = tactile_ ? 0.0 : params_.Get("opening_m");
   }
   ActionChunk Act(const TaskObservation& o) override {
     const Eigen::Vector3d hold = (o.T_base_start * o.tcp).translation();
@@ -237,8 +242,8 @@ class CupPolicy final : public Policy {
           w_ += kRate * kDt;
         }
       } else {
-        w_ = std::min(w_ + kRate * kDt, w0_ + kDemoOpening);
-        stopped_ = w_ >= w0_ + kDemoOpening;
+        w_ = std::min(w_ + kRate * kDt, w0_ + opening_);
+        stopped_ = w_ >= w0_ + opening_;
       }
     }
     prev_load_ = load;
@@ -253,7 +258,7 @@ class CupPolicy final : public Policy {
   static constexpr double kDemoOpening = 0.00455;  // m: median over 20 ref-tactile runs
   bool tactile_, started_ = false, stopped_ = false;
   Eigen::Vector3d p_ = Eigen::Vector3d::Zero();
-  double w0_ = 0.0, w_ = 0.0;
+  double w0_ = 0.0, w_ = 0.0, opening_ = 0.0;
   double prev_load_ = 0.0;
 };
 
@@ -272,18 +277,25 @@ class CupPolicy final : public Policy {
 //                  1.3 mm below the fitted surface (where ref-wrench's TCP sits pressing
 //                  10 N): positions are all that demonstrations without the F/T sensor keep
 //                  of pressing, and the stiff position target that reproduces them presses
-//                  less than the force-scheduled virtual target did.
+//                  less than the force-scheduled virtual target did;
+//   ref-ff-force   the sensing ablated, the action kept: ref-wrench's force f fed forward
+//                  (10 N, ramped in the same way) with no F/T feedback.
 class WhiteboardPolicy final : public Policy {
  public:
-  explicit WhiteboardPolicy(bool use_wrench)
-      : Policy(Docs(use_wrench)), wrench_(use_wrench), move_(kSpeed, kDt) {}
+  enum class Mode { kWrench, kPositions, kFeedForward };
+  explicit WhiteboardPolicy(Mode mode)
+      : Policy(Docs(mode != Mode::kPositions)),
+        wrench_(mode != Mode::kPositions),
+        feedback_(mode == Mode::kWrench),
+        move_(kSpeed, kDt) {}
   [[nodiscard]] std::string name() const override {
-    return wrench_ ? "ref-wrench" : "ref-no-wrench";
+    return feedback_ ? "ref-wrench" : wrench_ ? "ref-ff-force" : "ref-no-wrench";
   }
   [[nodiscard]] bool wants_depth() const override { return true; }
   void Reset(std::uint64_t) override {
     grip_ = params_.Get("grasp_force_N");
     press_ = wrench_ ? params_.Get("press_force_N") : 0.0;
+    depth_ = wrench_ ? 0.0 : params_.Get("press_depth_m");
     phase_ = Phase::kTurn;
     width_ = kOpen;
     timer_ = 0;
@@ -377,7 +389,7 @@ class WhiteboardPolicy final : public Policy {
         Regulate(f_int);
         const Eigen::Vector3d p = OnBoard(path_[0], 0.03);
         if (move_.Toward(p) && Near(tcp, p) && timer_ > 5) {
-          baseline_ = o.frame.wrench.head<3>();  // in the air: eraser weight and bias
+          if (feedback_) baseline_ = o.frame.wrench.head<3>();  // in the air: weight and bias
           Next(Phase::kTouch);
         }
         break;
@@ -392,7 +404,7 @@ class WhiteboardPolicy final : public Policy {
       }
       case Phase::kWipe: {
         Regulate(f_int);
-        if (wrench_) {
+        if (feedback_) {
           // The board's push on the pad, along the plane normal in the TCP frame.
           const Eigen::Vector3d df = o.frame.wrench.head<3>() - baseline_;
           const double normal = df.dot(tcp.linear().transpose() * plane_.normal);
@@ -467,6 +479,9 @@ class WhiteboardPolicy final : public Policy {
     std::vector<ParamDoc> d = {{"grasp_force_N", 15.0, 0.5, 40.0, "grasp force on the eraser (N)"}};
     if (use_wrench)
       d.push_back({"press_force_N", 10.0, 0.0, 30.0, "normal force it wipes with (N)"});
+    else
+      d.push_back({"press_depth_m", kDemoPress, -0.005, 0.02,
+                   "TCP below the fitted board while wiping (m)"});
     return d;
   }
   static constexpr double kForceGain = 0.4;  // N of f per N of error, per period
@@ -489,8 +504,7 @@ class WhiteboardPolicy final : public Policy {
   }
   // TCP with the felt h above the fitted board at (x, y); ref-no-wrench presses kDemoPress in.
   Eigen::Vector3d OnBoard(const Eigen::Vector2d& xy, double h) const {
-    const double press = wrench_ ? 0.0 : kDemoPress;
-    return {xy.x(), xy.y(), plane_.HeightAt(xy.x(), xy.y()) + seat_ + h - press};
+    return {xy.x(), xy.y(), plane_.HeightAt(xy.x(), xy.y()) + seat_ + h - depth_};
   }
   bool Near(const Eigen::Isometry3d& tcp, const Eigen::Vector3d& p) const {
     return (tcp.translation() - p).norm() < 0.006 || timer_ > 40;
@@ -505,11 +519,12 @@ class WhiteboardPolicy final : public Policy {
     if (contact_) width_ = std::max(0.0, width_ - 1e-4 * (grip_ - f_int));
   }
 
-  bool wrench_;
+  bool wrench_, feedback_;  // a force channel (f); F/T feedback on it
   WaypointFollower move_;
   Phase phase_ = Phase::kTurn;
   Eigen::Matrix3d R0_ = Eigen::Matrix3d::Identity(), R_turned_ = R0_, R_cmd_ = R0_;
   double grip_ = 0.0, press_ = 0.0;  // N, grasp_force_N and press_force_N
+  double depth_ = 0.0;               // m, press_depth_m (0 with a force channel)
   double width_ = kOpen, turn_ = 0.0, table_z_ = 0.0, seat_ = 0.0, f_cmd_ = 0.0;
   Eigen::Vector3d eraser_ = Eigen::Vector3d::Zero(), baseline_ = Eigen::Vector3d::Zero();
   sensors::PlaneFit plane_;
@@ -534,6 +549,8 @@ const std::vector<PolicyInfo>& ReferencePolicies() {
        "depth-fitted board, 10 N normal force predicted and corrected by the F/T sensor"},
       {"ref-no-wrench", "whiteboard_erase",
        "same motion, positions only: the TCP 1.3 mm into the fitted board, as demonstrated"},
+      {"ref-ff-force", "whiteboard_erase",
+       "same motion, no F/T: ref-wrench's 10 N force action fed forward without feedback"},
       {"ref-tactile", "nested_cup_release",
        "loosens until the pads' marker fields step as the inner cup leaves, then holds"},
       {"ref-no-tactile", "nested_cup_release",
@@ -556,8 +573,10 @@ std::unique_ptr<Policy> MakeReferencePolicy(const std::string& name) {
   if (name == "ref-no-grasp-force") return std::make_unique<BottlePolicy>(Bottle::kDemoWidth);
   if (name == "ref-stall-hold") return std::make_unique<BottlePolicy>(Bottle::kStallHold);
   if (name == "ref-full-close") return std::make_unique<BottlePolicy>(Bottle::kFullClose);
-  if (name == "ref-wrench") return std::make_unique<WhiteboardPolicy>(true);
-  if (name == "ref-no-wrench") return std::make_unique<WhiteboardPolicy>(false);
+  using Board = WhiteboardPolicy::Mode;
+  if (name == "ref-wrench") return std::make_unique<WhiteboardPolicy>(Board::kWrench);
+  if (name == "ref-no-wrench") return std::make_unique<WhiteboardPolicy>(Board::kPositions);
+  if (name == "ref-ff-force") return std::make_unique<WhiteboardPolicy>(Board::kFeedForward);
   if (name == "ref-tactile") return std::make_unique<CupPolicy>(true);
   if (name == "ref-no-tactile") return std::make_unique<CupPolicy>(false);
   std::string known;
