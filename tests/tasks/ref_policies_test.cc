@@ -53,6 +53,12 @@ TEST(CupPolicies, WithoutTactileTheCommandIgnoresTheMarkersOpensByItsOpeningAndH
   EXPECT_LT(quiet[85], kStartWidth + 0.00455);            // and not before 8.5 s
 }
 
+TEST(CupPolicies, TheOpeningIsAParameter) {
+  auto p = MakeReferencePolicy("ref-no-tactile");
+  p->params().SetFromString("opening_m=0.003");
+  EXPECT_NEAR(Commands(*p, [](double) { return 1e-4; }).back(), kStartWidth + 0.003, 1e-12);
+}
+
 TEST(CupPolicies, WithTactileTheMarkersStepStopsTheLoosening) {
   auto p = MakeReferencePolicy("ref-tactile");
   // The inner cup leaves at 3 s: the load on the pads falls to a fifth.

@@ -127,6 +127,16 @@ TEST(BottleTask, WithoutForceSensingAFirmerGraspHoldsTheRigidBottleToo) {
   }
 }
 
+TEST(WhiteboardTask, TheForceActionFedForwardWithoutTheFtSensorErasesToo) {
+  // README "The whiteboard's gap vanishes too when the force action is kept".
+  auto task = MakeTask("whiteboard_erase");
+  auto ff = MakeReferencePolicy("ref-ff-force");
+  const EpisodeResult r = task->Run(*ff, 2);
+  EXPECT_TRUE(r.success) << r.outcome << ": " << r.reason;
+  EXPECT_GT(r.metrics.at("mean_normal_force_N"), 7.0);
+  EXPECT_EQ(r.metrics.at("mujoco_warnings"), 0.0);
+}
+
 TEST(CupTask, WithTactileTheInnerCupDropsAndTheOuterStays) {
   auto task = MakeTask("nested_cup_release");
   auto with = MakeReferencePolicy("ref-tactile");
