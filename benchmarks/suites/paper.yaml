@@ -44,6 +44,9 @@ rows:
   - task: bottle_pick_place
     policies: [ref-stall-hold, ref-full-close]
     label: encoder
+  - task: whiteboard_erase
+    policy: ref-ff-force
+    label: no F/T
 # The ablation gaps as the paper states them: each fails the run when this suite no longer shows
 # it (the lower end of the 95 % interval of the difference above 0). The learned pairs are not
 # gated: their study (docs/learning.md) shows no gap.
