@@ -47,6 +47,22 @@ rows:
   - task: whiteboard_erase
     policy: ref-ff-force
     label: no F/T
+  # The modality-free policies with their one constant chosen on training seeds 800000+ (never an
+  # evaluation seed): the midpoint of the tested values that reach the best training success.
+  #   omniumi bench --suite paper --only nested_cup_release/ref-no-tactile --seed 800000 \
+  #     --episodes 20 --sweep opening_m=0.003,0.0035,...,0.0065,0.007,0.008,0.009,0.01,0.012,0.015,0.02
+  #   -> 100 % from 6 mm to 20 mm (55 % at 5, 95 % at 5.5): 13 mm
+  #   omniumi bench --suite paper --only whiteboard_erase/ref-no-wrench --seed 800000 \
+  #     --episodes 10 --sweep press_depth_m=0.0013,0.003,0.005,0.007,0.009,0.012,0.015,0.02
+  #   -> 100 % from 5 mm to 12 mm (50 % at 3, 90 % at 15, 0 % at 20): 8.5 mm
+  - task: nested_cup_release
+    policy: ref-no-tactile
+    label: opening from training seeds
+    params: {opening_m: 0.013}
+  - task: whiteboard_erase
+    policy: ref-no-wrench
+    label: depth from training seeds
+    params: {press_depth_m: 0.0085}
 # The ablation gaps as the paper states them: each fails the run when this suite no longer shows
 # it (the lower end of the 95 % interval of the difference above 0). The learned pairs are not
 # gated: their study (docs/learning.md) shows no gap.
