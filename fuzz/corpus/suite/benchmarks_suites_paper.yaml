@@ -1,5 +1,7 @@
 # The paper's three task tables (Sec. 4.3): each task's reference policy with its modality and
-# the one without it, 50 episodes each under the task's default randomisation.
+# the one without it, then the learned diffusion policies trained with and without it
+# (models/policies, scripts/learn study), 50 episodes each under the task's default
+# randomisation.
 #   omniumi bench --suite paper          (scripts/bench runs it and prints the tables)
 # Episode k of every row runs seed `seed + k`: the policies meet the same randomisations.
 name: paper
@@ -22,3 +24,49 @@ rows:
     min_success: 0.9
   - task: nested_cup_release
     policy: ref-no-tactile
+  - task: bottle_pick_place
+    policy: models/policies/bottle_pick_place-with
+    min_success: 0.9
+  - task: bottle_pick_place
+    policy: models/policies/bottle_pick_place-without
+  - task: whiteboard_erase
+    policy: models/policies/whiteboard_erase-with
+    min_success: 0.9
+  - task: whiteboard_erase
+    policy: models/policies/whiteboard_erase-without
+  - task: nested_cup_release
+    policy: models/policies/nested_cup_release-with
+    min_success: 0.9
+  - task: nested_cup_release
+    policy: models/policies/nested_cup_release-without
+  # The strongest modality-free baselines (#18): what an engineer without the sensor would field
+  # first, each labelled with what it reads.
+  - task: bottle_pick_place
+    policies: [ref-stall-hold, ref-full-close]
+    label: encoder
+  - task: whiteboard_erase
+    policy: ref-ff-force
+    label: no F/T
+  # The modality-free policies with their one constant chosen on training seeds 800000+ (never an
+  # evaluation seed): the midpoint of the tested values that reach the best training success.
+  #   omniumi bench --suite paper --only nested_cup_release/ref-no-tactile --seed 800000 \
+  #     --episodes 20 --sweep opening_m=0.003,0.0035,...,0.0065,0.007,0.008,0.009,0.01,0.012,0.015,0.02
+  #   -> 100 % from 6 mm to 20 mm (55 % at 5, 95 % at 5.5): 13 mm
+  #   omniumi bench --suite paper --only whiteboard_erase/ref-no-wrench --seed 800000 \
+  #     --episodes 10 --sweep press_depth_m=0.0013,0.003,0.005,0.007,0.009,0.012,0.015,0.02
+  #   -> 100 % from 5 mm to 12 mm (50 % at 3, 90 % at 15, 0 % at 20): 8.5 mm
+  - task: nested_cup_release
+    policy: ref-no-tactile
+    label: opening from training seeds
+    params: {opening_m: 0.013}
+  - task: whiteboard_erase
+    policy: ref-no-wrench
+    label: depth from training seeds
+    params: {press_depth_m: 0.0085}
+# The ablation gaps as the paper states them: each fails the run when this suite no longer shows
+# it (the lower end of the 95 % interval of the difference above 0). The learned pairs are not
+# gated: their study (docs/learning.md) shows no gap.
+gaps:
+  - {better: bottle_pick_place/ref-grasp-force, than: bottle_pick_place/ref-no-grasp-force}
+  - {better: whiteboard_erase/ref-wrench, than: whiteboard_erase/ref-no-wrench}
+  - {better: nested_cup_release/ref-tactile, than: nested_cup_release/ref-no-tactile}
