@@ -83,6 +83,8 @@ namespace {
 // The most episodes a row, and a suite in all, may ask for: far above any study, and small
 // enough that the job list and every count stay well inside an int.
 constexpr int kMaxEpisodes = 10'000'000;
+// The most rows a sweep may make: far above any study (each is checked as a run would make it).
+constexpr std::int64_t kMaxSweepRows = 10'000;
 
 fs::path SuiteDir() { return fs::path(sim::DataDir()) / "benchmarks" / "suites"; }
 
@@ -223,6 +225,24 @@ void ApplySweeps(Suite* suite, const std::vector<SweepAxis>& axes, const std::st
                       ": no task, policy or gains of the suite's rows has this key (see "
                       "'omniumi list')");
   }
+  // The rows and episodes the grid will make, counted before any is made (a huge grid is an
+  // error, not minutes of row checks).
+  std::int64_t rows_made = 0, episodes_made = 0;
+  for (const auto& r : suite->rows) {
+    std::int64_t n = 1;
+    for (const auto& a : axes)
+      if (RowHasKey(r, a.key))
+        n = std::min<std::int64_t>(n * static_cast<std::int64_t>(a.values.size()),
+                                   kMaxSweepRows + 1);
+    rows_made = std::min<std::int64_t>(rows_made + n, kMaxSweepRows + 1);
+    episodes_made = std::min<std::int64_t>(episodes_made + n * r.episodes, kMaxEpisodes + 1LL);
+  }
+  if (rows_made > kMaxSweepRows)
+    throw UserError(where + ": the sweep makes more than " + std::to_string(kMaxSweepRows) +
+                    " rows");
+  if (episodes_made > kMaxEpisodes)
+    throw UserError(where + ": the sweep makes more than " + std::to_string(kMaxEpisodes) +
+                    " episodes");
   std::vector<SuiteRow> out;
   // Old row key -> (the label part the sweep added, the new row key); unswept rows: ("", key).
   std::map<std::string, std::vector<std::pair<std::string, std::string>>> made;

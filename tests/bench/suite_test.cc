@@ -216,6 +216,22 @@ TEST(Sweep, EveryRowWithTheKeyRunsAtEveryValueOnTheSameSeeds) {
   // The run.json round trip keeps what the sweep made (--resume compares it).
   EXPECT_EQ(Suite::FromJson(s.ToJson()).ToJson(), s.ToJson());
 
+  // A grid too large is refused before any row is made (10^12 rows here).
+  {
+    Suite t = LoadSuite("ci");
+    SuiteOverrides big;
+    std::string many = "grasp_force_N=";
+    for (int i = 0; i < 1000; ++i) many += (i ? "," : "") + std::to_string(1.0 + 0.01 * i);
+    std::string kmax = "gains.virtual_target.k_max=";
+    for (int i = 0; i < 1000; ++i) kmax += (i ? "," : "") + std::to_string(1000 + i);
+    big.sweeps = {many, kmax};
+    try {
+      ApplyOverrides(&t, big);
+      ADD_FAILURE() << "no error for a 10^6-point grid";
+    } catch (const core::UserError& e) {
+      EXPECT_NE(std::string(e.what()).find("more than 10000 rows"), std::string::npos) << e.what();
+    }
+  }
   // A key no row has, or a value out of range, names the key.
   for (const char* bad : {"wobble=1,2", "grasp_force_N=5,500", "gains.virtual_target.k_mx=1",
                           "gains.virtual_target.k_max=-3"}) {
