@@ -148,6 +148,14 @@ add_test(NAME data.record_export_replay
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/datasets)
 set_tests_properties(data.record_export_replay PROPERTIES LABELS integration
   ENVIRONMENT "OMNIUMI_DATA_DIR=${PROJECT_SOURCE_DIR}" PASS_REGULAR_EXPRESSION "datasets: ok")
+# Under the sanitizers, LeakSanitizer's tracer crashes (signal 11, at exit, every time in the
+# Debian 12 chroot) on `omniumi record --noise-pos ...` here: a crash of the sanitizer runtime,
+# not a report. ASan and UBSan still check this test; the leak check of the same code paths runs
+# in tasks_test and the record tests of cli_test.
+if(OMNIUMI_SANITIZE)
+  set_property(TEST data.record_export_replay APPEND PROPERTY ENVIRONMENT_MODIFICATION
+               "ASAN_OPTIONS=set:detect_leaks=0:abort_on_error=1")
+endif()
 # Learned policies (src/learn/omniumi_learn on Debian's python3-torch): the unit tests through
 # pytest, and record -> train -> serve -> run end to end. Python is the subject, not our C++: both
 # tests are left out of the sanitizer build (they run no code of ours that it instruments).
