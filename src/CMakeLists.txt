@@ -9,7 +9,7 @@ omniumi_library(omniumi_hal
   DEPS omniumi_core)
 
 omniumi_library(omniumi_sensors
-  SOURCES sensors/low_pass_filter.cc sensors/wrench.cc sensors/wrench_monitor.cc sensors/grasp_force.cc sensors/tactile.cc
+  SOURCES sensors/low_pass_filter.cc sensors/wrench.cc sensors/wrench_monitor.cc sensors/gripper_monitor.cc sensors/grasp_force.cc sensors/tactile.cc
           sensors/tactile_image.cc sensors/observation.cc sensors/fisheye.cc
           sensors/depth_camera.cc sensors/depth_perception.cc
   DEPS omniumi_core omniumi::opencv_core omniumi::opencv_imgproc

@@ -28,6 +28,18 @@ motor_current:                        # gripper motor driver's current sensor
   latency_s: 0.001
   noise_A: 0.01                       # white noise std
   quantization_A: 0.002               # LSB of the current reading (12-bit over +-4 A)
+gripper:                              # gripper motor health (optional section)
+  faults:                             # injected faults (the tasks' gripper_fault_* params override)
+    rate_hz: 0                        #   events per second, 0 = none
+    duration_s: 0.01                  # mean length of an event (exponential)
+    kinds: [encoder_glitch, current_spike]
+    glitch_rad: 1.0                   # false encoder counts, as motor angle (12.5 mm of width)
+    spike_A: 2.0                      # a current reading this far off the driver's current
+  monitor:                            # the hardware-shared checks (sensors/gripper_monitor.h)
+    jump_margin_rad: 0.1              # encoder this far off the last good angle carried forward by
+    drift_rad_per_s: 1.0              #   the velocity readings (+ this per second since): a jump
+    spike_current_A: 0.5              # a current this far off its command: a spike
+    stop_after_s: 0.1                 # encoder or current unusable this long: the episode stops
 tactile:                              # visuotactile pads (camera behind the gel)
   rate_hz: 30
   latency_s: 0.040                    # exposure + readout + transport
@@ -36,9 +48,19 @@ tracker:                              # pose tracking of the device (UMI-style, 
   latency_s: 0.020
   noise_position_m: 0.0005            # white noise std per axis
   noise_rotation_rad: 0.002
+  faults:                             # tracking loss (optional; the tasks' tracker_loss_* params
+    rate_hz: 0                        #   override): losses per second, 0 = none
+    duration_s: 0.2                   # mean length of a loss: no pose is reported
 hub:                                  # the device hub's transport
   jitter_s: 0.002                     # extra delay, uniform in [0, jitter]
   drop_probability: 0.0               # per sample (default off)
+  bursts:                             # latency bursts (optional; hub_burst_* params override)
+    rate_hz: 0                        #   bursts per second, 0 = none
+    duration_s: 0.05                  # mean length of a burst
+    latency_s: 0.05                   # extra delay of every sample sent during one
+  monitor:                            # the hardware-shared freshness check (optional)
+    stale_periods: 5                  # stale: newest sample older than latency + jitter + this
+                                      #   many periods of its rate
 fisheye:                              # wrist fisheye RGB, GoPro class (UMI's calibration)
   rate_hz: 30
   width: 224                          # UMI's policy input: centre crop of the native image, resized

@@ -6,6 +6,7 @@
 // real hub's timestamps and these links are not used.
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 #include "core/rng.h"
@@ -18,20 +19,56 @@ struct HubLinkSpec {
   double drop_probability = 0.0;  // per sample
 };
 
+// Latency bursts of the whole hub (a USB or network stall): a Poisson process of rate_hz, each
+// burst lasting an exponential time of mean duration_s, during which every sample sent is
+// delayed by latency_s more. Seeded; Delay(t) must be asked with non-decreasing t.
+struct HubBurstSpec {
+  double rate_hz = 0.0;  // 0: none
+  double duration_s = 0.05;
+  double latency_s = 0.05;
+};
+class HubBursts {
+ public:
+  HubBursts(const HubBurstSpec& spec, std::uint64_t seed, std::uint64_t episode)
+      : spec_(spec), rng_(seed, episode, "hub_bursts") {
+    if (spec_.rate_hz > 0.0) next_ = Exp(1.0 / spec_.rate_hz);
+  }
+  // The extra delay of a sample sent at t.
+  double Delay(double t) {
+    if (!(spec_.rate_hz > 0.0)) return 0.0;
+    if (t >= next_ && t >= end_) {  // a new burst (bursts never overlap)
+      ++bursts_;
+      end_ = t + Exp(spec_.duration_s);
+      next_ = t + Exp(1.0 / spec_.rate_hz);
+    }
+    return t < end_ ? spec_.latency_s : 0.0;
+  }
+  [[nodiscard]] long bursts() const { return bursts_; }
+
+ private:
+  double Exp(double mean) { return -std::log1p(-rng_.Uniform()) * mean; }
+  HubBurstSpec spec_;
+  core::Rng rng_;
+  double next_ = 0.0, end_ = -1.0;
+  long bursts_ = 0;
+};
+
 template <typename T, long kCapacity = 64>
 class HubLink {
  public:
   HubLink(const HubLinkSpec& spec, std::uint64_t seed, std::uint64_t episode, const char* stream)
       : spec_(spec), rng_(seed, episode, stream) {}
 
-  // A sample taken at t_sample by the device. Returns false if the hub dropped it.
-  bool Push(double t_sample, const T& value) {
+  // A sample taken at t_sample by the device, delayed by extra_delay_s on top of the link's
+  // (a latency burst of the hub). Returns false if the hub dropped it.
+  bool Push(double t_sample, const T& value, double extra_delay_s = 0.0) {
     ++sent_;
     if (spec_.drop_probability > 0.0 && rng_.Uniform() < spec_.drop_probability) {
       ++dropped_;
       return false;
     }
-    const double arrival = t_sample + spec_.latency_s + spec_.jitter_s * rng_.Uniform();
+    const double arrival =
+        t_sample + spec_.latency_s + spec_.jitter_s * rng_.Uniform() + extra_delay_s;
     Slot& s = ring_[static_cast<size_t>(head_ % kCapacity)];
     s = {t_sample, arrival, sent_, value};
     ++head_;

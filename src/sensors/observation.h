@@ -11,6 +11,7 @@
 #include "core/rotation.h"
 #include "sensors/hub.h"
 #include "sensors/tactile.h"
+#include "sensors/wrench_monitor.h"
 
 namespace omniumi::sensors {
 
@@ -35,8 +36,8 @@ struct ModalityStatus {
   double stamp = 0.0;  // s, when the sample was taken
   double age = 0.0;    // s, frame time - stamp
   std::uint64_t received = 0, dropped = 0;
-  // The device monitor's fault bits of the latest reading (sensors::DeviceFault; F/T only so
-  // far); DeviceFaultName() gives the reason.
+  // The device monitor's fault bits of the latest reading (sensors::DeviceFault; the F/T's
+  // WrenchMonitor and the gripper's GripperMonitor); DeviceFaultName() gives the reason.
   std::uint32_t faults = 0;
 };
 
@@ -53,26 +54,34 @@ class ObservationAssembler {
  public:
   struct Spec {
     std::array<HubLinkSpec, kModalities> links{};
+    HubBurstSpec bursts;  // the simulated hub's latency bursts (none by default)
+    // Freshness check, shared with the hardware: a modality whose newest sample is older than
+    // this (or that has none) is flagged kFaultStale in its status; 0: not checked.
+    std::array<double, kModalities> max_age_s{};
   };
   ObservationAssembler(const Spec& spec, std::uint64_t seed, std::uint64_t episode);
 
   // Device side (each at its own rate): the sample and when it was taken.
-  void PushWrench(double t, const core::Vector6d& w) { wrench_.Push(t, w); }
-  void PushGripper(double t, const GripperSample& g) { gripper_.Push(t, g); }
+  void PushWrench(double t, const core::Vector6d& w) { wrench_.Push(t, w, bursts_.Delay(t)); }
+  void PushGripper(double t, const GripperSample& g) { gripper_.Push(t, g, bursts_.Delay(t)); }
   void PushTactile(int pad, double t, const MarkerField& dm) {
-    (pad == 0 ? tactile_l_ : tactile_r_).Push(t, dm);
+    (pad == 0 ? tactile_l_ : tactile_r_).Push(t, dm, bursts_.Delay(t));
   }
   // Tracker pose in its world frame; the first pose pushed defines the episode start (UMI style).
   void PushPose(double t, const Eigen::Isometry3d& T_world_tcp);
 
-  // Policy side: the latest of everything that has arrived by t. Allocation-free.
+  // Policy side: the latest of everything that has arrived by t, each status's faults set to
+  // kFaultStale or none by the freshness check. Allocation-free.
   void Assemble(double t, ObservationFrame* frame) const;
+  [[nodiscard]] long bursts() const { return bursts_.bursts(); }
 
  private:
   HubLink<core::Vector6d> wrench_;
   HubLink<GripperSample> gripper_;
   HubLink<MarkerField, 8> tactile_l_, tactile_r_;
   HubLink<Eigen::Isometry3d, 16> pose_;
+  HubBursts bursts_;
+  std::array<double, kModalities> max_age_s_{};
   Eigen::Isometry3d start_inv_ = Eigen::Isometry3d::Identity();
   bool has_start_ = false;
 };

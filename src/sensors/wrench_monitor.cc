@@ -11,6 +11,7 @@ const char* DeviceFaultName(std::uint32_t faults) {
   if (faults & kFaultSaturated) return "saturated";
   if (faults & kFaultStuck) return "stuck";
   if (faults & kFaultJump) return "jump";
+  if (faults & kFaultSpike) return "spike";
   return "";
 }
 

@@ -35,7 +35,9 @@ enum DeviceFault : std::uint32_t {
   kFaultSaturated = 1u << 2,
   kFaultStuck = 1u << 3,
   kFaultJump = 1u << 4,
+  kFaultSpike = 1u << 5,  // a reading off what the device was told to do (gripper current)
 };
+inline constexpr int kDeviceFaultBits = 6;
 
 // The first fault of a fault word, as a static string ("" for none): for records and messages.
 const char* DeviceFaultName(std::uint32_t faults);

@@ -1,5 +1,7 @@
 #include "sim/sensing.h"
 
+#include <cmath>
+
 #include "core/rotation.h"
 #include "sim/model.h"
 
@@ -22,6 +24,16 @@ sensors::WrenchMonitor::Spec MonitorSpec(const FtProfile& p) {
 
 }  // namespace
 
+sensors::GripperMonitor::Spec GripperMonitorSpec(const GripperMonitorProfile& p,
+                                                 double width_per_rad) {
+  sensors::GripperMonitor::Spec s;
+  s.width_per_rad = width_per_rad;
+  s.jump_margin_rad = p.jump_margin_rad;
+  s.drift_rad_per_s = p.drift_rad_per_s;
+  s.spike_current_A = p.spike_current_A;
+  return s;
+}
+
 sensors::ObservationAssembler::Spec HubSpecFromProfile(const SensorProfile& p) {
   sensors::ObservationAssembler::Spec s;
   auto link = [&](double latency) {
@@ -32,6 +44,15 @@ sensors::ObservationAssembler::Spec HubSpecFromProfile(const SensorProfile& p) {
   s.links[sensors::kTactileLeft] = link(p.tactile.latency);
   s.links[sensors::kTactileRight] = link(p.tactile.latency);
   s.links[sensors::kTrajectory] = link(p.tracker.latency);
+  s.bursts = {p.hub.burst_rate_hz, p.hub.burst_duration_s, p.hub.burst_latency_s};
+  const auto max_age = [&](double latency, double rate_hz) {
+    return latency + p.hub.jitter + p.hub.stale_periods / rate_hz;
+  };
+  s.max_age_s[sensors::kWrench] = max_age(p.ft.latency, p.ft.rate_hz);
+  s.max_age_s[sensors::kGripper] = max_age(p.motor_current.latency, p.motor_current.rate_hz);
+  s.max_age_s[sensors::kTactileLeft] = max_age(p.tactile.latency, p.tactile.rate_hz);
+  s.max_age_s[sensors::kTactileRight] = max_age(p.tactile.latency, p.tactile.rate_hz);
+  s.max_age_s[sensors::kTrajectory] = max_age(p.tracker.latency, p.tracker.rate_hz);
   return s;
 }
 
@@ -45,7 +66,9 @@ SensingStack::SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& 
               .rate_hz = spec.profile.motor_current.rate_hz}),
       assembler_(HubSpecFromProfile(spec.profile), spec.seed, spec.episode),
       tracker_noise_(spec.seed, spec.episode, "tracker_noise"),
-      monitor_(MonitorSpec(spec.profile.ft)) {
+      tracker_faults_(spec.seed, spec.episode, "tracker_faults"),
+      monitor_(MonitorSpec(spec.profile.ft)),
+      gripper_monitor_(GripperMonitorSpec(spec.profile.gripper.monitor, spec.gripper.r_g)) {
   const SensorProfile& p = spec.profile;
   ft_ = std::make_unique<SimForceTorqueSensor>(m, d, p.ft, spec.seed, spec.episode, model_name);
   gripper_ = std::make_unique<MujocoGripper>(
@@ -131,17 +154,40 @@ SensingStack::SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& 
   const int act = RequireId(m, mjOBJ_ACTUATOR, "gripper_motor", model_name);
   loop->Add("sensing.gripper", Stage::kRead, p.motor_current.rate_hz,
             [this, act](double t, double) {
-              (void)gripper_->Read(t, &g_);
-              const double i = current_->Measure(d_->ctrl[act] / spec_.gripper.k_tau);
+              (void)gripper_->Read(t, &g_raw_);
+              const double commanded = d_->ctrl[act] / spec_.gripper.k_tau;
+              double measured = current_->Measure(commanded);
+              if (GripperFaults* f = spec_.gripper_faults; f != nullptr) {
+                f->Encoder(t, spec_.gripper.r_g, &g_raw_);
+                f->Current(t, &measured);
+              }
+              // Health first: an encoder reading or a current the monitor does not pass is not
+              // used (the last good one holds); these are device faults, counted apart from
+              // the controllers' (the status stays OK).
+              double i = 0.0;
+              gripper_faults_ = gripper_monitor_.CheckEncoder(g_raw_, &g_) |
+                                gripper_monitor_.CheckCurrent(measured, commanded, &i);
+              for (std::size_t b = 0; b < gripper_fault_counts_.size(); ++b)
+                if (gripper_faults_ & (1u << b)) ++gripper_fault_counts_[b];
+              if (gripper_faults_ != 0) {
+                if (gripper_bad_since_ < 0.0) {
+                  gripper_bad_since_ = t;
+                  gripper_stop_fault_ = sensors::DeviceFaultName(gripper_faults_);
+                }
+                if (t - gripper_bad_since_ + 1e-9 >= spec_.profile.gripper.monitor.stop_after_s)
+                  gripper_stop_ = true;
+              } else if (!gripper_stop_) {
+                gripper_bad_since_ = -1.0;
+              }
               sensors::GripperSample gs;
               gs.current = i;
               gs.width = g_.width;
               const core::Status s = grasp_.Update(i, g_.motor_velocity, &gs.grasp_force);
               assembler_.PushGripper(t, gs);
-              if (spec_.log != nullptr) {
-                hal::GripperState rec = g_;
+              if (spec_.log != nullptr) {  // the device's readings, as it sent them
+                hal::GripperState rec = g_raw_;
                 rec.stamp = t;
-                rec.motor_current = i;
+                rec.motor_current = measured;
                 spec_.log->raw.gripper.push_back(rec);
                 spec_.log->grasp_force.push_back(gs.grasp_force);
               }
@@ -154,7 +200,18 @@ SensingStack::SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& 
     assembler_.PushTactile(1, t, dm_);
     return core::Status::Ok();
   });
+  if (p.tracker.faults.rate_hz > 0.0)
+    loss_next_ = -std::log1p(-tracker_faults_.Uniform()) / p.tracker.faults.rate_hz;
   loop->Add("sensing.tracker", Stage::kRead, p.tracker.rate_hz, [this](double t, double) {
+    // Tracking loss: no pose is reported while it lasts.
+    if (const TrackerFaultProfile& q = spec_.profile.tracker.faults; q.rate_hz > 0.0) {
+      if (t >= loss_next_ && t >= loss_end_) {
+        ++tracker_losses_;
+        loss_end_ = t - std::log1p(-tracker_faults_.Uniform()) * q.duration_s;
+        loss_next_ = t - std::log1p(-tracker_faults_.Uniform()) / q.rate_hz;
+      }
+      if (t < loss_end_) return core::Status::Ok();
+    }
     Eigen::Isometry3d T = SitePose(d_, tcp_site_);
     const TrackerProfile& tp = spec_.profile.tracker;
     for (int i = 0; i < 3; ++i) T.translation()[i] += tracker_noise_.Normal(0.0, tp.noise_position);

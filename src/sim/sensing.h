@@ -13,6 +13,7 @@
 
 #include "hal/replay.h"
 #include "sensors/grasp_force.h"
+#include "sensors/gripper_monitor.h"
 #include "sensors/observation.h"
 #include "sensors/tactile.h"
 #include "sensors/wrench.h"
@@ -48,15 +49,19 @@ class SensingStack {
     // bias drifts between sessions). The wrench reads zero until the tare is done.
     double tare_seconds = 0.0;
     SensingLog* log = nullptr;  // when set, every reading is appended (recording)
+    // The gripper motor's injected faults, shared with the position loop's read (not owned).
+    GripperFaults* gripper_faults = nullptr;
   };
   // Wires the tasks into `loop`; names are resolved now (core::UserError if missing).
   SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& spec,
                const std::string& model_name);
 
-  // The frame at t; its wrench status carries the F/T monitor's faults of the last reading.
+  // The frame at t: each status carries the hub's freshness flag (stale), the wrench's and the
+  // gripper's also their monitor's faults of the last reading.
   void Assemble(double t, sensors::ObservationFrame* frame) const {
     assembler_.Assemble(t, frame);
-    frame->status[sensors::kWrench].faults = ft_faults_;
+    frame->status[sensors::kWrench].faults |= ft_faults_;
+    frame->status[sensors::kGripper].faults |= gripper_faults_;
   }
   // F/T health (sensors::WrenchMonitor): readings flagged per fault bit, and whether the F/T has
   // been unusable (stale, non-finite or stuck) for the profile's ft.monitor.stop_after_s, with
@@ -66,12 +71,24 @@ class SensingStack {
   [[nodiscard]] bool ft_unusable() const { return ft_stop_; }
   [[nodiscard]] const char* ft_stop_fault() const { return ft_stop_fault_; }
   [[nodiscard]] double ft_stop_since() const { return ft_bad_since_; }
+  // Gripper health (sensors::GripperMonitor on the encoder and the current): readings flagged
+  // per fault bit, and whether encoder or current has been unusable for the profile's
+  // gripper.monitor.stop_after_s, with the fault and when that began.
+  [[nodiscard]] const std::array<long, sensors::kDeviceFaultBits>& gripper_fault_counts() const {
+    return gripper_fault_counts_;
+  }
+  [[nodiscard]] bool gripper_unusable() const { return gripper_stop_; }
+  [[nodiscard]] const char* gripper_stop_fault() const { return gripper_stop_fault_; }
+  [[nodiscard]] double gripper_stop_since() const { return gripper_bad_since_; }
   // For reports and tests.
   [[nodiscard]] const SimForceTorqueSensor& ft() const { return *ft_; }
   [[nodiscard]] const SimTactileSensor& tactile(int pad) const {
     return pad == 0 ? *tac_l_ : *tac_r_;
   }
   [[nodiscard]] bool tared() const { return tare_done_; }
+  // Injected tracking losses and hub latency bursts so far.
+  [[nodiscard]] long tracker_losses() const { return tracker_losses_; }
+  [[nodiscard]] long hub_bursts() const { return assembler_.bursts(); }
   [[nodiscard]] const Eigen::Isometry3d& T_sensor_tcp() const { return T_sensor_tcp_; }
   [[nodiscard]] const sensors::WrenchCompensator::Spec& compensator_spec() const {
     return compensator_->spec();
@@ -94,7 +111,9 @@ class SensingStack {
   std::unique_ptr<sensors::WrenchCompensator> compensator_;
   sensors::GraspForceEstimator grasp_;
   sensors::ObservationAssembler assembler_;
-  core::Rng tracker_noise_;
+  core::Rng tracker_noise_, tracker_faults_;
+  double loss_next_ = 0.0, loss_end_ = -1.0;
+  long tracker_losses_ = 0;
   int tcp_site_ = -1;
   Eigen::Isometry3d T_sensor_tcp_ = Eigen::Isometry3d::Identity();
   hal::WrenchSample w_;
@@ -107,10 +126,18 @@ class SensingStack {
   core::Vector6d tare_sum_ = core::Vector6d::Zero();
   long tare_n_ = 0;
   bool tare_done_ = true;
-  hal::GripperState g_;
+  hal::GripperState g_, g_raw_;
+  sensors::GripperMonitor gripper_monitor_;
+  std::uint32_t gripper_faults_ = 0;
+  std::array<long, sensors::kDeviceFaultBits> gripper_fault_counts_{};
+  double gripper_bad_since_ = -1.0;
+  bool gripper_stop_ = false;
+  const char* gripper_stop_fault_ = "";
   sensors::MarkerField dm_ = sensors::MarkerField::Zero();
 };
 
 sensors::ObservationAssembler::Spec HubSpecFromProfile(const SensorProfile& p);
+sensors::GripperMonitor::Spec GripperMonitorSpec(const GripperMonitorProfile& p,
+                                                 double width_per_rad);
 
 }  // namespace omniumi::sim

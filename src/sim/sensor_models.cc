@@ -72,6 +72,40 @@ SensorProfile LoadSensorProfile(const std::string& yaml_path) {
     p.motor_current.quantization = c.Number("quantization_A", std::nullopt, 0.0);
     c.Finish();
   }
+  if (root.Has("gripper")) {  // optional: no faults and the default monitor when absent
+    YamlNode g = root.Child("gripper");
+    if (g.Has("faults")) {
+      YamlNode z = g.Child("faults");
+      GripperFaultProfile& q = p.gripper.faults;
+      q.rate_hz = z.Number("rate_hz", std::nullopt, 0.0, 1000.0);
+      q.duration_s = z.Number("duration_s", q.duration_s, 1e-4, 60.0);
+      if (z.Has("kinds")) {
+        q.kinds = 0;
+        for (const std::string& k : z.Strings("kinds")) {
+          std::uint32_t bit = 0;
+          for (std::uint32_t i = 0; i < 2; ++i)
+            if (k == kGripperFaultNames[i]) bit = 1u << i;
+          if (bit == 0)
+            z.Fail("kinds", "unknown kind '" + k + "' (known: encoder_glitch, current_spike)");
+          q.kinds |= bit;
+        }
+      }
+      q.glitch_rad = z.Number("glitch_rad", q.glitch_rad, 0.0, 1e3);
+      q.spike_A = z.Number("spike_A", q.spike_A, 0.0, 1e3);
+      q.seed = static_cast<std::uint64_t>(z.Number("seed", 0.0, 0.0, 9007199254740992.0));
+      z.Finish();
+    }
+    if (g.Has("monitor")) {
+      YamlNode z = g.Child("monitor");
+      GripperMonitorProfile& q = p.gripper.monitor;
+      q.jump_margin_rad = z.Number("jump_margin_rad", q.jump_margin_rad, 1e-9, 1e3);
+      q.drift_rad_per_s = z.Number("drift_rad_per_s", q.drift_rad_per_s, 0.0, 1e3);
+      q.spike_current_A = z.Number("spike_current_A", q.spike_current_A, 1e-9, 1e3);
+      q.stop_after_s = z.Number("stop_after_s", q.stop_after_s, 1e-3, 60.0);
+      z.Finish();
+    }
+    g.Finish();
+  }
   {
     YamlNode t = root.Child("tactile");
     p.tactile.rate_hz = t.Number("rate_hz", std::nullopt, 1e-3);
@@ -84,12 +118,30 @@ SensorProfile LoadSensorProfile(const std::string& yaml_path) {
     p.tracker.latency = t.Number("latency_s", std::nullopt, 0.0);
     p.tracker.noise_position = t.Number("noise_position_m", std::nullopt, 0.0);
     p.tracker.noise_rotation = t.Number("noise_rotation_rad", std::nullopt, 0.0);
+    if (t.Has("faults")) {  // optional: no tracking loss when absent
+      YamlNode z = t.Child("faults");
+      p.tracker.faults.rate_hz = z.Number("rate_hz", std::nullopt, 0.0, 1000.0);
+      p.tracker.faults.duration_s = z.Number("duration_s", p.tracker.faults.duration_s, 1e-4, 60.0);
+      z.Finish();
+    }
     t.Finish();
   }
   {
     YamlNode h = root.Child("hub");
     p.hub.jitter = h.Number("jitter_s", std::nullopt, 0.0);
     p.hub.drop_probability = h.Number("drop_probability", std::nullopt, 0.0, 1.0);
+    if (h.Has("bursts")) {  // optional: none when absent
+      YamlNode z = h.Child("bursts");
+      p.hub.burst_rate_hz = z.Number("rate_hz", std::nullopt, 0.0, 1000.0);
+      p.hub.burst_duration_s = z.Number("duration_s", p.hub.burst_duration_s, 1e-4, 60.0);
+      p.hub.burst_latency_s = z.Number("latency_s", p.hub.burst_latency_s, 0.0, 10.0);
+      z.Finish();
+    }
+    if (h.Has("monitor")) {
+      YamlNode z = h.Child("monitor");
+      p.hub.stale_periods = z.Number("stale_periods", p.hub.stale_periods, 1.0, 1e6);
+      z.Finish();
+    }
     h.Finish();
   }
   {
@@ -218,6 +270,41 @@ hal::Status SimForceTorqueSensor::Read(double t, hal::WrenchSample* sample) {
   }
   if (p_.faults.rate_hz > 0.0 && p_.faults.kinds != 0) Inject(t, sample);
   return hal::Status::Ok();
+}
+
+GripperFaults::GripperFaults(const GripperFaultProfile& p, std::uint64_t seed,
+                             std::uint64_t episode)
+    : p_(p), rng_(seed, episode, "gripper_faults/" + std::to_string(p.seed)) {
+  if (enabled()) next_event_t_ = -std::log1p(-rng_.Uniform()) / p_.rate_hz;
+}
+
+void GripperFaults::Advance(double t) {
+  if (!enabled() || t == t_) return;
+  t_ = t;
+  if (active_ != 0 && t >= event_end_t_) active_ = 0;
+  if (active_ == 0 && t >= next_event_t_) {
+    int enabled_kinds[2], n = 0;
+    for (int i = 0; i < 2; ++i)
+      if (p_.kinds & (1u << i)) enabled_kinds[n++] = i;
+    const int kind = enabled_kinds[std::min(n - 1, static_cast<int>(rng_.Uniform() * n))];
+    ++injected_[static_cast<std::size_t>(kind)];
+    active_ = 1u << kind;
+    sign_ = rng_.Uniform() < 0.5 ? -1.0 : 1.0;
+    event_end_t_ = t - std::log1p(-rng_.Uniform()) * p_.duration_s;
+    next_event_t_ = t - std::log1p(-rng_.Uniform()) / p_.rate_hz;
+  }
+}
+
+void GripperFaults::Encoder(double t, double r_g, hal::GripperState* s) {
+  Advance(t);
+  if (active_ != kGripperEncoderGlitch) return;
+  s->motor_angle += sign_ * p_.glitch_rad;
+  s->width -= sign_ * p_.glitch_rad * r_g;
+}
+
+void GripperFaults::Current(double t, double* current) {
+  Advance(t);
+  if (active_ == kGripperCurrentSpike) *current += sign_ * p_.spike_A;
 }
 
 SimTactileSensor::SimTactileSensor(const mjModel* m, const mjData* d, const std::string& pad_geom,

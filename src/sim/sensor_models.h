@@ -61,14 +61,50 @@ struct FtProfile {
 struct CurrentProfile {
   double rate_hz = 1000, latency = 0, noise = 0, quantization = 0;
 };
+// Faults of the gripper motor (profile gripper.faults), scheduled as the F/T's: a Poisson process
+// of rate_hz, each event of one kind from `kinds`, lasting an exponential time of mean duration_s.
+enum GripperFaultKind : std::uint32_t {
+  kGripperEncoderGlitch = 1u << 0,  // the encoder reads glitch_rad off (random sign)
+  kGripperCurrentSpike = 1u << 1,   // the current sensor reads spike_A off (random sign)
+  kGripperAllFaults = (1u << 2) - 1,
+};
+inline constexpr const char* kGripperFaultNames[] = {"encoder_glitch", "current_spike"};
+struct GripperFaultProfile {
+  double rate_hz = 0.0;  // events per second; 0: none
+  double duration_s = 0.01;
+  std::uint32_t kinds = kGripperAllFaults;
+  double glitch_rad = 1.0;  // 12.5 mm of width at r_g = 12.5 mm
+  double spike_A = 2.0;
+  std::uint64_t seed = 0;  // mixed into the episode's stream
+};
+// The hardware-shared monitor's thresholds (profile gripper.monitor, sensors/gripper_monitor.h)
+// and how long the encoder or the current may be unusable before the episode stops.
+struct GripperMonitorProfile {
+  double jump_margin_rad = 0.1, drift_rad_per_s = 1.0, spike_current_A = 0.5;
+  double stop_after_s = 0.1;
+};
+struct GripperHealthProfile {
+  GripperFaultProfile faults;
+  GripperMonitorProfile monitor;
+};
 struct TactileProfile {
   double rate_hz = 30, latency = 0;
 };
+// Tracking loss (profile tracker.faults): Poisson events of rate_hz, each lasting an exponential
+// time of mean duration_s, during which the tracker reports no pose (occlusion, SLAM lost).
+struct TrackerFaultProfile {
+  double rate_hz = 0.0, duration_s = 0.2;
+};
 struct TrackerProfile {
   double rate_hz = 100, latency = 0, noise_position = 0, noise_rotation = 0;
+  TrackerFaultProfile faults;
 };
 struct HubProfile {
   double jitter = 0, drop_probability = 0;
+  double burst_rate_hz = 0, burst_duration_s = 0.05, burst_latency_s = 0.05;  // hub.bursts
+  // hub.monitor: a modality is stale once its newest sample is older than its link's latency
+  // + jitter + stale_periods of its rate.
+  double stale_periods = 5;
 };
 // Wrist fisheye RGB: the native calibration is cropped and scaled to width x height; the cube
 // map's faces have face_scale x the pixel density of the image centre (cameras.h).
@@ -87,6 +123,7 @@ struct SensorProfile {
   std::string path;
   FtProfile ft;
   CurrentProfile motor_current;
+  GripperHealthProfile gripper;  // optional section: no faults, the default monitor
   TactileProfile tactile;
   TrackerProfile tracker;
   HubProfile hub;
@@ -153,6 +190,29 @@ class SimTactileSensor final : public hal::TactileSensor {
 };
 
 // Measured motor current from the commanded one.
+// The gripper motor's injected faults (profile gripper.faults), one schedule shared by every
+// reader of the motor: the position loop's encoder read and the sensing stack's read of encoder
+// and current see the same glitch at the same time. Advance(t) is idempotent for a given t.
+class GripperFaults {
+ public:
+  GripperFaults(const GripperFaultProfile& p, std::uint64_t seed, std::uint64_t episode);
+  [[nodiscard]] bool enabled() const { return p_.rate_hz > 0.0 && p_.kinds != 0; }
+  // Perturbs an encoder reading (angle and width; r_g: width per motor radian) or a current
+  // reading taken at t.
+  void Encoder(double t, double r_g, hal::GripperState* s);
+  void Current(double t, double* current);
+  // Events injected so far, per kind (kGripperFaultNames order).
+  [[nodiscard]] const std::array<long, 2>& injected() const { return injected_; }
+
+ private:
+  void Advance(double t);
+  GripperFaultProfile p_;
+  core::Rng rng_;
+  std::uint32_t active_ = 0;
+  double next_event_t_ = 0.0, event_end_t_ = 0.0, sign_ = 1.0, t_ = -1.0;
+  std::array<long, 2> injected_{};
+};
+
 class CurrentSensorModel {
  public:
   CurrentSensorModel(const CurrentProfile& p, std::uint64_t seed, std::uint64_t episode,

@@ -139,8 +139,17 @@ void Twin::WireGripper(const GripperConfig& g) {
   const std::vector<double> cycle = g.width_cycle_m;
   const double period = g.cycle_period_s;
   const GripperParams params = g.params;
-  loop_->Add("gripper.read", Stage::kRead, g.rate_hz,
-             [this](double t, double) { return gripper_->Read(t, &gripper_state_); });
+  gripper_r_g_ = g.params.r_g;
+  sensors::GripperMonitor::Spec monitor;
+  monitor.width_per_rad = g.params.r_g;
+  gripper_monitor_ = sensors::GripperMonitor(monitor);
+  loop_->Add("gripper.read", Stage::kRead, g.rate_hz, [this](double t, double) {
+    const hal::Status s = gripper_->Read(t, &gripper_raw_);
+    if (gripper_faults_ != nullptr) gripper_faults_->Encoder(t, gripper_r_g_, &gripper_raw_);
+    // A reading the monitor does not pass is not used: the loop keeps the last good one.
+    (void)gripper_monitor_.CheckEncoder(gripper_raw_, &gripper_state_);
+    return s;
+  });
   loop_->Add("gripper.position", Stage::kUpdate, g.rate_hz,
              [this, cycle, period, params](double t, double) {
                const auto k = static_cast<size_t>(std::floor(t / period)) % cycle.size();
@@ -150,6 +159,11 @@ void Twin::WireGripper(const GripperConfig& g) {
              });
   loop_->Add("gripper.write", Stage::kWrite, g.rate_hz,
              [this](double t, double) { return gripper_->Write(t, gripper_cmd_); });
+}
+
+void Twin::SetGripperFaults(GripperFaults* faults, const sensors::GripperMonitor::Spec& monitor) {
+  gripper_faults_ = faults;
+  gripper_monitor_ = sensors::GripperMonitor(monitor);
 }
 
 void Twin::WireHand(const HandConfig& h, std::uint64_t seed) {

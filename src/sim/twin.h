@@ -17,11 +17,13 @@
 #include "control/kinematics.h"
 #include "control/robot_model.h"
 #include "hal/types.h"
+#include "sensors/gripper_monitor.h"
 #include "sim/gains.h"
 #include "sim/loop.h"
 #include "sim/model.h"
 #include "sim/mujoco_hal.h"
 #include "sim/scene_config.h"
+#include "sim/sensor_models.h"
 
 namespace omniumi::sim {
 
@@ -63,7 +65,12 @@ class Twin {
   // replaces the scene's width cycle from now on.
   core::Status SetArmTarget(const Eigen::Isometry3d& T_base_tcp, const Eigen::Vector3d& stiffness);
   void SetGripperWidth(double width) { gripper_width_ = width; }
+  // The encoder reading the position loop and the tasks use: the last one the hardware-shared
+  // monitor passed (sensors::GripperMonitor, always on).
   [[nodiscard]] const hal::GripperState& gripper_state() const { return gripper_state_; }
+  // Injected gripper-motor faults (the schedule the sensing stack shares, not owned) and the
+  // monitor's thresholds; set before the first Run.
+  void SetGripperFaults(GripperFaults* faults, const sensors::GripperMonitor::Spec& monitor);
   // FNV-1a hash of qpos, qvel and time, for determinism checks.
   [[nodiscard]] std::uint64_t StateHash() const;
 
@@ -104,8 +111,11 @@ class Twin {
   // Gripper
   std::unique_ptr<MujocoGripper> gripper_;
   std::unique_ptr<control::GripperPositionController> gripper_ctrl_;
-  hal::GripperState gripper_state_;
+  hal::GripperState gripper_state_, gripper_raw_;
   hal::GripperCommand gripper_cmd_;
+  GripperFaults* gripper_faults_ = nullptr;
+  sensors::GripperMonitor gripper_monitor_{sensors::GripperMonitor::Spec{}};
+  double gripper_r_g_ = 0.0;
   std::optional<double> gripper_width_;
   std::unique_ptr<control::KinematicsData> tcp_kin_;
 };

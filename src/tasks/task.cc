@@ -1,5 +1,6 @@
 #include "tasks/task.h"
 
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -73,6 +74,19 @@ std::vector<ParamDoc> WithDeviceFaultParams(std::vector<ParamDoc> params) {
   params.push_back({"ft_fault_kind", 0.0, 0.0, 5.0,
                     "0: any; 1 dropout, 2 nan, 3 saturation, 4 stuck, 5 bias_jump only"});
   params.push_back({"ft_fault_duration_s", 0.05, 1e-4, 60.0, "mean length of a fault event"});
+  params.push_back({"gripper_fault_rate_hz", 0.0, 0.0, 1000.0,
+                    "gripper motor fault events per second injected by the device (0: none)"});
+  params.push_back(
+      {"gripper_fault_kind", 0.0, 0.0, 2.0, "0: any; 1 encoder_glitch, 2 current_spike only"});
+  params.push_back(
+      {"gripper_fault_duration_s", 0.01, 1e-4, 60.0, "mean length of a gripper fault event"});
+  params.push_back({"tracker_loss_rate_hz", 0.0, 0.0, 1000.0,
+                    "tracking losses per second (no pose reported; 0: none)"});
+  params.push_back({"tracker_loss_duration_s", 0.2, 1e-4, 60.0, "mean length of a loss"});
+  params.push_back({"hub_burst_rate_hz", 0.0, 0.0, 1000.0,
+                    "hub latency bursts per second (every sample delayed; 0: none)"});
+  params.push_back({"hub_burst_latency_s", 0.05, 0.0, 10.0, "extra delay during a burst"});
+  params.push_back({"hub_burst_duration_s", 0.05, 1e-4, 60.0, "mean length of a burst"});
   return params;
 }
 
@@ -170,6 +184,26 @@ Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const Run
       profile.ft.faults.kinds = 1u << (kind - 1);
   }
   ft_faults_enabled_ = profile.ft.faults.rate_hz > 0.0;
+  if (const double rate = task.params_.Get("gripper_fault_rate_hz"); rate > 0.0) {
+    profile.gripper.faults.rate_hz = rate;
+    profile.gripper.faults.duration_s = task.params_.Get("gripper_fault_duration_s");
+    if (const int kind = static_cast<int>(task.params_.Get("gripper_fault_kind")); kind > 0)
+      profile.gripper.faults.kinds = 1u << (kind - 1);
+  }
+  if (const double rate = task.params_.Get("tracker_loss_rate_hz"); rate > 0.0) {
+    profile.tracker.faults.rate_hz = rate;
+    profile.tracker.faults.duration_s = task.params_.Get("tracker_loss_duration_s");
+  }
+  if (const double rate = task.params_.Get("hub_burst_rate_hz"); rate > 0.0) {
+    profile.hub.burst_rate_hz = rate;
+    profile.hub.burst_latency_s = task.params_.Get("hub_burst_latency_s");
+    profile.hub.burst_duration_s = task.params_.Get("hub_burst_duration_s");
+  }
+  link_faults_enabled_ = profile.tracker.faults.rate_hz > 0.0 || profile.hub.burst_rate_hz > 0.0 ||
+                         profile.hub.drop_probability > 0.0;
+  gripper_faults_ = std::make_unique<sim::GripperFaults>(profile.gripper.faults, seed, 0);
+  twin_->SetGripperFaults(gripper_faults_.get(), sim::GripperMonitorSpec(profile.gripper.monitor,
+                                                                         cfg.gripper->params.r_g));
   sim::SensingStack::Spec ss;
   ss.profile = profile;
   ss.gripper = cfg.gripper->params;
@@ -177,6 +211,7 @@ Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const Run
   ss.seed = seed;
   ss.tare_seconds = 0.8 * task.settle_seconds_;
   ss.log = options.sensing_log;
+  ss.gripper_faults = gripper_faults_.get();
   sensing_ = std::make_unique<sim::SensingStack>(m, d, &twin_->loop(), ss, cfg.mjcf_path);
 
   if (wants_depth_ || wants_fisheye_ || !options.video.empty()) {
@@ -275,7 +310,8 @@ double Episode::time() const { return twin_->data()->time - t0_; }
 
 bool Episode::done() const {
   const double t = time();
-  return task_.Done(t) || t >= task_.time_limit() || sensing_->ft_unusable();
+  return task_.Done(t) || t >= task_.time_limit() || sensing_->ft_unusable() ||
+         sensing_->gripper_unusable();
 }
 
 bool Episode::timed_out() const {
@@ -298,6 +334,9 @@ const TaskObservation& Episode::Observe() {
   const auto t1 = Clock::now();
   paint_s_ += Seconds(t1 - t0) - (image_seconds() - img0);
   sensing_->Assemble(d->time, &obs_.frame);
+  for (int k = 0; k < sensors::kModalities; ++k)
+    if (obs_.frame.status[static_cast<std::size_t>(k)].faults & sensors::kFaultStale)
+      ++stale_observations_[static_cast<std::size_t>(k)];
   obs_.tcp = T_start_.inverse() * *twin_->TcpPose();
   obs_.gripper_width = twin_->gripper_state().width;
   obs_.gripper_command = gripper_command_;
@@ -363,6 +402,47 @@ EpisodeResult Episode::Finish(const std::string& policy_error) {
     result.success = false;
     result.outcome = "device_fault";
     result.reason = why;
+  } else if (sensing_->gripper_unusable()) {
+    char why[160];
+    std::snprintf(why, sizeof why,
+                  "gripper %s from t = %.3f s for %.3f s: the episode stopped, holding its last "
+                  "target",
+                  sensing_->gripper_stop_fault(), sensing_->gripper_stop_since() - t0_,
+                  twin_->data()->time - sensing_->gripper_stop_since());
+    result.success = false;
+    result.outcome = "device_fault";
+    result.reason = why;
+  }
+  // The gripper monitor's flags per fault (encoder: non-finite, jump; current: non-finite,
+  // spike) and the events injected, when any were injected or flagged.
+  {
+    const auto& g = sensing_->gripper_fault_counts();
+    long events = 0;
+    for (long c : gripper_faults_->injected()) events += c;
+    long flagged = 0;
+    for (long c : g) flagged += c;
+    const auto count = [&g](std::uint32_t bit) {
+      return static_cast<double>(g[static_cast<std::size_t>(std::countr_zero(bit))]);
+    };
+    if (gripper_faults_->enabled() || flagged > 0) {
+      result.metrics["gripper_faults_non_finite"] = count(sensors::kFaultNonFinite);
+      result.metrics["gripper_faults_jump"] = count(sensors::kFaultJump);
+      result.metrics["gripper_faults_spike"] = count(sensors::kFaultSpike);
+      result.metrics["gripper_fault_events"] = static_cast<double>(events);
+    }
+  }
+  // Observations that held a stale modality (the hub's freshness check), per modality, and the
+  // tracking losses and hub bursts injected, when any were injected or flagged.
+  {
+    long stale = 0;
+    for (long c : stale_observations_) stale += c;
+    if (link_faults_enabled_ || stale > 0) {
+      for (int k = 0; k < sensors::kModalities; ++k)
+        result.metrics[std::string("stale_observations_") + sensors::ModalityName(k)] =
+            static_cast<double>(stale_observations_[static_cast<std::size_t>(k)]);
+      result.metrics["tracker_losses"] = static_cast<double>(sensing_->tracker_losses());
+      result.metrics["hub_bursts"] = static_cast<double>(sensing_->hub_bursts());
+    }
   }
   // Device health: readings the F/T monitor flagged, per fault, and the events injected.
   const auto& counts = sensing_->ft_fault_counts();

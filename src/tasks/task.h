@@ -9,6 +9,7 @@
 // A policy reply that is empty, non-finite or out of range ends the episode as a failure with
 // the reason; the process goes on.
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -268,6 +269,7 @@ class Episode {
   EpisodeResult result_;
   bool wants_depth_ = false, wants_fisheye_ = false, trace_ = false;
   std::unique_ptr<sim::Twin> twin_;
+  std::unique_ptr<sim::GripperFaults> gripper_faults_;  // shared by twin and sensing: first
   std::unique_ptr<sim::SensingStack> sensing_;
   std::unique_ptr<sim::CameraRig> rig_;
   std::unique_ptr<sim::ThirdPersonCamera> third_;
@@ -281,7 +283,8 @@ class Episode {
   sim::FisheyeProfile fisheye_profile_;
   std::string model_name_;
   std::unique_ptr<control::StiffnessSchedule> schedule_;
-  bool active_ = false, ft_faults_enabled_ = false;
+  bool active_ = false, ft_faults_enabled_ = false, link_faults_enabled_ = false;
+  std::array<long, sensors::kModalities> stale_observations_{};
   double setup_s_ = 0.0, monitor_s_ = 0.0, policy_s_ = 0.0, observe_s_ = 0.0, paint_s_ = 0.0;
   Eigen::Isometry3d from_ = Eigen::Isometry3d::Identity(), to_ = from_, T_start_ = from_;
   Eigen::Vector3d k_from_ = Eigen::Vector3d::Zero(), k_to_ = k_from_;

@@ -80,6 +80,19 @@ TEST(SensorProfile, ValidationNamesTheField) {
   stuck.replace(stuck.find("stuck_samples: 50"), 17, "stuck_samples: 1 ");
   EXPECT_NE(error_of(stuck).find("ft.monitor.stuck_samples: value"), std::string::npos)
       << error_of(stuck);
+  std::string gkinds = text;
+  gkinds.replace(gkinds.find("encoder_glitch, current_spike]"), 30, "encoder_glitch, smoke]");
+  EXPECT_NE(error_of(gkinds).find("gripper.faults.kinds: unknown kind 'smoke'"), std::string::npos)
+      << error_of(gkinds);
+  std::string spike = text;
+  spike.replace(spike.find("spike_current_A: 0.5"), 20, "spike_current_A: 0  ");
+  EXPECT_NE(error_of(spike).find("gripper.monitor.spike_current_A: value"), std::string::npos)
+      << error_of(spike);
+  std::string nogripper = text;  // the gripper section is optional
+  nogripper.erase(nogripper.find("gripper:  "),
+                  nogripper.find("tactile:") - nogripper.find("gripper:  "));
+  EXPECT_EQ(error_of(nogripper), "");
+  EXPECT_EQ(LoadSensorProfile(src).gripper.monitor.stop_after_s, 0.1);
   std::string none = text;  // both sections are optional
   none.erase(none.find("  faults:"), none.find("motor_current:") - none.find("  faults:"));
   EXPECT_EQ(error_of(none), "");

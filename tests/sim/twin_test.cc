@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "sim/scene.h"
@@ -50,6 +52,39 @@ TEST(Twin, HandheldFreeMovesWithoutWarningsAndCyclesTheGripper) {
   // width cycles 0.07 <-> 0.03 m: travel (0.076 - width) reaches ~0.006 and ~0.046.
   EXPECT_LT(min_travel, 0.010);
   EXPECT_GT(max_travel, 0.040);
+}
+
+// An encoder glitch (1 rad of false counts) never reaches the position loop: the twin's
+// gripper reading stays near the truth, and the current it commands stays finite and within the
+// driver's limit. Without the monitor the reading would be off by the whole glitch.
+TEST(Twin, GripperEncoderGlitchesNeverReachThePositionLoop) {
+  const SceneConfig cfg = ResolveScene("handheld_free");
+  Twin twin(cfg, Twin::Options::WithSeed(3));
+  GripperFaultProfile p;
+  p.rate_hz = 20.0;
+  p.duration_s = 0.01;
+  p.kinds = kGripperEncoderGlitch;
+  GripperFaults faults(p, 3, 0);
+  sensors::GripperMonitor::Spec spec;
+  spec.width_per_rad = cfg.gripper->params.r_g;
+  twin.SetGripperFaults(&faults, spec);
+  const int tendon = RequireId(twin.model(), mjOBJ_TENDON, "gripper_travel", "test");
+  const int motor = RequireId(twin.model(), mjOBJ_ACTUATOR, "gripper_motor", "test");
+  const double r_g = cfg.gripper->params.r_g;
+  double worst = 0.0, worst_ctrl = 0.0;
+  bool finite = true;
+  twin.Run(3.0, [&] {
+    const double truth = twin.data()->ten_length[tendon] / r_g;
+    worst = std::max(worst, std::abs(twin.gripper_state().motor_angle - truth));
+    finite = finite && std::isfinite(twin.data()->ctrl[motor]);
+    worst_ctrl = std::max(worst_ctrl, std::abs(twin.data()->ctrl[motor]));
+  });
+  EXPECT_GT(faults.injected()[0], 20);  // ~60 glitches in 3 s
+  EXPECT_TRUE(finite);
+  // Carried forward by the velocity readings, a flagged reading stays near the truth.
+  EXPECT_LT(worst, 0.1);
+  EXPECT_LE(worst_ctrl, cfg.gripper->params.k_tau * cfg.gripper->params.max_current + 1e-9);
+  EXPECT_EQ(twin.warning_count(), 0) << twin.warning_summary();
 }
 
 std::vector<std::uint64_t> Trajectory(const std::string& scene, std::uint64_t seed) {

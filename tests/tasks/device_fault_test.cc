@@ -95,5 +95,127 @@ TEST(FtFaults, SameSeedSameFaults) {
   EXPECT_EQ(a.outcome, b.outcome);
 }
 
+// Gripper motor faults (profile gripper.faults, the gripper_fault_* task parameters): encoder
+// glitches and current spikes are flagged in the observation's gripper status and counted in
+// the record; short ones are ridden through on the last good reading, one that outlasts
+// gripper.monitor.stop_after_s stops the episode safely.
+struct GripperCase {
+  int kind;            // gripper_fault_kind
+  const char* metric;  // the monitor's count it must raise
+  double duration_s;
+  bool stops;
+};
+
+class GripperFaultKinds : public ::testing::TestWithParam<GripperCase> {};
+
+TEST_P(GripperFaultKinds, AreFlaggedAndTheCommandStaysSafe) {
+  const GripperCase& c = GetParam();
+  auto task = MakeTask("bottle_pick_place");
+  auto policy = MakeReferencePolicy("ref-grasp-force");
+  ApplyParam(*task, *policy, "gripper_fault_rate_hz=2");
+  ApplyParam(*task, *policy, "gripper_fault_kind=" + std::to_string(c.kind));
+  ApplyParam(*task, *policy, "gripper_fault_duration_s=" + std::to_string(c.duration_s));
+  Episode ep(*task, 11, *policy);
+  policy->Reset(11);
+  bool flagged = false;
+  while (!ep.done()) {
+    const TaskObservation& obs = ep.Observe();
+    ASSERT_TRUE(std::isfinite(obs.gripper_width)) << "t " << obs.t;
+    ASSERT_TRUE(std::isfinite(obs.frame.gripper.grasp_force)) << "t " << obs.t;
+    flagged = flagged || obs.frame.status[sensors::kGripper].faults != 0;
+    const ActionChunk chunk = policy->Act(obs);
+    ASSERT_EQ(chunk.size(), 1u);
+    ASSERT_EQ(ep.Step(chunk[0]), "");
+  }
+  const EpisodeResult r = ep.Finish();
+  EXPECT_GT(r.metrics.at("gripper_fault_events"), 0.0);
+  EXPECT_GT(r.metrics.at(c.metric), 0.0) << c.metric;
+  EXPECT_EQ(r.metrics.at("mujoco_warnings"), 0.0);
+  EXPECT_EQ(r.metrics.at("controller_faults"), 0.0);
+  if (c.stops) {
+    EXPECT_EQ(r.outcome, "device_fault") << r.reason;
+    EXPECT_NE(r.reason.find("gripper"), std::string::npos) << r.reason;
+    EXPECT_LT(r.sim_seconds, task->max_seconds());
+  } else {
+    EXPECT_NE(r.outcome, "device_fault") << r.reason;
+    EXPECT_TRUE(flagged) << "the observation never carried the fault";
+  }
+}
+
+std::string GripperKindName(const ::testing::TestParamInfo<GripperCase>& info) {
+  const std::string kind = info.param.kind == 1 ? "EncoderGlitch" : "CurrentSpike";
+  return kind + (info.param.stops ? "Long" : "Short");
+}
+
+INSTANTIATE_TEST_SUITE_P(EachKind, GripperFaultKinds,
+                         ::testing::Values(GripperCase{1, "gripper_faults_jump", 0.01, false},
+                                           GripperCase{2, "gripper_faults_spike", 0.01, false},
+                                           GripperCase{1, "gripper_faults_jump", 0.5, true},
+                                           GripperCase{2, "gripper_faults_spike", 0.5, true}),
+                         GripperKindName);
+
+TEST(GripperFaultKinds, WithoutInjectionTheRecordHasNoGripperFaultCounts) {
+  auto task = MakeTask("bottle_pick_place");
+  auto policy = MakeReferencePolicy("ref-grasp-force");
+  const EpisodeResult r = task->Run(*policy, 11);
+  EXPECT_EQ(r.metrics.count("gripper_fault_events"), 0u);
+  EXPECT_EQ(r.metrics.count("gripper_faults_jump"), 0u);
+  // Nor does the hub's freshness check flag anything on a clean run.
+  EXPECT_EQ(r.metrics.count("stale_observations_wrench"), 0u);
+  EXPECT_EQ(r.metrics.count("hub_bursts"), 0u);
+  EXPECT_TRUE(r.success) << r.outcome << ": " << r.reason;
+}
+
+// Tracking loss and hub latency bursts: the frame holds the newest sample it has, the hub's
+// freshness check flags the modality stale in the observation, and the record counts the
+// observations that held a stale modality. Neither stops the episode (the arm runs on its own
+// joint encoders), and nothing non-finite reaches the policy.
+struct LinkCase {
+  const char* param;     // the rate parameter
+  const char* extra;     // a second parameter
+  const char* stale;     // the stale_observations_ metric it must raise
+  const char* injected;  // the injection count
+};
+
+class LinkFaults : public ::testing::TestWithParam<LinkCase> {};
+
+std::string LinkKindName(const ::testing::TestParamInfo<LinkCase>& info) {
+  return info.param.injected[0] == 't' ? "TrackerLoss" : "HubBurst";
+}
+
+TEST_P(LinkFaults, AreFlaggedStaleAndHeld) {
+  const LinkCase& c = GetParam();
+  auto task = MakeTask("bottle_pick_place");
+  auto policy = MakeReferencePolicy("ref-grasp-force");
+  ApplyParam(*task, *policy, std::string(c.param) + "=2");
+  ApplyParam(*task, *policy, c.extra);
+  Episode ep(*task, 12, *policy);
+  policy->Reset(12);
+  bool flagged = false;
+  while (!ep.done()) {
+    const TaskObservation& obs = ep.Observe();
+    ASSERT_TRUE(obs.frame.wrench.allFinite()) << "t " << obs.t;
+    ASSERT_TRUE(obs.frame.tcp_relative.matrix().allFinite()) << "t " << obs.t;
+    for (const auto& st : obs.frame.status) flagged = flagged || (st.faults & sensors::kFaultStale);
+    const ActionChunk chunk = policy->Act(obs);
+    ASSERT_EQ(ep.Step(chunk.at(0)), "");
+  }
+  const EpisodeResult r = ep.Finish();
+  EXPECT_TRUE(flagged);
+  EXPECT_GT(r.metrics.at(c.injected), 0.0);
+  EXPECT_GT(r.metrics.at(c.stale), 0.0) << c.stale;
+  EXPECT_NE(r.outcome, "device_fault") << r.reason;
+  EXPECT_EQ(r.metrics.at("mujoco_warnings"), 0.0);
+  EXPECT_EQ(r.metrics.at("controller_faults"), 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EachKind, LinkFaults,
+    ::testing::Values(LinkCase{"tracker_loss_rate_hz", "tracker_loss_duration_s=0.3",
+                               "stale_observations_trajectory", "tracker_losses"},
+                      LinkCase{"hub_burst_rate_hz", "hub_burst_latency_s=0.1",
+                               "stale_observations_wrench", "hub_bursts"}),
+    LinkKindName);
+
 }  // namespace
 }  // namespace omniumi::tasks
