@@ -50,7 +50,7 @@ void Take(const Link& link, double t, double max_age, T* out, ModalityStatus* s)
   } else {
     s->valid = false;
   }
-  s->faults = max_age > 0.0 && (!s->valid || s->age > max_age) ? kFaultStale : kFaultNone;
+  s->faults = Freshness(t, s->valid, s->stamp, max_age);
 }
 }  // namespace
 

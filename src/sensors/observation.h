@@ -41,6 +41,12 @@ struct ModalityStatus {
   std::uint32_t faults = 0;
 };
 
+// The freshness check, shared with the hardware: kFaultStale when a stream checked against
+// max_age_s (> 0) has no sample yet or its newest one, taken at `stamp`, is older than that at t.
+inline std::uint32_t Freshness(double t, bool valid, double stamp, double max_age_s) {
+  return max_age_s > 0.0 && (!valid || t - stamp > max_age_s) ? kFaultStale : kFaultNone;
+}
+
 struct ObservationFrame {
   double t = 0.0;
   core::Vector6d wrench = core::Vector6d::Zero();  // compensated external wrench, EE frame

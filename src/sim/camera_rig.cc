@@ -1,6 +1,8 @@
 #include "sim/camera_rig.h"
 
 #include <chrono>
+#include <cmath>
+#include <string>
 
 namespace omniumi::sim {
 
@@ -13,7 +15,12 @@ double Since(Clock::time_point t0) {
 
 CameraRig::CameraRig(const mjModel* m, mjData* d, Loop* loop, const Spec& spec,
                      const std::string& model_name)
-    : m_(m), live_(d), eager_(spec.render_every_frame), pool_(spec.renderers) {
+    : m_(m),
+      live_(d),
+      eager_(spec.render_every_frame),
+      pool_(spec.renderers),
+      fisheye_drops_(spec.fisheye_profile.faults, spec.seed, spec.episode, "fisheye"),
+      depth_drops_(spec.depth_profile.faults, spec.seed, spec.episode, "depth") {
   renderer_ = pool_ != nullptr ? pool_->Take(m, spec.backend, spec.settings)
                                : std::make_unique<Renderer>(m, spec.backend, spec.settings);
   if (!eager_) scratch_ = MakeData(m);
@@ -27,7 +34,7 @@ CameraRig::CameraRig(const mjModel* m, mjData* d, Loop* loop, const Spec& spec,
     fisheye_frame_.develop_ = [this] { DevelopFisheye(); };
     loop->Add("camera.fisheye", Stage::kRead, spec.fisheye_profile.rate_hz,
               [this](double t, double) {
-                Take(t, &fisheye_frame_, &fisheye_state_, &fisheye_t_);
+                if (!fisheye_drops_.Drop(t)) Take(t, &fisheye_frame_, &fisheye_state_, &fisheye_t_);
                 return core::Status::Ok();
               });
   }
@@ -40,10 +47,28 @@ CameraRig::CameraRig(const mjModel* m, mjData* d, Loop* loop, const Spec& spec,
     depth_frame_.depth_.resize(static_cast<size_t>(depth_->width() * depth_->height()));
     depth_frame_.develop_ = [this] { DevelopDepth(); };
     loop->Add("camera.depth", Stage::kRead, spec.depth_profile.rate_hz, [this](double t, double) {
-      Take(t, &depth_frame_, &depth_state_, &depth_t_);
+      if (!depth_drops_.Drop(t)) Take(t, &depth_frame_, &depth_state_, &depth_t_);
       return core::Status::Ok();
     });
   }
+}
+
+CameraRig::Drops::Drops(const CameraFaultProfile& profile, std::uint64_t seed,
+                        std::uint64_t episode, const char* cam)
+    : p(profile), rng(seed, episode, std::string("camera_drops/") + cam) {
+  if (p.rate_hz > 0.0) next = -std::log1p(-rng.Uniform()) / p.rate_hz;
+}
+
+bool CameraRig::Drops::Drop(double t) {
+  if (!(p.rate_hz > 0.0)) return false;
+  if (t >= next && t >= end) {  // a new event (events never overlap)
+    ++events;
+    end = t - std::log1p(-rng.Uniform()) * p.duration_s;
+    next = t - std::log1p(-rng.Uniform()) / p.rate_hz;
+  }
+  if (t >= end) return false;
+  ++dropped;
+  return true;
 }
 
 void CameraRig::Take(double t, CameraFrame* frame, RenderState* state, double* taken_at) {

@@ -95,8 +95,21 @@ class CameraRig final : public TextureSink {
     long taken = 0, rendered = 0;
   };
   [[nodiscard]] Timing timing() const;
+  // Frames the cameras did not deliver (profile fisheye.faults / depth.faults), and the drop
+  // events, over both cameras.
+  [[nodiscard]] long dropped() const { return fisheye_drops_.dropped + depth_drops_.dropped; }
+  [[nodiscard]] long drop_events() const { return fisheye_drops_.events + depth_drops_.events; }
 
  private:
+  // A camera's drop events (seeded): Drop(t) says whether the frame of the tick at t is lost.
+  struct Drops {
+    Drops(const CameraFaultProfile& p, std::uint64_t seed, std::uint64_t episode, const char* cam);
+    bool Drop(double t);
+    CameraFaultProfile p;
+    core::Rng rng;
+    double next = 0.0, end = -1.0;
+    long dropped = 0, events = 0;
+  };
   // A tick: stamp and count the frame, keep its render state (or draw it now when eager).
   void Take(double t, CameraFrame* frame, RenderState* state, double* taken_at);
   void DevelopFisheye();
@@ -112,6 +125,7 @@ class CameraRig final : public TextureSink {
   CameraFrame fisheye_frame_, depth_frame_;
   RenderState fisheye_state_, depth_state_;
   double fisheye_t_ = 0.0, depth_t_ = 0.0;
+  Drops fisheye_drops_, depth_drops_;
   double render_s_ = 0.0, take_s_ = 0.0;
   long taken_ = 0, rendered_ = 0;
 };

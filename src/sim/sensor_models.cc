@@ -12,6 +12,17 @@
 
 namespace omniumi::sim {
 
+namespace {
+// A camera's optional frame-drop section.
+CameraFaultProfile CameraFaults(YamlNode z) {
+  CameraFaultProfile q;
+  q.rate_hz = z.Number("rate_hz", std::nullopt, 0.0, 1000.0);
+  q.duration_s = z.Number("duration_s", q.duration_s, 1e-4, 60.0);
+  z.Finish();
+  return q;
+}
+}  // namespace
+
 SensorProfile LoadSensorProfile(const std::string& yaml_path) {
   YamlNode root(ParseYamlFile(yaml_path), yaml_path, "");
   SensorProfile p;
@@ -150,6 +161,7 @@ SensorProfile LoadSensorProfile(const std::string& yaml_path) {
     p.fisheye.width = static_cast<int>(f.Number("width", std::nullopt, 8, 4096));
     p.fisheye.height = static_cast<int>(f.Number("height", std::nullopt, 8, 4096));
     p.fisheye.face_scale = f.Number("face_scale", std::nullopt, 0.1, 4.0);
+    if (f.Has("faults")) p.fisheye.faults = CameraFaults(f.Child("faults"));
     YamlNode c = f.Child("calibration");
     auto& kb = p.fisheye.native;
     kb.width = static_cast<int>(c.Number("width", std::nullopt, 8, 16384));
@@ -165,6 +177,7 @@ SensorProfile LoadSensorProfile(const std::string& yaml_path) {
   {
     YamlNode d = root.Child("depth");
     p.depth.rate_hz = d.Number("rate_hz", std::nullopt, 1e-3);
+    if (d.Has("faults")) p.depth.faults = CameraFaults(d.Child("faults"));
     auto& in = p.depth.intrinsics;
     in.width = static_cast<int>(d.Number("width", std::nullopt, 8, 4096));
     in.height = static_cast<int>(d.Number("height", std::nullopt, 8, 4096));

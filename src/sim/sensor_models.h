@@ -108,14 +108,22 @@ struct HubProfile {
 };
 // Wrist fisheye RGB: the native calibration is cropped and scaled to width x height; the cube
 // map's faces have face_scale x the pixel density of the image centre (cameras.h).
+// Frame drops of a camera (profile fisheye.faults / depth.faults): Poisson events of rate_hz, each
+// lasting an exponential time of mean duration_s, during which the camera delivers no frame (a
+// USB stall, an overrun): the latest frame stays the one taken before.
+struct CameraFaultProfile {
+  double rate_hz = 0.0, duration_s = 0.2;
+};
 struct FisheyeProfile {
   double rate_hz = 30;
+  CameraFaultProfile faults;
   int width = 224, height = 224;
   double face_scale = 1.0;
   sensors::KannalaBrandt native = sensors::UmiGoProFisheye();
 };
 struct DepthProfile {
   double rate_hz = 30;
+  CameraFaultProfile faults;
   sensors::PinholeIntrinsics intrinsics;
   sensors::DepthNoiseSpec noise;
 };

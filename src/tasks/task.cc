@@ -87,6 +87,9 @@ std::vector<ParamDoc> WithDeviceFaultParams(std::vector<ParamDoc> params) {
                     "hub latency bursts per second (every sample delayed; 0: none)"});
   params.push_back({"hub_burst_latency_s", 0.05, 0.0, 10.0, "extra delay during a burst"});
   params.push_back({"hub_burst_duration_s", 0.05, 1e-4, 60.0, "mean length of a burst"});
+  params.push_back({"camera_drop_rate_hz", 0.0, 0.0, 1000.0,
+                    "frame-drop events per second of each camera (no frames delivered; 0: none)"});
+  params.push_back({"camera_drop_duration_s", 0.2, 1e-4, 60.0, "mean length of a drop event"});
   return params;
 }
 
@@ -199,6 +202,10 @@ Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const Run
     profile.hub.burst_latency_s = task.params_.Get("hub_burst_latency_s");
     profile.hub.burst_duration_s = task.params_.Get("hub_burst_duration_s");
   }
+  if (const double rate = task.params_.Get("camera_drop_rate_hz"); rate > 0.0) {
+    profile.fisheye.faults = {rate, task.params_.Get("camera_drop_duration_s")};
+    profile.depth.faults = profile.fisheye.faults;
+  }
   link_faults_enabled_ = profile.tracker.faults.rate_hz > 0.0 || profile.hub.burst_rate_hz > 0.0 ||
                          profile.hub.drop_probability > 0.0;
   gripper_faults_ = std::make_unique<sim::GripperFaults>(profile.gripper.faults, seed, 0);
@@ -225,6 +232,11 @@ Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const Run
     cs.render_every_frame = options.render_every_frame;
     cs.renderers = options.renderers;
     rig_ = std::make_unique<sim::CameraRig>(m, d, &twin_->loop(), cs, cfg.mjcf_path);
+    // The freshness check of the frames: 5 of the camera's periods, as the hub's (no latency).
+    fisheye_max_age_ = profile.hub.stale_periods / profile.fisheye.rate_hz;
+    depth_max_age_ = profile.hub.stale_periods / profile.depth.rate_hz;
+    camera_faults_enabled_ =
+        profile.fisheye.faults.rate_hz > 0.0 || profile.depth.faults.rate_hz > 0.0;
   }
   if (!options.video.empty()) {
     third_ = std::make_unique<sim::ThirdPersonCamera>(&rig_->renderer(), d, 640, 480);
@@ -342,6 +354,14 @@ const TaskObservation& Episode::Observe() {
   obs_.gripper_command = gripper_command_;
   obs_.fisheye = rig_ && wants_fisheye_ ? &rig_->fisheye() : nullptr;
   obs_.depth = rig_ && wants_depth_ ? &rig_->depth() : nullptr;
+  const auto fresh = [&](const sim::CameraFrame* f, double max_age, long* stale) {
+    if (f == nullptr) return std::uint32_t{0};
+    const std::uint32_t faults = sensors::Freshness(d->time, f->stamp >= 0.0, f->stamp, max_age);
+    if (faults != 0) ++*stale;
+    return faults;
+  };
+  obs_.fisheye_faults = fresh(obs_.fisheye, fisheye_max_age_, &stale_fisheye_);
+  obs_.depth_faults = fresh(obs_.depth, depth_max_age_, &stale_depth_);
   observe_s_ += Seconds(Clock::now() - t1);
   return obs_;
 }
@@ -443,6 +463,13 @@ EpisodeResult Episode::Finish(const std::string& policy_error) {
       result.metrics["tracker_losses"] = static_cast<double>(sensing_->tracker_losses());
       result.metrics["hub_bursts"] = static_cast<double>(sensing_->hub_bursts());
     }
+  }
+  // The same for the camera frames: observations that held a stale one, and the frames dropped.
+  if (rig_ && (camera_faults_enabled_ || stale_fisheye_ > 0 || stale_depth_ > 0)) {
+    result.metrics["stale_observations_fisheye"] = static_cast<double>(stale_fisheye_);
+    result.metrics["stale_observations_depth"] = static_cast<double>(stale_depth_);
+    result.metrics["camera_frames_dropped"] = static_cast<double>(rig_->dropped());
+    result.metrics["camera_drop_events"] = static_cast<double>(rig_->drop_events());
   }
   // Device health: readings the F/T monitor flagged, per fault, and the events injected.
   const auto& counts = sensing_->ft_fault_counts();

@@ -49,6 +49,9 @@ struct TaskObservation {
   double gripper_command = 0.0;                                    // m, the width commanded now
   const sim::CameraFrame* fisheye = nullptr;                       // when the policy wants images
   const sim::CameraFrame* depth = nullptr;
+  // The freshness check's flags of the camera frames (sensors::kFaultStale: no frame for 5 of the
+  // camera's periods, e.g. dropped frames); 0 when fresh or not wanted.
+  std::uint32_t fisheye_faults = 0, depth_faults = 0;
   sensors::PinholeIntrinsics depth_intrinsics;
   Eigen::Isometry3d T_tcp_depth = Eigen::Isometry3d::Identity();  // calibrated camera mount
   double control_hz = 10.0;  // actions per second (one per control period)
@@ -285,6 +288,9 @@ class Episode {
   std::unique_ptr<control::StiffnessSchedule> schedule_;
   bool active_ = false, ft_faults_enabled_ = false, link_faults_enabled_ = false;
   std::array<long, sensors::kModalities> stale_observations_{};
+  long stale_fisheye_ = 0, stale_depth_ = 0;
+  double fisheye_max_age_ = 0.0, depth_max_age_ = 0.0;
+  bool camera_faults_enabled_ = false;
   double setup_s_ = 0.0, monitor_s_ = 0.0, policy_s_ = 0.0, observe_s_ = 0.0, paint_s_ = 0.0;
   Eigen::Isometry3d from_ = Eigen::Isometry3d::Identity(), to_ = from_, T_start_ = from_;
   Eigen::Vector3d k_from_ = Eigen::Vector3d::Zero(), k_to_ = k_from_;

@@ -93,6 +93,12 @@ TEST(SensorProfile, ValidationNamesTheField) {
                   nogripper.find("tactile:") - nogripper.find("gripper:  "));
   EXPECT_EQ(error_of(nogripper), "");
   EXPECT_EQ(LoadSensorProfile(src).gripper.monitor.stop_after_s, 0.1);
+  EXPECT_EQ(LoadSensorProfile(src).depth.faults.duration_s, 0.2);
+  std::string drops = text;  // the cameras' drop sections
+  drops.replace(drops.find("duration_s: 0.2                   # mean length of an event: no frame"),
+                15, "duration_s: 0  ");
+  EXPECT_NE(error_of(drops).find("fisheye.faults.duration_s: value"), std::string::npos)
+      << error_of(drops);
   std::string none = text;  // both sections are optional
   none.erase(none.find("  faults:"), none.find("motor_current:") - none.find("  faults:"));
   EXPECT_EQ(error_of(none), "");

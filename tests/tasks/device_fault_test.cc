@@ -5,6 +5,7 @@
 // observation or the actuators at any point.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -216,6 +217,59 @@ INSTANTIATE_TEST_SUITE_P(
                       LinkCase{"hub_burst_rate_hz", "hub_burst_latency_s=0.1",
                                "stale_observations_wrench", "hub_bursts"}),
     LinkKindName);
+
+// Camera frame drops: no frame is delivered while a drop lasts; the observation keeps the frame
+// taken before and flags it stale once it is 5 periods old; the record counts both.
+TEST(CameraDrops, AreFlaggedStaleAndTheFrameBeforeIsKept) {
+  auto task = MakeTask("bottle_pick_place");
+  auto policy = MakeReferencePolicy("ref-grasp-force");
+  ApplyParam(*task, *policy, "camera_drop_rate_hz=2");
+  ApplyParam(*task, *policy, "camera_drop_duration_s=0.5");
+  RunOptions o;
+  o.fisheye = o.depth = true;  // taken, never rendered: nobody reads the pixels
+  Episode ep(*task, 13, *policy, o);
+  policy->Reset(13);
+  bool flagged_fisheye = false, flagged_depth = false;
+  double oldest = 0.0;
+  while (!ep.done()) {
+    const TaskObservation& obs = ep.Observe();
+    ASSERT_NE(obs.fisheye, nullptr);
+    ASSERT_NE(obs.depth, nullptr);
+    flagged_fisheye = flagged_fisheye || obs.fisheye_faults == sensors::kFaultStale;
+    flagged_depth = flagged_depth || obs.depth_faults == sensors::kFaultStale;
+    // A stale flag means an old frame, and an old frame a stale flag.
+    const double age = obs.frame.t - obs.fisheye->stamp;
+    oldest = std::max(oldest, age);
+    EXPECT_EQ(obs.fisheye_faults != 0, age > 5.0 / 30.0 + 1e-9) << "t " << obs.t << " age " << age;
+    ASSERT_EQ(ep.Step(policy->Act(obs).at(0)), "");
+  }
+  const EpisodeResult r = ep.Finish();
+  EXPECT_TRUE(flagged_fisheye);
+  EXPECT_TRUE(flagged_depth);
+  EXPECT_GT(oldest, 0.3);
+  EXPECT_GT(r.metrics.at("camera_drop_events"), 0.0);
+  EXPECT_GT(r.metrics.at("camera_frames_dropped"), 10.0);
+  EXPECT_GT(r.metrics.at("stale_observations_fisheye"), 0.0);
+  EXPECT_GT(r.metrics.at("stale_observations_depth"), 0.0);
+  EXPECT_NE(r.outcome, "device_fault") << r.reason;
+}
+
+TEST(CameraDrops, WithoutDropsNoFrameIsStale) {
+  auto task = MakeTask("bottle_pick_place");
+  auto policy = MakeReferencePolicy("ref-grasp-force");
+  RunOptions o;
+  o.fisheye = o.depth = true;
+  Episode ep(*task, 13, *policy, o);
+  policy->Reset(13);
+  while (!ep.done()) {
+    const TaskObservation& obs = ep.Observe();
+    ASSERT_EQ(obs.fisheye_faults, 0u) << "t " << obs.t;
+    ASSERT_EQ(obs.depth_faults, 0u) << "t " << obs.t;
+    ASSERT_EQ(ep.Step(policy->Act(obs).at(0)), "");
+  }
+  const EpisodeResult r = ep.Finish();
+  EXPECT_EQ(r.metrics.count("camera_frames_dropped"), 0u);
+}
 
 }  // namespace
 }  // namespace omniumi::tasks

@@ -66,6 +66,9 @@ fisheye:                              # wrist fisheye RGB, GoPro class (UMI's ca
   width: 224                          # UMI's policy input: centre crop of the native image, resized
   height: 224
   face_scale: 1.0                     # cube-map face resolution / image-centre resolution
+  faults:                             # frame drops (optional; the tasks' camera_drop_* params
+    rate_hz: 0                        #   override): drop events per second, 0 = none
+    duration_s: 0.2                   # mean length of an event: no frame is delivered
   calibration:                        # Kannala-Brandt (OpenCV fisheye) at the native resolution
     width: 2704
     height: 2028
@@ -75,6 +78,9 @@ fisheye:                              # wrist fisheye RGB, GoPro class (UMI's ca
     k: [-0.02196, -0.01896, 0.001694, -0.000168]
 depth:                                # pinhole depth camera, RealSense D435 class
   rate_hz: 30
+  faults:                             # frame drops, as the fisheye's (optional)
+    rate_hz: 0
+    duration_s: 0.2
   width: 320
   height: 240
   focal_px: 168.6                     # 87 deg horizontal field of view
