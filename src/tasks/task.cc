@@ -87,6 +87,8 @@ std::vector<ParamDoc> WithDeviceFaultParams(std::vector<ParamDoc> params) {
                     "hub latency bursts per second (every sample delayed; 0: none)"});
   params.push_back({"hub_burst_latency_s", 0.05, 0.0, 10.0, "extra delay during a burst"});
   params.push_back({"hub_burst_duration_s", 0.05, 1e-4, 60.0, "mean length of a burst"});
+  params.push_back({"hub_drop_probability", 0.0, 0.0, 1.0,
+                    "probability the hub drops each sample (0: the profile's)"});
   params.push_back({"camera_drop_rate_hz", 0.0, 0.0, 1000.0,
                     "frame-drop events per second of each camera (no frames delivered; 0: none)"});
   params.push_back({"camera_drop_duration_s", 0.2, 1e-4, 60.0, "mean length of a drop event"});
@@ -202,6 +204,8 @@ Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const Run
     profile.hub.burst_latency_s = task.params_.Get("hub_burst_latency_s");
     profile.hub.burst_duration_s = task.params_.Get("hub_burst_duration_s");
   }
+  if (const double p = task.params_.Get("hub_drop_probability"); p > 0.0)
+    profile.hub.drop_probability = p;
   if (const double rate = task.params_.Get("camera_drop_rate_hz"); rate > 0.0) {
     profile.fisheye.faults = {rate, task.params_.Get("camera_drop_duration_s")};
     profile.depth.faults = profile.fisheye.faults;

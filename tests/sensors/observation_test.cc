@@ -57,6 +57,24 @@ TEST(ObservationAssembler, FlagsAModalityStaleOnceItsNewestSampleIsTooOld) {
   EXPECT_STREQ(DeviceFaultName(f.status[kWrench].faults), "stale");
 }
 
+TEST(ObservationAssembler, DroppedSamplesAreCountedAndLeaveTheModalityStale) {
+  ObservationAssembler::Spec s = WrenchOnly(0.001, 0.006);
+  s.links[kWrench].drop_probability = 0.5;
+  ObservationAssembler a(s, 2, 0);
+  for (int k = 0; k < 1000; ++k) a.PushWrench(1e-3 * k, W(k));
+  ObservationFrame f;
+  a.Assemble(1.0, &f);
+  EXPECT_GT(f.status[kWrench].dropped, 400u);
+  EXPECT_LT(f.status[kWrench].dropped, 600u);
+  EXPECT_EQ(f.status[kWrench].received + f.status[kWrench].dropped, 1000u);
+  s.links[kWrench].drop_probability = 1.0;  // nothing gets through
+  ObservationAssembler none(s, 2, 0);
+  for (int k = 0; k < 100; ++k) none.PushWrench(1e-3 * k, W(k));
+  none.Assemble(0.1, &f);
+  EXPECT_FALSE(f.status[kWrench].valid);
+  EXPECT_EQ(f.status[kWrench].faults, kFaultStale);
+}
+
 TEST(HubBursts, DelayEverySampleSentDuringABurstAndAreSeeded) {
   const HubBurstSpec spec{2.0, 0.05, 0.04};
   HubBursts a(spec, 5, 0), b(spec, 5, 0), c(spec, 6, 0);

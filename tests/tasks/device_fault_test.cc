@@ -181,14 +181,21 @@ struct LinkCase {
 class LinkFaults : public ::testing::TestWithParam<LinkCase> {};
 
 std::string LinkKindName(const ::testing::TestParamInfo<LinkCase>& info) {
-  return info.param.injected[0] == 't' ? "TrackerLoss" : "HubBurst";
+  switch (info.param.injected[0]) {
+    case 't':
+      return "TrackerLoss";
+    case 'h':
+      return "HubBurst";
+    default:
+      return "HubDrops";
+  }
 }
 
 TEST_P(LinkFaults, AreFlaggedStaleAndHeld) {
   const LinkCase& c = GetParam();
   auto task = MakeTask("bottle_pick_place");
   auto policy = MakeReferencePolicy("ref-grasp-force");
-  ApplyParam(*task, *policy, std::string(c.param) + "=2");
+  ApplyParam(*task, *policy, std::string(c.param) + (c.injected[0] == 's' ? "=1" : "=2"));
   ApplyParam(*task, *policy, c.extra);
   Episode ep(*task, 12, *policy);
   policy->Reset(12);
@@ -215,7 +222,10 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(LinkCase{"tracker_loss_rate_hz", "tracker_loss_duration_s=0.3",
                                "stale_observations_trajectory", "tracker_losses"},
                       LinkCase{"hub_burst_rate_hz", "hub_burst_latency_s=0.1",
-                               "stale_observations_wrench", "hub_bursts"}),
+                               "stale_observations_wrench", "hub_bursts"},
+                      // Every sample of every link dropped: stale from the start, nothing new.
+                      LinkCase{"hub_drop_probability", "hub_drop_probability=1",
+                               "stale_observations_gripper", "stale_observations_tactile_left"}),
     LinkKindName);
 
 // Camera frame drops: no frame is delivered while a drop lasts; the observation keeps the frame
