@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace omniumi::core {
 
@@ -88,6 +89,26 @@ double Rng::Normal(double mean, double stddev) {
   spare_ = r * std::sin(a);
   has_spare_ = true;
   return mean + stddev * r * std::cos(a);
+}
+
+PoissonEvents::PoissonEvents(double rate_hz, double duration_s, Rng rng)
+    : rate_hz_(rate_hz), duration_s_(duration_s), rng_(std::move(rng)) {
+  if (enabled()) next_ = Exponential(1.0 / rate_hz_);
+}
+
+bool PoissonEvents::Active(double t, bool* began) {
+  if (began != nullptr) *began = false;
+  if (!enabled()) return false;
+  if (t == t_) return on_;  // asked again for the same tick: the same answer, no draws
+  t_ = t;
+  if (t >= next_ && t >= end_) {
+    ++events_;
+    end_ = t + Exponential(duration_s_);
+    next_ = t + Exponential(1.0 / rate_hz_);
+    if (began != nullptr) *began = true;
+  }
+  on_ = t < end_;
+  return on_;
 }
 
 }  // namespace omniumi::core

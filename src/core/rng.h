@@ -3,6 +3,7 @@
 // DeriveSeed(suite seed, episode index, stream name), so results never depend on thread count,
 // scheduling or the order in which streams are created.
 
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <string_view>
@@ -53,6 +54,28 @@ class Rng {
   std::mt19937_64 engine_;
   bool has_spare_ = false;
   double spare_ = 0.0;
+};
+
+// Events of a Poisson process of rate_hz, each lasting an exponential time of mean duration_s,
+// never overlapping (an event due while one lasts begins when it ends): the injected device
+// faults. Active(t), asked with non-decreasing t, says whether an event lasts at t and sets
+// *began on the tick one begins, for the caller's own draws about it (from rng()). A rate of 0
+// draws nothing. Allocation-free.
+class PoissonEvents {
+ public:
+  PoissonEvents(double rate_hz, double duration_s, Rng rng);
+  [[nodiscard]] bool enabled() const { return rate_hz_ > 0.0; }
+  bool Active(double t, bool* began = nullptr);
+  [[nodiscard]] long events() const { return events_; }
+  Rng& rng() { return rng_; }
+
+ private:
+  double Exponential(double mean) { return -std::log1p(-rng_.Uniform()) * mean; }
+  double rate_hz_, duration_s_;
+  Rng rng_;
+  double next_ = 0.0, end_ = -1.0, t_ = -1.0;
+  bool on_ = false;
+  long events_ = 0;
 };
 
 }  // namespace omniumi::core

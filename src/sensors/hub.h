@@ -6,7 +6,6 @@
 // real hub's timestamps and these links are not used.
 
 #include <array>
-#include <cmath>
 #include <cstdint>
 
 #include "core/rng.h"
@@ -30,27 +29,15 @@ struct HubBurstSpec {
 class HubBursts {
  public:
   HubBursts(const HubBurstSpec& spec, std::uint64_t seed, std::uint64_t episode)
-      : spec_(spec), rng_(seed, episode, "hub_bursts") {
-    if (spec_.rate_hz > 0.0) next_ = Exp(1.0 / spec_.rate_hz);
-  }
+      : latency_s_(spec.latency_s),
+        events_(spec.rate_hz, spec.duration_s, core::Rng(seed, episode, "hub_bursts")) {}
   // The extra delay of a sample sent at t.
-  double Delay(double t) {
-    if (!(spec_.rate_hz > 0.0)) return 0.0;
-    if (t >= next_ && t >= end_) {  // a new burst (bursts never overlap)
-      ++bursts_;
-      end_ = t + Exp(spec_.duration_s);
-      next_ = t + Exp(1.0 / spec_.rate_hz);
-    }
-    return t < end_ ? spec_.latency_s : 0.0;
-  }
-  [[nodiscard]] long bursts() const { return bursts_; }
+  double Delay(double t) { return events_.Active(t) ? latency_s_ : 0.0; }
+  [[nodiscard]] long bursts() const { return events_.events(); }
 
  private:
-  double Exp(double mean) { return -std::log1p(-rng_.Uniform()) * mean; }
-  HubBurstSpec spec_;
-  core::Rng rng_;
-  double next_ = 0.0, end_ = -1.0;
-  long bursts_ = 0;
+  double latency_s_;
+  core::PoissonEvents events_;
 };
 
 template <typename T, long kCapacity = 64>

@@ -1,8 +1,6 @@
 #include "sim/camera_rig.h"
 
 #include <chrono>
-#include <cmath>
-#include <string>
 
 namespace omniumi::sim {
 
@@ -51,24 +49,6 @@ CameraRig::CameraRig(const mjModel* m, mjData* d, Loop* loop, const Spec& spec,
       return core::Status::Ok();
     });
   }
-}
-
-CameraRig::Drops::Drops(const CameraFaultProfile& profile, std::uint64_t seed,
-                        std::uint64_t episode, const char* cam)
-    : p(profile), rng(seed, episode, std::string("camera_drops/") + cam) {
-  if (p.rate_hz > 0.0) next = -std::log1p(-rng.Uniform()) / p.rate_hz;
-}
-
-bool CameraRig::Drops::Drop(double t) {
-  if (!(p.rate_hz > 0.0)) return false;
-  if (t >= next && t >= end) {  // a new event (events never overlap)
-    ++events;
-    end = t - std::log1p(-rng.Uniform()) * p.duration_s;
-    next = t - std::log1p(-rng.Uniform()) / p.rate_hz;
-  }
-  if (t >= end) return false;
-  ++dropped;
-  return true;
 }
 
 void CameraRig::Take(double t, CameraFrame* frame, RenderState* state, double* taken_at) {

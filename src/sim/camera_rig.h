@@ -98,17 +98,23 @@ class CameraRig final : public TextureSink {
   // Frames the cameras did not deliver (profile fisheye.faults / depth.faults), and the drop
   // events, over both cameras.
   [[nodiscard]] long dropped() const { return fisheye_drops_.dropped + depth_drops_.dropped; }
-  [[nodiscard]] long drop_events() const { return fisheye_drops_.events + depth_drops_.events; }
+  [[nodiscard]] long drop_events() const {
+    return fisheye_drops_.events.events() + depth_drops_.events.events();
+  }
 
  private:
   // A camera's drop events (seeded): Drop(t) says whether the frame of the tick at t is lost.
   struct Drops {
-    Drops(const CameraFaultProfile& p, std::uint64_t seed, std::uint64_t episode, const char* cam);
-    bool Drop(double t);
-    CameraFaultProfile p;
-    core::Rng rng;
-    double next = 0.0, end = -1.0;
-    long dropped = 0, events = 0;
+    Drops(const CameraFaultProfile& p, std::uint64_t seed, std::uint64_t episode, const char* cam)
+        : events(p.rate_hz, p.duration_s,
+                 core::Rng(seed, episode, std::string("camera_drops/") + cam)) {}
+    bool Drop(double t) {
+      const bool lost = events.Active(t);
+      dropped += lost ? 1 : 0;
+      return lost;
+    }
+    core::PoissonEvents events;
+    long dropped = 0;
   };
   // A tick: stamp and count the frame, keep its render state (or draw it now when eager).
   void Take(double t, CameraFrame* frame, RenderState* state, double* taken_at);

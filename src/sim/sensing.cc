@@ -1,7 +1,5 @@
 #include "sim/sensing.h"
 
-#include <cmath>
-
 #include "core/rotation.h"
 #include "sim/model.h"
 
@@ -66,7 +64,8 @@ SensingStack::SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& 
               .rate_hz = spec.profile.motor_current.rate_hz}),
       assembler_(HubSpecFromProfile(spec.profile), spec.seed, spec.episode),
       tracker_noise_(spec.seed, spec.episode, "tracker_noise"),
-      tracker_faults_(spec.seed, spec.episode, "tracker_faults"),
+      tracker_losses_(spec.profile.tracker.faults.rate_hz, spec.profile.tracker.faults.duration_s,
+                      core::Rng(spec.seed, spec.episode, "tracker_faults")),
       monitor_(MonitorSpec(spec.profile.ft)),
       gripper_monitor_(GripperMonitorSpec(spec.profile.gripper.monitor, spec.gripper.r_g)) {
   const SensorProfile& p = spec.profile;
@@ -106,15 +105,8 @@ SensingStack::SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& 
       if (ft_faults_ & (1u << b)) ++ft_fault_counts_[b];
     constexpr std::uint32_t kUnusable =
         sensors::kFaultStale | sensors::kFaultNonFinite | sensors::kFaultStuck;
-    if (ft_faults_ & kUnusable) {
-      if (ft_bad_since_ < 0.0) {
-        ft_bad_since_ = t;
-        ft_stop_fault_ = sensors::DeviceFaultName(ft_faults_ & kUnusable);
-      }
-      if (t - ft_bad_since_ + 1e-9 >= spec_.profile.ft.monitor.stop_after_s) ft_stop_ = true;
-      return core::Status::Ok();
-    }
-    if (!ft_stop_) ft_bad_since_ = -1.0;
+    ft_streak_.Update(t, ft_faults_ & kUnusable, spec_.profile.ft.monitor.stop_after_s);
+    if (ft_faults_ & kUnusable) return core::Status::Ok();
     // The sensor's orientation: on hardware from the tracker or the robot's FK; here the site.
     const Eigen::Matrix3d R = SitePose(d_, ft_->site()).linear();
     if (!tare_done_) {
@@ -152,47 +144,38 @@ SensingStack::SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& 
   });
   // The gripper's current sensor reads what the driver applies (the last ctrl written).
   const int act = RequireId(m, mjOBJ_ACTUATOR, "gripper_motor", model_name);
-  loop->Add("sensing.gripper", Stage::kRead, p.motor_current.rate_hz,
-            [this, act](double t, double) {
-              (void)gripper_->Read(t, &g_raw_);
-              const double commanded = d_->ctrl[act] / spec_.gripper.k_tau;
-              double measured = current_->Measure(commanded);
-              if (GripperFaults* f = spec_.gripper_faults; f != nullptr) {
-                f->Encoder(t, spec_.gripper.r_g, &g_raw_);
-                f->Current(t, &measured);
-              }
-              // Health first: an encoder reading or a current the monitor does not pass is not
-              // used (the last good one holds); these are device faults, counted apart from
-              // the controllers' (the status stays OK).
-              double i = 0.0;
-              gripper_faults_ = gripper_monitor_.CheckEncoder(g_raw_, &g_) |
-                                gripper_monitor_.CheckCurrent(measured, commanded, &i);
-              for (std::size_t b = 0; b < gripper_fault_counts_.size(); ++b)
-                if (gripper_faults_ & (1u << b)) ++gripper_fault_counts_[b];
-              if (gripper_faults_ != 0) {
-                if (gripper_bad_since_ < 0.0) {
-                  gripper_bad_since_ = t;
-                  gripper_stop_fault_ = sensors::DeviceFaultName(gripper_faults_);
-                }
-                if (t - gripper_bad_since_ + 1e-9 >= spec_.profile.gripper.monitor.stop_after_s)
-                  gripper_stop_ = true;
-              } else if (!gripper_stop_) {
-                gripper_bad_since_ = -1.0;
-              }
-              sensors::GripperSample gs;
-              gs.current = i;
-              gs.width = g_.width;
-              const core::Status s = grasp_.Update(i, g_.motor_velocity, &gs.grasp_force);
-              assembler_.PushGripper(t, gs);
-              if (spec_.log != nullptr) {  // the device's readings, as it sent them
-                hal::GripperState rec = g_raw_;
-                rec.stamp = t;
-                rec.motor_current = measured;
-                spec_.log->raw.gripper.push_back(rec);
-                spec_.log->grasp_force.push_back(gs.grasp_force);
-              }
-              return s;
-            });
+  loop->Add(
+      "sensing.gripper", Stage::kRead, p.motor_current.rate_hz, [this, act](double t, double) {
+        (void)gripper_->Read(t, &g_raw_);
+        const double commanded = d_->ctrl[act] / spec_.gripper.k_tau;
+        double measured = current_->Measure(commanded);
+        if (GripperFaults* f = spec_.gripper_faults; f != nullptr) {
+          f->Encoder(t, spec_.gripper.r_g, &g_raw_);
+          f->Current(t, &measured);
+        }
+        // Health first: an encoder reading or a current the monitor does not pass is not
+        // used (the last good one holds); these are device faults, counted apart from
+        // the controllers' (the status stays OK).
+        double i = 0.0;
+        gripper_faults_ = gripper_monitor_.CheckEncoder(g_raw_, &g_) |
+                          gripper_monitor_.CheckCurrent(measured, commanded, &i);
+        for (std::size_t b = 0; b < gripper_fault_counts_.size(); ++b)
+          if (gripper_faults_ & (1u << b)) ++gripper_fault_counts_[b];
+        gripper_streak_.Update(t, gripper_faults_, spec_.profile.gripper.monitor.stop_after_s);
+        sensors::GripperSample gs;
+        gs.current = i;
+        gs.width = g_.width;
+        const core::Status s = grasp_.Update(i, g_.motor_velocity, &gs.grasp_force);
+        assembler_.PushGripper(t, gs);
+        if (spec_.log != nullptr) {  // the device's readings, as it sent them
+          hal::GripperState rec = g_raw_;
+          rec.stamp = t;
+          rec.motor_current = measured;
+          spec_.log->raw.gripper.push_back(rec);
+          spec_.log->grasp_force.push_back(gs.grasp_force);
+        }
+        return s;
+      });
   loop->Add("sensing.tactile", Stage::kRead, p.tactile.rate_hz, [this](double t, double) {
     (void)tac_l_->Read(t, dm_.data());
     assembler_.PushTactile(0, t, dm_);
@@ -200,18 +183,8 @@ SensingStack::SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& 
     assembler_.PushTactile(1, t, dm_);
     return core::Status::Ok();
   });
-  if (p.tracker.faults.rate_hz > 0.0)
-    loss_next_ = -std::log1p(-tracker_faults_.Uniform()) / p.tracker.faults.rate_hz;
   loop->Add("sensing.tracker", Stage::kRead, p.tracker.rate_hz, [this](double t, double) {
-    // Tracking loss: no pose is reported while it lasts.
-    if (const TrackerFaultProfile& q = spec_.profile.tracker.faults; q.rate_hz > 0.0) {
-      if (t >= loss_next_ && t >= loss_end_) {
-        ++tracker_losses_;
-        loss_end_ = t - std::log1p(-tracker_faults_.Uniform()) * q.duration_s;
-        loss_next_ = t - std::log1p(-tracker_faults_.Uniform()) / q.rate_hz;
-      }
-      if (t < loss_end_) return core::Status::Ok();
-    }
+    if (tracker_losses_.Active(t)) return core::Status::Ok();  // lost: no pose is reported
     Eigen::Isometry3d T = SitePose(d_, tcp_site_);
     const TrackerProfile& tp = spec_.profile.tracker;
     for (int i = 0; i < 3; ++i) T.translation()[i] += tracker_noise_.Normal(0.0, tp.noise_position);

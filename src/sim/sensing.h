@@ -36,6 +36,26 @@ struct SensingLog {
   sensors::GraspForceEstimator::Spec grasp;
 };
 
+// A device's unusable streak: when it began, its first fault, and whether it has lasted
+// stop_after_s (the episode then stops safely; a stop is final, the streak no longer moves).
+struct UnusableStreak {
+  double since = -1.0;
+  bool stop = false;
+  const char* fault = "";
+  // One reading at t with its unusable fault bits (0: usable).
+  void Update(double t, std::uint32_t unusable, double stop_after_s) {
+    if (unusable == 0) {
+      if (!stop) since = -1.0;
+      return;
+    }
+    if (since < 0.0) {
+      since = t;
+      fault = sensors::DeviceFaultName(unusable);
+    }
+    if (t - since + 1e-9 >= stop_after_s) stop = true;
+  }
+};
+
 class SensingStack {
  public:
   struct Spec {
@@ -68,18 +88,16 @@ class SensingStack {
   // the fault and when that began: the episode then stops safely.
   [[nodiscard]] const sensors::WrenchMonitor& ft_monitor() const { return monitor_; }
   [[nodiscard]] const std::array<long, 5>& ft_fault_counts() const { return ft_fault_counts_; }
-  [[nodiscard]] bool ft_unusable() const { return ft_stop_; }
-  [[nodiscard]] const char* ft_stop_fault() const { return ft_stop_fault_; }
-  [[nodiscard]] double ft_stop_since() const { return ft_bad_since_; }
+  [[nodiscard]] const UnusableStreak& ft_streak() const { return ft_streak_; }
+  [[nodiscard]] bool ft_unusable() const { return ft_streak_.stop; }
   // Gripper health (sensors::GripperMonitor on the encoder and the current): readings flagged
   // per fault bit, and whether encoder or current has been unusable for the profile's
   // gripper.monitor.stop_after_s, with the fault and when that began.
   [[nodiscard]] const std::array<long, sensors::kDeviceFaultBits>& gripper_fault_counts() const {
     return gripper_fault_counts_;
   }
-  [[nodiscard]] bool gripper_unusable() const { return gripper_stop_; }
-  [[nodiscard]] const char* gripper_stop_fault() const { return gripper_stop_fault_; }
-  [[nodiscard]] double gripper_stop_since() const { return gripper_bad_since_; }
+  [[nodiscard]] const UnusableStreak& gripper_streak() const { return gripper_streak_; }
+  [[nodiscard]] bool gripper_unusable() const { return gripper_streak_.stop; }
   // For reports and tests.
   [[nodiscard]] const SimForceTorqueSensor& ft() const { return *ft_; }
   [[nodiscard]] const SimTactileSensor& tactile(int pad) const {
@@ -87,7 +105,7 @@ class SensingStack {
   }
   [[nodiscard]] bool tared() const { return tare_done_; }
   // Injected tracking losses and hub latency bursts so far.
-  [[nodiscard]] long tracker_losses() const { return tracker_losses_; }
+  [[nodiscard]] long tracker_losses() const { return tracker_losses_.events(); }
   [[nodiscard]] long hub_bursts() const { return assembler_.bursts(); }
   [[nodiscard]] const Eigen::Isometry3d& T_sensor_tcp() const { return T_sensor_tcp_; }
   [[nodiscard]] const sensors::WrenchCompensator::Spec& compensator_spec() const {
@@ -111,18 +129,15 @@ class SensingStack {
   std::unique_ptr<sensors::WrenchCompensator> compensator_;
   sensors::GraspForceEstimator grasp_;
   sensors::ObservationAssembler assembler_;
-  core::Rng tracker_noise_, tracker_faults_;
-  double loss_next_ = 0.0, loss_end_ = -1.0;
-  long tracker_losses_ = 0;
+  core::Rng tracker_noise_;
+  core::PoissonEvents tracker_losses_;
   int tcp_site_ = -1;
   Eigen::Isometry3d T_sensor_tcp_ = Eigen::Isometry3d::Identity();
   hal::WrenchSample w_;
   sensors::WrenchMonitor monitor_;
   std::uint32_t ft_faults_ = 0;
   std::array<long, 5> ft_fault_counts_{};  // per bit of sensors::DeviceFault
-  double ft_bad_since_ = -1.0;             // start of the current unusable streak
-  bool ft_stop_ = false;
-  const char* ft_stop_fault_ = "";
+  UnusableStreak ft_streak_;
   core::Vector6d tare_sum_ = core::Vector6d::Zero();
   long tare_n_ = 0;
   bool tare_done_ = true;
@@ -130,9 +145,7 @@ class SensingStack {
   sensors::GripperMonitor gripper_monitor_;
   std::uint32_t gripper_faults_ = 0;
   std::array<long, sensors::kDeviceFaultBits> gripper_fault_counts_{};
-  double gripper_bad_since_ = -1.0;
-  bool gripper_stop_ = false;
-  const char* gripper_stop_fault_ = "";
+  UnusableStreak gripper_streak_;
   sensors::MarkerField dm_ = sensors::MarkerField::Zero();
 };
 

@@ -287,37 +287,34 @@ hal::Status SimForceTorqueSensor::Read(double t, hal::WrenchSample* sample) {
 
 GripperFaults::GripperFaults(const GripperFaultProfile& p, std::uint64_t seed,
                              std::uint64_t episode)
-    : p_(p), rng_(seed, episode, "gripper_faults/" + std::to_string(p.seed)) {
-  if (enabled()) next_event_t_ = -std::log1p(-rng_.Uniform()) / p_.rate_hz;
-}
+    : p_(p),
+      events_(p.kinds != 0 ? p.rate_hz : 0.0, p.duration_s,
+              core::Rng(seed, episode, "gripper_faults/" + std::to_string(p.seed))) {}
 
-void GripperFaults::Advance(double t) {
-  if (!enabled() || t == t_) return;
-  t_ = t;
-  if (active_ != 0 && t >= event_end_t_) active_ = 0;
-  if (active_ == 0 && t >= next_event_t_) {
+std::uint32_t GripperFaults::Active(double t) {
+  bool began = false;
+  if (!events_.Active(t, &began)) return 0;
+  if (began) {  // its kind among those enabled, and its sign
     int enabled_kinds[2], n = 0;
     for (int i = 0; i < 2; ++i)
       if (p_.kinds & (1u << i)) enabled_kinds[n++] = i;
-    const int kind = enabled_kinds[std::min(n - 1, static_cast<int>(rng_.Uniform() * n))];
+    core::Rng& rng = events_.rng();
+    const int kind = enabled_kinds[std::min(n - 1, static_cast<int>(rng.Uniform() * n))];
     ++injected_[static_cast<std::size_t>(kind)];
-    active_ = 1u << kind;
-    sign_ = rng_.Uniform() < 0.5 ? -1.0 : 1.0;
-    event_end_t_ = t - std::log1p(-rng_.Uniform()) * p_.duration_s;
-    next_event_t_ = t - std::log1p(-rng_.Uniform()) / p_.rate_hz;
+    kind_ = 1u << kind;
+    sign_ = rng.Uniform() < 0.5 ? -1.0 : 1.0;
   }
+  return kind_;
 }
 
 void GripperFaults::Encoder(double t, double r_g, hal::GripperState* s) {
-  Advance(t);
-  if (active_ != kGripperEncoderGlitch) return;
+  if (Active(t) != kGripperEncoderGlitch) return;
   s->motor_angle += sign_ * p_.glitch_rad;
   s->width -= sign_ * p_.glitch_rad * r_g;
 }
 
 void GripperFaults::Current(double t, double* current) {
-  Advance(t);
-  if (active_ == kGripperCurrentSpike) *current += sign_ * p_.spike_A;
+  if (Active(t) == kGripperCurrentSpike) *current += sign_ * p_.spike_A;
 }
 
 SimTactileSensor::SimTactileSensor(const mjModel* m, const mjData* d, const std::string& pad_geom,

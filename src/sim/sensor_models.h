@@ -204,7 +204,7 @@ class SimTactileSensor final : public hal::TactileSensor {
 class GripperFaults {
  public:
   GripperFaults(const GripperFaultProfile& p, std::uint64_t seed, std::uint64_t episode);
-  [[nodiscard]] bool enabled() const { return p_.rate_hz > 0.0 && p_.kinds != 0; }
+  [[nodiscard]] bool enabled() const { return events_.enabled() && p_.kinds != 0; }
   // Perturbs an encoder reading (angle and width; r_g: width per motor radian) or a current
   // reading taken at t.
   void Encoder(double t, double r_g, hal::GripperState* s);
@@ -213,11 +213,12 @@ class GripperFaults {
   [[nodiscard]] const std::array<long, 2>& injected() const { return injected_; }
 
  private:
-  void Advance(double t);
+  // The kind of the event lasting at t (0: none).
+  std::uint32_t Active(double t);
   GripperFaultProfile p_;
-  core::Rng rng_;
-  std::uint32_t active_ = 0;
-  double next_event_t_ = 0.0, event_end_t_ = 0.0, sign_ = 1.0, t_ = -1.0;
+  core::PoissonEvents events_;
+  std::uint32_t kind_ = 0;
+  double sign_ = 1.0;
   std::array<long, 2> injected_{};
 };
 

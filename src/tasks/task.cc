@@ -415,24 +415,17 @@ EpisodeResult Episode::Finish(const std::string& policy_error) {
     result.success = false;
     result.outcome = "policy_error";
     result.reason = policy_error;
-  } else if (sensing_->ft_unusable()) {
+  } else if (const sim::UnusableStreak* streak = sensing_->ft_unusable() ? &sensing_->ft_streak()
+                                                 : sensing_->gripper_unusable()
+                                                     ? &sensing_->gripper_streak()
+                                                     : nullptr) {
     // Stopped safely: no action after the fault was taken; the arm holds its last target.
     char why[160];
     std::snprintf(why, sizeof why,
-                  "F/T %s from t = %.3f s for %.3f s: the episode stopped, holding its last "
+                  "%s %s from t = %.3f s for %.3f s: the episode stopped, holding its last "
                   "target",
-                  sensing_->ft_stop_fault(), sensing_->ft_stop_since() - t0_,
-                  twin_->data()->time - sensing_->ft_stop_since());
-    result.success = false;
-    result.outcome = "device_fault";
-    result.reason = why;
-  } else if (sensing_->gripper_unusable()) {
-    char why[160];
-    std::snprintf(why, sizeof why,
-                  "gripper %s from t = %.3f s for %.3f s: the episode stopped, holding its last "
-                  "target",
-                  sensing_->gripper_stop_fault(), sensing_->gripper_stop_since() - t0_,
-                  twin_->data()->time - sensing_->gripper_stop_since());
+                  sensing_->ft_unusable() ? "F/T" : "gripper", streak->fault, streak->since - t0_,
+                  twin_->data()->time - streak->since);
     result.success = false;
     result.outcome = "device_fault";
     result.reason = why;

@@ -106,3 +106,46 @@ TEST(NormalFromBits, ABadTableWouldFail) {
 
 }  // namespace
 }  // namespace omniumi::core
+
+namespace omniumi::core {
+namespace {
+
+// The injected faults' schedule: the event rate and the mean length match, events never
+// overlap, the same seed gives the same events, asking twice at one tick changes nothing, and a
+// rate of 0 draws nothing.
+TEST(PoissonEvents, RateDurationAndDeterminism) {
+  PoissonEvents a(4.0, 0.05, Rng(9, 0, "events")), b(4.0, 0.05, Rng(9, 0, "events"));
+  long on = 0, began_count = 0;
+  const int n = 1000000;  // 1000 s at 1 kHz
+  for (int k = 0; k < n; ++k) {
+    const double t = 1e-3 * k;
+    bool began = false;
+    const bool x = a.Active(t, &began);
+    ASSERT_EQ(x, a.Active(t));  // the same tick again
+    ASSERT_EQ(x, b.Active(t));
+    on += x ? 1 : 0;
+    began_count += began ? 1 : 0;
+    if (began) {
+      ASSERT_TRUE(x);
+    }
+  }
+  EXPECT_EQ(began_count, a.events());
+  // The next arrival is drawn from an event's start and waits for its end: starts are
+  // max(X, D) apart, X ~ Exp(mean 0.25 s), D ~ Exp(mean 0.05 s): E = 0.25 + 0.05 - 1 / (4 + 20).
+  EXPECT_NEAR(static_cast<double>(a.events()) / 1000.0, 1.0 / (0.3 - 1.0 / 24.0), 0.15);
+  // Time on: events x mean length (+ the tick each rounds up to).
+  EXPECT_NEAR(static_cast<double>(on) / static_cast<double>(a.events()), 50.5, 4.0);
+  PoissonEvents c(4.0, 0.05, Rng(10, 0, "events"));
+  int differ = 0;
+  PoissonEvents a2(4.0, 0.05, Rng(9, 0, "events"));
+  for (int k = 0; k < 10000; ++k) differ += a2.Active(1e-3 * k) != c.Active(1e-3 * k);
+  EXPECT_GT(differ, 0);
+  PoissonEvents off(0.0, 0.05, Rng(9, 0, "events"));
+  Rng fresh(9, 0, "events");
+  for (int k = 0; k < 100; ++k) EXPECT_FALSE(off.Active(1e-3 * k));
+  EXPECT_EQ(off.events(), 0);
+  EXPECT_EQ(off.rng().Uniform(), fresh.Uniform());  // nothing was drawn
+}
+
+}  // namespace
+}  // namespace omniumi::core
