@@ -10,9 +10,9 @@
 # latency bursts (hb1, hb5: 1 or 5 bursts per second, 0.05 s long, 0.05 s extra delay) or
 # drops half of all samples (hd0p5: each sample of each link with probability 0.5); the
 # hub's freshness check flags the stale modality and the frame holds its newest sample. Camera
-# rows (cd1, cd5: 1 or 5 drop events per second, mean 0.2 s, no frame delivered): the whiteboard
-# only, as its reference policy is the one that reads a camera (depth, to find the eraser and
-# fit the board).
+# rows (cd1, cd5: 1 or 5 drop events per second, mean 0.2 s, no frame delivered): the bottle and
+# the whiteboard, whose reference policies read the depth camera (to find the bottle, the eraser
+# and the board); the cup's reads no camera.
 # The README's fault-rate tables are this suite's summary:
 #   omniumi bench --suite faults
 # Episode k of every row runs seed `seed + k` (seeds 3000..; disjoint from the paper suite's).
@@ -51,6 +51,8 @@ rows:
   - {task: nested_cup_release, policy: ref-tactile, label: tl1, params: {tracker_loss_rate_hz: 1}}
   - {task: nested_cup_release, policy: ref-tactile, label: hb1, params: {hub_burst_rate_hz: 1}}
   - {task: nested_cup_release, policy: ref-tactile, label: hb5, params: {hub_burst_rate_hz: 5}}
+  - {task: bottle_pick_place, policy: ref-grasp-force, label: cd1, params: {camera_drop_rate_hz: 1}}
+  - {task: bottle_pick_place, policy: ref-grasp-force, label: cd5, params: {camera_drop_rate_hz: 5}}
   - {task: whiteboard_erase, policy: ref-wrench, label: cd1, params: {camera_drop_rate_hz: 1}}
   - {task: whiteboard_erase, policy: ref-wrench, label: cd5, params: {camera_drop_rate_hz: 5}}
   - {task: bottle_pick_place, policy: ref-grasp-force, label: hd0p5, params: {hub_drop_probability: 0.5}}

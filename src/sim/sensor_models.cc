@@ -13,6 +13,23 @@
 namespace omniumi::sim {
 
 namespace {
+// A faults section's `kinds` list as bits of the names' order.
+template <std::size_t N>
+std::uint32_t KindBits(YamlNode& z, const char* const (&names)[N]) {
+  std::uint32_t bits = 0;
+  for (const std::string& k : z.Strings("kinds")) {
+    std::uint32_t bit = 0;
+    std::string known;
+    for (std::size_t i = 0; i < N; ++i) {
+      if (k == names[i]) bit = 1u << i;
+      known += (i > 0 ? ", " : "") + std::string(names[i]);
+    }
+    if (bit == 0) z.Fail("kinds", "unknown kind '" + k + "' (known: " + known + ")");
+    bits |= bit;
+  }
+  return bits;
+}
+
 // A camera's optional frame-drop section.
 CameraFaultProfile CameraFaults(YamlNode z) {
   CameraFaultProfile q;
@@ -46,18 +63,7 @@ SensorProfile LoadSensorProfile(const std::string& yaml_path) {
       FtFaultProfile& q = p.ft.faults;
       q.rate_hz = z.Number("rate_hz", std::nullopt, 0.0, 1000.0);
       q.duration_s = z.Number("duration_s", q.duration_s, 1e-4, 60.0);
-      if (z.Has("kinds")) {
-        q.kinds = 0;
-        for (const std::string& k : z.Strings("kinds")) {
-          std::uint32_t bit = 0;
-          for (std::uint32_t i = 0; i < 5; ++i)
-            if (k == kFtFaultNames[i]) bit = 1u << i;
-          if (bit == 0)
-            z.Fail("kinds",
-                   "unknown kind '" + k + "' (known: dropout, nan, saturation, stuck, bias_jump)");
-          q.kinds |= bit;
-        }
-      }
+      if (z.Has("kinds")) q.kinds = KindBits(z, kFtFaultNames);
       q.bias_jump_force = z.Number("bias_jump_force_N", q.bias_jump_force, 0.0, 1e4);
       q.bias_jump_torque = z.Number("bias_jump_torque_Nm", q.bias_jump_torque, 0.0, 1e3);
       q.seed = static_cast<std::uint64_t>(z.Number("seed", 0.0, 0.0, 9007199254740992.0));
@@ -90,17 +96,7 @@ SensorProfile LoadSensorProfile(const std::string& yaml_path) {
       GripperFaultProfile& q = p.gripper.faults;
       q.rate_hz = z.Number("rate_hz", std::nullopt, 0.0, 1000.0);
       q.duration_s = z.Number("duration_s", q.duration_s, 1e-4, 60.0);
-      if (z.Has("kinds")) {
-        q.kinds = 0;
-        for (const std::string& k : z.Strings("kinds")) {
-          std::uint32_t bit = 0;
-          for (std::uint32_t i = 0; i < 2; ++i)
-            if (k == kGripperFaultNames[i]) bit = 1u << i;
-          if (bit == 0)
-            z.Fail("kinds", "unknown kind '" + k + "' (known: encoder_glitch, current_spike)");
-          q.kinds |= bit;
-        }
-      }
+      if (z.Has("kinds")) q.kinds = KindBits(z, kGripperFaultNames);
       q.glitch_rad = z.Number("glitch_rad", q.glitch_rad, 0.0, 1e3);
       q.spike_A = z.Number("spike_A", q.spike_A, 0.0, 1e3);
       q.seed = static_cast<std::uint64_t>(z.Number("seed", 0.0, 0.0, 9007199254740992.0));

@@ -420,11 +420,14 @@ EpisodeResult Episode::Finish(const std::string& policy_error) {
                                                      ? &sensing_->gripper_streak()
                                                      : nullptr) {
     // Stopped safely: no action after the fault was taken; the arm holds its last target.
-    char why[160];
+    // A streak begun while the scene settled (t < 0) stopped the episode before its first
+    // action.
+    char why[200];
     std::snprintf(why, sizeof why,
-                  "%s %s from t = %.3f s for %.3f s: the episode stopped, holding its last "
+                  "%s %s from t = %.3f s%s for %.3f s: the episode stopped, holding its last "
                   "target",
                   sensing_->ft_unusable() ? "F/T" : "gripper", streak->fault, streak->since - t0_,
+                  streak->since < t0_ ? " (while settling, before the first action)" : "",
                   twin_->data()->time - streak->since);
     result.success = false;
     result.outcome = "device_fault";
@@ -463,8 +466,10 @@ EpisodeResult Episode::Finish(const std::string& policy_error) {
   }
   // The same for the camera frames: observations that held a stale one, and the frames dropped.
   if (rig_ && (camera_faults_enabled_ || stale_fisheye_ > 0 || stale_depth_ > 0)) {
-    result.metrics["stale_observations_fisheye"] = static_cast<double>(stale_fisheye_);
-    result.metrics["stale_observations_depth"] = static_cast<double>(stale_depth_);
+    if (wants_fisheye_)
+      result.metrics["stale_observations_fisheye"] = static_cast<double>(stale_fisheye_);
+    if (wants_depth_)
+      result.metrics["stale_observations_depth"] = static_cast<double>(stale_depth_);
     result.metrics["camera_frames_dropped"] = static_cast<double>(rig_->dropped());
     result.metrics["camera_drop_events"] = static_cast<double>(rig_->drop_events());
   }

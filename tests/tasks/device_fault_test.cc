@@ -17,6 +17,41 @@
 namespace omniumi::tasks {
 namespace {
 
+// Runs the episode to its end, one policy action per observation, calling watch on each
+// observation first; every action must be accepted. Stops at the first failed check.
+template <typename Watch>
+EpisodeResult Drive(Episode& ep, Policy& policy, Watch&& watch) {
+  while (!ep.done()) {
+    const TaskObservation& obs = ep.Observe();
+    watch(obs);
+    const ActionChunk chunk = policy.Act(obs);
+    EXPECT_EQ(chunk.size(), 1u);
+    const std::string why = chunk.empty() ? "no action" : ep.Step(chunk[0]);
+    EXPECT_EQ(why, "");
+    if (!why.empty() || ::testing::Test::HasFailure()) break;
+  }
+  return ep.Finish();
+}
+
+// The record after injected faults: never a non-finite or out-of-range control (MuJoCo warns of
+// bad controls, the loop counts non-OK statuses of the controllers); then either a safe stop
+// named after its device, or no stop and the fault carried in the observation.
+void ExpectSafe(const EpisodeResult& r, const Task& task, bool stops, bool flagged,
+                const std::string& device) {
+  EXPECT_EQ(r.metrics.at("mujoco_warnings"), 0.0);
+  EXPECT_EQ(r.metrics.at("controller_faults"), 0.0);
+  if (stops) {
+    EXPECT_EQ(r.outcome, "device_fault") << r.reason;
+    EXPECT_FALSE(r.success);
+    EXPECT_EQ(r.reason.rfind(device + " ", 0), 0u) << r.reason;
+    EXPECT_NE(r.reason.find("stopped"), std::string::npos) << r.reason;
+    EXPECT_LT(r.sim_seconds, task.max_seconds());
+  } else {
+    EXPECT_NE(r.outcome, "device_fault") << r.reason;
+    EXPECT_TRUE(flagged) << "the observation never carried the fault";
+  }
+}
+
 struct FaultCase {
   int kind;            // ft_fault_kind
   const char* metric;  // the monitor's count it must raise
@@ -35,32 +70,13 @@ TEST_P(FtFaults, AreFlaggedAndTheCommandStaysSafe) {
   Episode ep(*task, 11, *policy);
   policy->Reset(11);
   bool flagged = false;
-  int steps = 0;
-  while (!ep.done()) {
-    const TaskObservation& obs = ep.Observe();
-    ASSERT_TRUE(obs.frame.wrench.allFinite()) << "t " << obs.t;
+  const EpisodeResult r = Drive(ep, *policy, [&](const TaskObservation& obs) {
+    EXPECT_TRUE(obs.frame.wrench.allFinite()) << "t " << obs.t;
     flagged = flagged || obs.frame.status[sensors::kWrench].faults != 0;
-    const ActionChunk chunk = policy->Act(obs);
-    ASSERT_EQ(chunk.size(), 1u);
-    ASSERT_EQ(ep.Step(chunk[0]), "");
-    ++steps;
-  }
-  const EpisodeResult r = ep.Finish();
+  });
   EXPECT_GT(r.metrics.at("ft_fault_events"), 0.0);
   EXPECT_GT(r.metrics.at(c.metric), 0.0) << c.metric;
-  // Never a non-finite or out-of-range control: MuJoCo warns of bad controls, the loop counts
-  // non-OK statuses of the controllers.
-  EXPECT_EQ(r.metrics.at("mujoco_warnings"), 0.0);
-  EXPECT_EQ(r.metrics.at("controller_faults"), 0.0);
-  if (c.stops) {
-    EXPECT_EQ(r.outcome, "device_fault") << r.reason;
-    EXPECT_FALSE(r.success);
-    EXPECT_NE(r.reason.find("stopped"), std::string::npos) << r.reason;
-    EXPECT_LT(r.sim_seconds, task->max_seconds());
-  } else {
-    EXPECT_NE(r.outcome, "device_fault") << r.reason;
-    EXPECT_TRUE(flagged) << "the observation never carried the fault";
-  }
+  ExpectSafe(r, *task, c.stops, flagged, "F/T");
 }
 
 std::string KindName(const ::testing::TestParamInfo<FaultCase>& info) {
@@ -119,28 +135,14 @@ TEST_P(GripperFaultKinds, AreFlaggedAndTheCommandStaysSafe) {
   Episode ep(*task, 11, *policy);
   policy->Reset(11);
   bool flagged = false;
-  while (!ep.done()) {
-    const TaskObservation& obs = ep.Observe();
-    ASSERT_TRUE(std::isfinite(obs.gripper_width)) << "t " << obs.t;
-    ASSERT_TRUE(std::isfinite(obs.frame.gripper.grasp_force)) << "t " << obs.t;
+  const EpisodeResult r = Drive(ep, *policy, [&](const TaskObservation& obs) {
+    EXPECT_TRUE(std::isfinite(obs.gripper_width)) << "t " << obs.t;
+    EXPECT_TRUE(std::isfinite(obs.frame.gripper.grasp_force)) << "t " << obs.t;
     flagged = flagged || obs.frame.status[sensors::kGripper].faults != 0;
-    const ActionChunk chunk = policy->Act(obs);
-    ASSERT_EQ(chunk.size(), 1u);
-    ASSERT_EQ(ep.Step(chunk[0]), "");
-  }
-  const EpisodeResult r = ep.Finish();
+  });
   EXPECT_GT(r.metrics.at("gripper_fault_events"), 0.0);
   EXPECT_GT(r.metrics.at(c.metric), 0.0) << c.metric;
-  EXPECT_EQ(r.metrics.at("mujoco_warnings"), 0.0);
-  EXPECT_EQ(r.metrics.at("controller_faults"), 0.0);
-  if (c.stops) {
-    EXPECT_EQ(r.outcome, "device_fault") << r.reason;
-    EXPECT_NE(r.reason.find("gripper"), std::string::npos) << r.reason;
-    EXPECT_LT(r.sim_seconds, task->max_seconds());
-  } else {
-    EXPECT_NE(r.outcome, "device_fault") << r.reason;
-    EXPECT_TRUE(flagged) << "the observation never carried the fault";
-  }
+  ExpectSafe(r, *task, c.stops, flagged, "gripper");
 }
 
 std::string GripperKindName(const ::testing::TestParamInfo<GripperCase>& info) {
@@ -154,6 +156,18 @@ INSTANTIATE_TEST_SUITE_P(EachKind, GripperFaultKinds,
                                            GripperCase{1, "gripper_faults_jump", 0.5, true},
                                            GripperCase{2, "gripper_faults_spike", 0.5, true}),
                          GripperKindName);
+
+TEST(GripperFaultKinds, AStopWhileSettlingSaysSo) {
+  auto task = MakeTask("bottle_pick_place");
+  auto policy = MakeReferencePolicy("ref-grasp-force");
+  ApplyParam(*task, *policy, "gripper_fault_rate_hz=1000");  // from the first milliseconds on
+  ApplyParam(*task, *policy, "gripper_fault_kind=2");
+  ApplyParam(*task, *policy, "gripper_fault_duration_s=60");
+  const EpisodeResult r = task->Run(*policy, 11);
+  EXPECT_EQ(r.outcome, "device_fault");
+  EXPECT_NE(r.reason.find("gripper spike from t = -"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("while settling"), std::string::npos) << r.reason;
+}
 
 TEST(GripperFaultKinds, WithoutInjectionTheRecordHasNoGripperFaultCounts) {
   auto task = MakeTask("bottle_pick_place");
@@ -200,15 +214,11 @@ TEST_P(LinkFaults, AreFlaggedStaleAndHeld) {
   Episode ep(*task, 12, *policy);
   policy->Reset(12);
   bool flagged = false;
-  while (!ep.done()) {
-    const TaskObservation& obs = ep.Observe();
-    ASSERT_TRUE(obs.frame.wrench.allFinite()) << "t " << obs.t;
-    ASSERT_TRUE(obs.frame.tcp_relative.matrix().allFinite()) << "t " << obs.t;
+  const EpisodeResult r = Drive(ep, *policy, [&](const TaskObservation& obs) {
+    EXPECT_TRUE(obs.frame.wrench.allFinite()) << "t " << obs.t;
+    EXPECT_TRUE(obs.frame.tcp_relative.matrix().allFinite()) << "t " << obs.t;
     for (const auto& st : obs.frame.status) flagged = flagged || (st.faults & sensors::kFaultStale);
-    const ActionChunk chunk = policy->Act(obs);
-    ASSERT_EQ(ep.Step(chunk.at(0)), "");
-  }
-  const EpisodeResult r = ep.Finish();
+  });
   EXPECT_TRUE(flagged);
   EXPECT_GT(r.metrics.at(c.injected), 0.0);
   EXPECT_GT(r.metrics.at(c.stale), 0.0) << c.stale;
@@ -241,8 +251,7 @@ TEST(CameraDrops, AreFlaggedStaleAndTheFrameBeforeIsKept) {
   policy->Reset(13);
   bool flagged_fisheye = false, flagged_depth = false;
   double oldest = 0.0;
-  while (!ep.done()) {
-    const TaskObservation& obs = ep.Observe();
+  const EpisodeResult r = Drive(ep, *policy, [&](const TaskObservation& obs) {
     ASSERT_NE(obs.fisheye, nullptr);
     ASSERT_NE(obs.depth, nullptr);
     flagged_fisheye = flagged_fisheye || obs.fisheye_faults == sensors::kFaultStale;
@@ -251,9 +260,7 @@ TEST(CameraDrops, AreFlaggedStaleAndTheFrameBeforeIsKept) {
     const double age = obs.frame.t - obs.fisheye->stamp;
     oldest = std::max(oldest, age);
     EXPECT_EQ(obs.fisheye_faults != 0, age > 5.0 / 30.0 + 1e-9) << "t " << obs.t << " age " << age;
-    ASSERT_EQ(ep.Step(policy->Act(obs).at(0)), "");
-  }
-  const EpisodeResult r = ep.Finish();
+  });
   EXPECT_TRUE(flagged_fisheye);
   EXPECT_TRUE(flagged_depth);
   EXPECT_GT(oldest, 0.3);
@@ -271,13 +278,10 @@ TEST(CameraDrops, WithoutDropsNoFrameIsStale) {
   o.fisheye = o.depth = true;
   Episode ep(*task, 13, *policy, o);
   policy->Reset(13);
-  while (!ep.done()) {
-    const TaskObservation& obs = ep.Observe();
-    ASSERT_EQ(obs.fisheye_faults, 0u) << "t " << obs.t;
-    ASSERT_EQ(obs.depth_faults, 0u) << "t " << obs.t;
-    ASSERT_EQ(ep.Step(policy->Act(obs).at(0)), "");
-  }
-  const EpisodeResult r = ep.Finish();
+  const EpisodeResult r = Drive(ep, *policy, [&](const TaskObservation& obs) {
+    EXPECT_EQ(obs.fisheye_faults, 0u) << "t " << obs.t;
+    EXPECT_EQ(obs.depth_faults, 0u) << "t " << obs.t;
+  });
   EXPECT_EQ(r.metrics.count("camera_frames_dropped"), 0u);
 }
 
