@@ -19,7 +19,7 @@ GripperMonitor::GripperMonitor(const Spec& spec) : spec_(spec) {
 }
 
 void GripperMonitor::Reset() {
-  have_encoder_ = have_current_ = false;
+  have_encoder_ = false;
   last_ = hal::GripperState{};
   predicted_ = prev_stamp_ = prev_velocity_ = 0.0;
   last_current_ = 0.0;
@@ -68,7 +68,6 @@ std::uint32_t GripperMonitor::CheckCurrent(double measured, double commanded, do
   }
   if (f == kFaultNone) {
     last_current_ = measured;
-    have_current_ = true;
   } else {
     seen_ |= f;
   }

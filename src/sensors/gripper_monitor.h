@@ -51,7 +51,7 @@ class GripperMonitor {
 
  private:
   Spec spec_;
-  bool have_encoder_ = false, have_current_ = false;
+  bool have_encoder_ = false;
   hal::GripperState last_{};  // the last good reading
   double predicted_ = 0.0;    // its angle carried forward by the velocities read since
   double prev_stamp_ = 0.0, prev_velocity_ = 0.0;  // the last finite reading's
