@@ -27,7 +27,7 @@ omniumi_test(sim_test
              SOURCES sim/mujoco_errors_test.cc sim/model_test.cc sim/loop_test.cc
                      sim/arm_model_test.cc sim/twin_test.cc sim/scene_config_test.cc
                      sim/control_sim_test.cc sim/sensing_sim_test.cc sim/camera_test.cc
-                     sim/gains_test.cc sim/film_test.cc
+                     sim/gains_test.cc sim/twin_params_test.cc sim/film_test.cc
              DEPS omniumi_sim omniumi_urdfdom omniumi::opencv_imgcodecs LABEL integration)
 target_compile_definitions(sim_test PRIVATE OMNIUMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 omniumi_test(gl_context_test SOURCES sim/gl_context_test.cc DEPS omniumi_sim LABEL integration

@@ -1,11 +1,14 @@
 #include "apps/data_cmds.h"
 
+#include <optional>
+
 #include <cstdio>
 #include <sstream>
 
 #include "apps/files.h"
 #include "core/status.h"
 #include "data/dataset.h"
+#include "sim/gains.h"
 
 namespace omniumi::app {
 
@@ -15,6 +18,12 @@ int CmdRecord(const RecordArgs& a) {
   r.policy = a.policy;
   r.out = a.out;
   r.params = a.params;
+  std::optional<sim::Gains> gains;
+  if (!a.gains.empty()) {
+    gains = sim::LoadGains(a.gains);
+    r.gains = &*gains;
+    r.gains_file = a.gains;
+  }
   r.seed = a.seed;
   r.episodes = a.episodes;
   r.rgb = !a.no_rgb;

@@ -11,6 +11,7 @@ namespace omniumi::app {
 struct RecordArgs {
   std::string task, policy, out, gl = "osmesa";
   std::vector<std::string> params;
+  std::string gains;
   std::uint64_t seed = 0;
   int episodes = 1;
   bool no_rgb = false, no_depth = false;

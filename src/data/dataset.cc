@@ -197,6 +197,7 @@ RecordSummary Record(
         kwargs["policy_params"] = pp;
         kwargs["obs_spec"] = spec.ToJson();
         kwargs["depth_downsample"] = r.depth_downsample;
+        if (!r.gains_file.empty()) kwargs["gains"] = r.gains_file;
       }
       policy::ObsHistory history(spec);
       std::map<std::string, Column> cols;
@@ -210,6 +211,7 @@ RecordSummary Record(
       opt.depth = r.depth;
       opt.sensing_log = &log;
       opt.action_noise = r.noise;
+      opt.gains = r.gains;
       opt.on_step = [&](const tasks::TaskObservation& o, const tasks::Action& a) {
         if (steps == 0) context = policy::ObsHistory::Context(o);
         history.Push(o);

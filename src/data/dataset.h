@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+
 #include <vector>
 
 #include "hal/replay.h"
@@ -34,7 +35,9 @@ struct RecordRequest {
   // Depth stored as the valid-pixel mean of f x f blocks (the resolution a model reads; the
   // attribute data.depth_downsample says f).
   int depth_downsample = 1;
-  tasks::ActionNoiseConfig noise;  // DART: executed = command + noise; the label is the command
+  tasks::ActionNoiseConfig noise;     // DART: executed = command + noise; the label is the command
+  const sim::Gains* gains = nullptr;  // --gains FILE (controller gains, a fitted device's twin:)
+  std::string gains_file;             // recorded in env_kwargs
 };
 
 struct RecordSummary {

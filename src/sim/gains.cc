@@ -13,7 +13,8 @@ using control::StiffnessSchedule;
 
 bool Gains::empty() const {
   return !k_min && !k_max && !f_scale && !shape && !damping_ratio && joint_stiffness.empty() &&
-         joint_damping.empty() && !bilateral_kp && !bilateral_kd && !bilateral_a && !bilateral_b_l;
+         joint_damping.empty() && !bilateral_kp && !bilateral_kd && !bilateral_a &&
+         !bilateral_b_l && twin.empty();
 }
 
 namespace {
@@ -25,8 +26,8 @@ std::optional<double> Opt(YamlNode& n, const std::string& key, double lo, double
 
 Gains FromNode(const YAML::Node& root_node, const std::string& where) {
   if (!root_node || root_node.IsNull())
-    throw core::UserError(where +
-                          ": empty gains file (expected virtual_target, hybrid or bilateral)");
+    throw core::UserError(
+        where + ": empty gains file (expected virtual_target, hybrid, bilateral or twin)");
   YamlNode root(root_node, where, "");
   Gains g;
   g.source = where;
@@ -63,9 +64,14 @@ Gains FromNode(const YAML::Node& root_node, const std::string& where) {
     g.bilateral_b_l = Opt(b, "b_l", 0.0);
     b.Finish();
   }
+  if (root.Has("twin")) {
+    YamlNode t = root.Child("twin");
+    g.twin = ParseTwinParams(t);
+  }
   root.Finish();
   if (g.empty())
-    throw core::UserError(where + ": sets no gain (expected virtual_target, hybrid or bilateral)");
+    throw core::UserError(where +
+                          ": sets no gain (expected virtual_target, hybrid, bilateral or twin)");
   return g;
 }
 
@@ -115,6 +121,7 @@ std::string GainsToYaml(const Gains& g, const std::string& comment) {
     Line(o, "a", g.bilateral_a);
     Line(o, "b_l", g.bilateral_b_l);
   }
+  if (!g.twin.empty()) o << "twin:\n" << TwinParamsToYaml(g.twin, 2);
   return o.str();
 }
 

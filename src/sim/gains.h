@@ -18,6 +18,8 @@
 //     kd: 0.01
 //     a: 5.0
 //     b_l: 0.001
+//   twin:             # a fitted device's physical and sensor parameters (sim/twin_params.h,
+//     gripper: {k_tau: 0.21, coulomb_N: 0.12}  #   written by omniumi calibrate)
 //
 // An unknown key, a bad value or an empty file is a core::UserError naming the file and field.
 
@@ -28,6 +30,7 @@
 #include "control/bilateral_gripper.h"
 #include "control/hybrid_impedance.h"
 #include "control/virtual_target.h"
+#include "sim/twin_params.h"
 
 namespace omniumi::sim {
 
@@ -37,6 +40,7 @@ struct Gains {
   std::optional<double> damping_ratio;
   std::vector<double> joint_stiffness, joint_damping;  // empty: default
   std::optional<double> bilateral_kp, bilateral_kd, bilateral_a, bilateral_b_l;
+  TwinParams twin;     // empty: the model files' and the sensor profile's values
   std::string source;  // the file it came from ("" when built in code)
 
   [[nodiscard]] bool empty() const;

@@ -211,6 +211,8 @@ SimForceTorqueSensor::SimForceTorqueSensor(const mjModel* m, const mjData* d,
   core::Rng bias(seed, episode, "ft_bias");
   for (int i = 0; i < 3; ++i) bias_[i] = bias.Normal(0.0, p_.bias_force);
   for (int i = 3; i < 6; ++i) bias_[i] = bias.Normal(0.0, p_.bias_torque);
+  if (p_.device_bias_set)
+    for (int i = 0; i < 6; ++i) bias_[i] = p_.device_bias[static_cast<std::size_t>(i)];
   if (p_.faults.rate_hz > 0.0 && p_.faults.kinds != 0)
     next_event_t_ = -std::log1p(-faults_.Uniform()) / p_.faults.rate_hz;
 }

@@ -55,6 +55,10 @@ struct FtProfile {
          bias_torque = 0;
   double drift_force = 0, drift_torque = 0;
   std::array<double, 3> range_force{}, range_torque{};
+  // The device's own zero offset (a fitted twin, sim/twin_params.h) instead of the one drawn
+  // from the seed with bias_force / bias_torque.
+  bool device_bias_set = false;
+  std::array<double, 6> device_bias{};
   FtFaultProfile faults;
   FtMonitorProfile monitor;
 };

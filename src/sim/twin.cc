@@ -17,6 +17,12 @@ Twin::Twin(const SceneConfig& config, const Options& options) : config_(config) 
   InstallMujocoHandlers();
   model_ = options.models ? CopyModel(*options.models->Get(config.mjcf_path))
                           : LoadModel(config.mjcf_path);
+  // A fitted device's parameters (gains file `twin:`) before anything reads the model.
+  if (options.gains != nullptr && !options.gains->twin.empty()) {
+    ApplyTwinParams(options.gains->twin, model_.get(), config.mjcf_path);
+    const auto k = options.gains->twin.values.find("gripper.k_tau");
+    if (k != options.gains->twin.values.end()) plant_k_tau_ = k->second;
+  }
   data_ = MakeData(model_.get());
   const std::string where = config.yaml_path.empty() ? config.mjcf_path : config.yaml_path;
   ScopedMujocoContext ctx(config.mjcf_path);
@@ -124,7 +130,15 @@ void Twin::WireGripper(const GripperConfig& g) {
   spec.transmission = g.tendon;
   spec.is_tendon = true;
   spec.actuator = g.actuator;
-  spec.k_tau = g.params.k_tau;
+  // The motor's own constant; the driver (position loop, grasp-force estimate) keeps the file's.
+  // The MJCF's torque range is the driver's current limit times the file's constant: the same
+  // current limit gives this motor's torque.
+  spec.k_tau = plant_k_tau_ ? *plant_k_tau_ : g.params.k_tau;
+  if (plant_k_tau_) {
+    mjModel* mm = model_.get();
+    mm->actuator_ctrlrange[2 * act] *= *plant_k_tau_ / g.params.k_tau;
+    mm->actuator_ctrlrange[2 * act + 1] *= *plant_k_tau_ / g.params.k_tau;
+  }
   spec.length_per_rad = g.params.r_g;
   spec.width_open = g.params.width_open;
   spec.width_per_rad = g.params.r_g;

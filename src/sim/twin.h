@@ -33,7 +33,9 @@ class Twin {
     std::uint64_t seed = 0;
     std::string controller;        // overrides the scene's arm.controller when not empty
     ModelCache* models = nullptr;  // copy the compiled model from here instead of parsing the file
-    const Gains* gains = nullptr;  // overrides of the arm controller's gains (--gains FILE)
+    // Overrides of the arm controller's gains and, in its `twin:` section, of the device's
+    // physical parameters (--gains FILE).
+    const Gains* gains = nullptr;
     static Options WithSeed(std::uint64_t s) {
       Options o;
       o.seed = s;
@@ -117,6 +119,7 @@ class Twin {
   sensors::GripperMonitor gripper_monitor_{sensors::GripperMonitor::Spec{}};
   double gripper_r_g_ = 0.0;
   std::optional<double> gripper_width_;
+  std::optional<double> plant_k_tau_;  // gains file twin.gripper.k_tau
   std::unique_ptr<control::KinematicsData> tcp_kin_;
 };
 

@@ -182,6 +182,8 @@ Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const Run
   profile.ft.noise_torque *= noise_scale;
   profile.motor_current.noise *= noise_scale;
   profile.depth.noise.sigma_at_1m *= noise_scale;
+  // A fitted device (gains file `twin:`) replaces the randomised noise and the drawn bias.
+  if (options.gains != nullptr) sim::ApplyTwinParams(options.gains->twin, &profile);
   if (const double rate = task.params_.Get("ft_fault_rate_hz"); rate > 0.0) {
     profile.ft.faults.rate_hz = rate;
     profile.ft.faults.duration_s = task.params_.Get("ft_fault_duration_s");

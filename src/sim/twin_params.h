@@ -1,0 +1,72 @@
+#pragma once
+// Physical and sensor parameters of one device, as `omniumi calibrate` fits them: the section
+// `twin:` of a gains file (`--gains FILE`), which overrides the model files and the sensor profile
+// for every run, bench, record and tune that loads it. Every key is optional:
+//
+//   twin:
+//     gripper:                     # the finger slides of models/gripper/gripper_top.xml
+//       k_tau: 0.2                 # N m/A, the motor's true torque constant (the driver and the
+//                                  #   grasp-force estimator keep models/gripper/gripper.yaml's)
+//       coulomb_N: 0.1             # frictionloss of each finger slide (gearbox Coulomb friction)
+//       viscous_Ns_per_m: 2.0      # damping of each finger slide
+//       inertia_kg: 0.5            # armature of each finger slide (reflected motor inertia)
+//     pad:                         # both gel pads (class gripper_pad)
+//       timeconst_s: 0.002         # contact solref time constant: softness
+//       friction: 0.5              # sliding friction
+//     ft:                          # the sensor profile's ft section
+//       noise_force_N: 0.03
+//       noise_torque_Nm: 0.0005
+//       drift_force_N_per_sqrt_s: 0.001
+//       drift_torque_Nm_per_sqrt_s: 0.00002
+//       bias_fx_N: 0.4             # the device's own zero offset (six keys, bias_fx_N ..
+//                                  #   bias_tz_Nm): replaces the bias drawn from the seed
+//     motor_current:
+//       noise_A: 0.01
+//
+// Parameters are named by their dotted path ("gripper.k_tau"), as in calibration specs.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+#include "sim/scene_config.h"
+#include "sim/sensor_models.h"
+
+namespace omniumi::sim {
+
+struct TwinParamInfo {
+  std::string name;  // dotted path
+  std::string unit, doc;
+  double lo = 0.0;  // smallest accepted value (-inf: any)
+};
+// Every parameter, in the order of the YAML section above.
+const std::vector<TwinParamInfo>& TwinParamList();
+// core::UserError naming the choices when `name` is not one of TwinParamList().
+const TwinParamInfo& TwinParam(const std::string& name, const std::string& where);
+
+struct TwinParams {
+  std::map<std::string, double> values;  // dotted name -> value; absent keeps the default
+  [[nodiscard]] bool empty() const { return values.empty(); }
+  [[nodiscard]] bool Has(const std::string& name) const { return values.count(name) > 0; }
+};
+
+class YamlNode;
+// The `twin:` mapping of a gains file (unknown keys and out-of-range values: core::UserError).
+TwinParams ParseTwinParams(YamlNode& twin);
+// YAML lines of the section (indented by `indent` spaces), "" when empty.
+std::string TwinParamsToYaml(const TwinParams& p, int indent);
+
+// The values the model files and the sensor profile give (every parameter of TwinParamList()):
+// from the finger joints and pad geoms of `m`, the gripper parameters and the profile.
+std::map<std::string, double> NominalTwinParams(const mjModel* m, const GripperParams& gripper,
+                                                const SensorProfile& profile,
+                                                const std::string& model_name);
+// Writes the gripper and pad parameters into the model (core::UserError when the model has no
+// finger slides or pads and the parameters name them).
+void ApplyTwinParams(const TwinParams& p, mjModel* m, const std::string& model_name);
+// Writes the sensor parameters into the profile.
+void ApplyTwinParams(const TwinParams& p, SensorProfile* profile);
+
+}  // namespace omniumi::sim
