@@ -60,7 +60,7 @@ target_compile_definitions(policy_test PRIVATE MSGPACK_NO_BOOST)
 
 omniumi_test(cli_test SOURCES apps/cli_test.cc apps/kinematics_cli_test.cc apps/render_cli_test.cc
                       apps/task_cli_test.cc apps/bench_cli_test.cc apps/tune_cli_test.cc
-                      apps/demo_cli_test.cc
+                      apps/demo_cli_test.cc apps/calib_cli_test.cc
              DEPS omniumi_app omniumi_urdfdom nlohmann_json::nlohmann_json
                   omniumi::opencv_imgcodecs omniumi::opencv_videoio LABEL integration)
 target_include_directories(cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -221,3 +221,10 @@ add_test(NAME cli.binary.arm_home_5s COMMAND omniumi run --scene arm_home --seco
 set_tests_properties(cli.binary.arm_home_5s PROPERTIES LABELS integration
   ENVIRONMENT "OMNIUMI_DATA_DIR=${PROJECT_SOURCE_DIR}"
   PASS_REGULAR_EXPRESSION "real-time factor [0-9.]+x.*MuJoCo warnings: 0")
+
+omniumi_test(calib_test SOURCES calib/protocol_test.cc calib/calibrate_test.cc
+             DEPS omniumi_calib LABEL integration)
+if(NOT OMNIUMI_SANITIZE)
+  omniumi_test(calib_recovery_test SOURCES calib/recovery_test.cc DEPS omniumi_calib
+               LABEL integration)
+endif()

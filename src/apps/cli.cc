@@ -23,6 +23,7 @@
 #include "control/robot_model.h"
 
 #include "apps/bench_cmds.h"
+#include "apps/calib_cmds.h"
 #include "apps/data_cmds.h"
 #include "apps/demo_cmds.h"
 #include "apps/files.h"
@@ -441,8 +442,8 @@ int RunCli(int argc, const char* const* argv) {
                   "law), cartesian (franka-style), admittance; default: the scene's")
       ->check(CLI::IsMember({"joint", "hybrid", "cartesian", "admittance"}));
   run->add_option("--gains", ra.gains,
-                  "Controller gains (YAML: virtual_target, hybrid, bilateral sections; e.g. "
-                  "best.yaml of 'omniumi tune')");
+                  "Gains file (YAML: virtual_target, hybrid, bilateral sections; e.g. "
+                  "best.yaml of 'omniumi tune'; twin: a fitted device, 'omniumi calibrate')");
   run->add_option("--video", ra.video,
                   "Record an episode video (.webm, .mp4 or .avi), rendered offscreen (tasks: "
                   "third-person, 30 fps)");
@@ -553,7 +554,8 @@ int RunCli(int argc, const char* const* argv) {
                     "key=value for every row whose task, policy or gains has the key "
                     "(repeatable)");
   bench->add_option("--gains", ba.gains,
-                    "Controller gains for every episode (YAML, e.g. best.yaml of 'omniumi tune')");
+                    "Gains file for every episode (best.yaml of 'omniumi tune', fitted.yaml of "
+                    "'omniumi calibrate')");
   bench->add_option(
       "--sweep", ba.sweeps,
       "KEY=v1,v2,...: run every row that has KEY (a task or policy --param key, or "
@@ -709,6 +711,9 @@ int RunCli(int argc, const char* const* argv) {
   record->add_option("--seed", rec.seed, "Seed of the first episode (then +1 each)")
       ->default_val(0);
   record->add_option("--param", rec.params, "Task or policy parameter key=value (repeatable)");
+  record->add_option("--gains", rec.gains,
+                     "Gains file: controller gains and a fitted device's twin: section "
+                     "(omniumi tune / omniumi calibrate)");
   record->add_option("--out", rec.out, "Output .hdf5 file (written whole at the end)")->required();
   record->add_flag("--no-rgb", rec.no_rgb, "Leave the fisheye images out");
   record->add_flag("--no-depth", rec.no_depth, "Leave the depth images out");
@@ -752,6 +757,9 @@ int RunCli(int argc, const char* const* argv) {
       ->check(CLI::NonNegativeNumber);
   replay->add_option("--csv", rep.csv, "Write t, recomputed and recorded wrench per reading");
 
+  std::vector<std::pair<CLI::App*, std::function<int()>>> registered;
+  RegisterCalibCommands(&app, &registered);
+
   RequireNumbersInRange(&app);
   try {
     app.parse(argc, argv);
@@ -764,9 +772,10 @@ int RunCli(int argc, const char* const* argv) {
   } catch (const CLI::ParseError& e) {
     std::string msg = e.what();
     if (argc > 1 && argv[1][0] != '-' && app.get_subcommands().empty()) {
-      msg = std::string("unknown subcommand '") + argv[1] +
-            "' (expected: list, run, bench, merge, report, record, replay, render, perf, "
-            "kinematics, calibrate-ft, fit-tactile)";
+      std::string names;
+      for (const CLI::App* sc : app.get_subcommands([](CLI::App*) { return true; }))
+        names += (names.empty() ? "" : ", ") + sc->get_name();
+      msg = std::string("unknown subcommand '") + argv[1] + "' (expected: " + names + ")";
     }
     for (char& c : msg) {
       if (c == '\n') c = ' ';
@@ -810,6 +819,8 @@ int RunCli(int argc, const char* const* argv) {
     if (*report) return CmdReport(rp);
     if (*record) return CmdRecord(rec);
     if (*replay) return CmdReplay(rep);
+    for (const auto& [cmd, run_cmd] : registered)
+      if (*cmd) return run_cmd();
   } catch (const core::UserError& e) {
     std::fprintf(stderr, "omniumi: error: %s\n", e.what());
     return 2;

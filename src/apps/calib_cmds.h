@@ -1,0 +1,18 @@
+#pragma once
+// `omniumi protocol` (run an excitation protocol on a simulated device, write its log) and
+// `omniumi calibrate` (fit the twin to a device's protocol logs): calib/. Each registers its own
+// subcommand.
+
+#include <functional>
+#include <utility>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace omniumi::app {
+
+// Adds the subcommands to `app`; each entry of *commands runs one when CLI11 parsed it.
+void RegisterCalibCommands(CLI::App* app,
+                           std::vector<std::pair<CLI::App*, std::function<int()>>>* commands);
+
+}  // namespace omniumi::app

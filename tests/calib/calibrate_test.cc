@@ -1,0 +1,158 @@
+// Protocol logs (the HDF5 round trip, malformed files), calibration specs (every error names the
+// field) and the residual statistics on a device whose sensors the test draws.
+#include "calib/calibrate.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "core/status.h"
+#include "data/hdf5.h"
+
+namespace omniumi::calib {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string SpecError(const std::string& yaml) {
+  try {
+    (void)ParseCalibSpec(yaml, "spec.yaml");
+  } catch (const core::UserError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+Log Record(const std::string& protocol, std::uint64_t seed, const sim::TwinParams& device,
+           std::uint64_t device_seed) {
+  Log l;
+  l.script = MakeScript(protocol, seed);
+  SimOptions o;
+  o.noise = true;
+  o.device_seed = device_seed;
+  l.streams = Simulate(l.script, device, o);
+  return l;
+}
+
+TEST(CalibrationLogs, RoundTripThroughHdf5) {
+  const std::string path = ::testing::TempDir() + "/logs.hdf5";
+  const std::vector<Log> logs = {Record("gripper_free", 1, {}, 2), Record("ft_static", 1, {}, 3)};
+  WriteLogs(path, logs);
+  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  const std::vector<Log> back = ReadLogs(path);
+  ASSERT_EQ(back.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(back[k].script.protocol, logs[k].script.protocol);
+    EXPECT_EQ(back[k].script.width_command, logs[k].script.width_command);
+    EXPECT_EQ(back[k].script.recorded, logs[k].script.recorded);
+    EXPECT_EQ(back[k].streams.motor_current, logs[k].streams.motor_current);
+    EXPECT_EQ(back[k].streams.block_shear, logs[k].streams.block_shear);
+    ASSERT_EQ(back[k].streams.ft.size(), logs[k].streams.ft.size());
+    EXPECT_EQ(back[k].streams.ft[100], logs[k].streams.ft[100]);
+    EXPECT_NEAR(back[k].script.hand[500].angularDistance(logs[k].script.hand[500]), 0.0, 1e-12);
+  }
+  EXPECT_EQ(back[1].source, path + "#demo_1");
+}
+
+TEST(CalibrationLogs, MalformedFilesNameWhatIsWrong) {
+  const std::string dir = ::testing::TempDir();
+  const auto message = [](const std::string& p) {
+    try {
+      (void)ReadLogs(p);
+    } catch (const core::UserError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message(dir + "/none.hdf5").find("none.hdf5"), std::string::npos);
+  {
+    std::ofstream f(dir + "/text.hdf5");
+    f << "not hdf5";
+  }
+  EXPECT_NE(message(dir + "/text.hdf5").find("text.hdf5"), std::string::npos);
+  // A demo whose stream is shorter than its script.
+  {
+    data::H5File f = data::H5File::Create(dir + "/short.hdf5");
+    const data::H5Group demo = f.Root().Create("data").Create("demo_0");
+    demo.Attr("protocol", std::string("gripper_free"));
+    const data::H5Group in = demo.Create("inputs");
+    const std::vector<double> ten(10, 0.05), four(40, 0.0);
+    std::vector<double> q;
+    for (int i = 0; i < 10; ++i) q.insert(q.end(), {1.0, 0.0, 0.0, 0.0});
+    in.Write("width_command", data::H5Type::kF64, {10}, ten.data());
+    in.Write("block_z", data::H5Type::kF64, {10}, ten.data());
+    in.Write("block_in", data::H5Type::kF64, {10}, ten.data());
+    in.Write("recorded", data::H5Type::kF64, {10}, ten.data());
+    in.Write("hand_quat", data::H5Type::kF64, {10, 4}, q.data());
+    const data::H5Group raw = demo.Create("raw");
+    raw.Write("gripper_stamp", data::H5Type::kF64, {9}, ten.data());
+    f.Close();
+  }
+  EXPECT_NE(message(dir + "/short.hdf5").find("raw/gripper_stamp: expected 10 rows"),
+            std::string::npos)
+      << message(dir + "/short.hdf5");
+}
+
+TEST(CalibrationSpec, ParsesAndNamesEveryError) {
+  const CalibSpec s = ParseCalibSpec(
+      "params:\n  gripper.k_tau: {lo: 0.1, hi: 0.4}\n  ft.noise_force_N: {}\n"
+      "streams: {motor_current: 0.01}\nbudget: 12\n",
+      "spec.yaml");
+  ASSERT_EQ(s.params.size(), 2u);
+  EXPECT_EQ(s.params[0].initial, 0.2);  // the nominal twin's
+  EXPECT_TRUE(s.params[0].log);
+  EXPECT_EQ(s.budget, 12);
+  EXPECT_EQ(s.stream_scale.size(), 1u);
+  EXPECT_NE(SpecError("params: {gripper.mass: {lo: 1, hi: 2}}").find("unknown twin parameter"),
+            std::string::npos);
+  EXPECT_NE(SpecError("params: {gripper.k_tau: {}}").find("params.gripper.k_tau: a replay-fitted"),
+            std::string::npos);
+  EXPECT_NE(SpecError("params: {gripper.k_tau: {lo: 0.3, hi: 0.1}}").find("must be below hi"),
+            std::string::npos);
+  EXPECT_NE(SpecError("params: {gripper.k_tau: {lo: 0.3, hi: 0.5}}").find("outside [lo, hi]"),
+            std::string::npos);
+  EXPECT_NE(SpecError("params: {ft.noise_force_N: {}}\nstreams: {ft: 1}").find("stream 'ft'"),
+            std::string::npos);
+  EXPECT_NE(SpecError("params: {ft.noise_force_N: {}}\nalgorithm: adam").find("adam"),
+            std::string::npos);
+  EXPECT_NE(SpecError("params: {ft.noise_force_N: {}}\nbudjet: 3").find("budjet: unknown key"),
+            std::string::npos);
+  EXPECT_NE(SpecError("").find("empty"), std::string::npos);
+}
+
+// The statistical parameters alone (no replay fit): the F/T zero offset and noise, the current
+// noise, against the device the test drew; drift is too slow for these logs and says so.
+TEST(Calibrate, ResidualStatisticsRecoverTheSensors) {
+  sim::TwinParams device;
+  device.values = {{"ft.bias_fx_N", 0.8},
+                   {"ft.bias_tz_Nm", -0.02},
+                   {"ft.noise_force_N", 0.05},
+                   {"ft.noise_torque_Nm", 0.0007},
+                   {"motor_current.noise_A", 0.02}};
+  const std::vector<Log> train = {Record("ft_static", 5, device, 6),
+                                  Record("gripper_free", 5, device, 7)};
+  const CalibSpec spec = ParseCalibSpec(
+      "params: {ft.bias_fx_N: {}, ft.bias_tz_Nm: {}, ft.noise_force_N: {}, "
+      "ft.noise_torque_Nm: {}, ft.drift_force_N_per_sqrt_s: {}, motor_current.noise_A: {}}\n",
+      "spec.yaml");
+  const CalibResult r = Calibrate(spec, train, {}, {});
+  std::map<std::string, ParamResult> by;
+  for (const auto& p : r.params) by[p.name] = p;
+  EXPECT_NEAR(by["ft.bias_fx_N"].estimate, 0.8, 0.01);
+  EXPECT_NEAR(by["ft.bias_tz_Nm"].estimate, -0.02, 2e-4);
+  EXPECT_NEAR(by["ft.noise_force_N"].estimate, 0.05, 0.05 * 0.03);
+  EXPECT_NEAR(by["ft.noise_torque_Nm"].estimate, 0.0007, 0.0007 * 0.03);
+  EXPECT_NEAR(by["motor_current.noise_A"].estimate, 0.02, 0.02 * 0.03);
+  EXPECT_TRUE(by["ft.noise_force_N"].identifiable);
+  EXPECT_FALSE(by["ft.drift_force_N_per_sqrt_s"].identifiable);
+  EXPECT_EQ(r.fitted.values.at("ft.bias_fx_N"), by["ft.bias_fx_N"].estimate);
+
+  // A parameter no log carries is an error, not a silent default.
+  const CalibSpec ft_only = ParseCalibSpec("params: {ft.noise_force_N: {}}\n", "s.yaml");
+  EXPECT_THROW((void)Calibrate(ft_only, {train[1]}, {}, {}), core::UserError);
+}
+
+}  // namespace
+}  // namespace omniumi::calib
