@@ -147,7 +147,8 @@ SensingStack::SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& 
   loop->Add(
       "sensing.gripper", Stage::kRead, p.motor_current.rate_hz, [this, act](double t, double) {
         (void)gripper_->Read(t, &g_raw_);
-        const double commanded = d_->ctrl[act] / spec_.gripper.k_tau;
+        const double k = spec_.motor_k_tau > 0.0 ? spec_.motor_k_tau : spec_.gripper.k_tau;
+        const double commanded = d_->ctrl[act] / k;
         double measured = current_->Measure(commanded);
         if (GripperFaults* f = spec_.gripper_faults; f != nullptr) {
           f->Encoder(t, spec_.gripper.r_g, &g_raw_);

@@ -71,6 +71,9 @@ class SensingStack {
     SensingLog* log = nullptr;  // when set, every reading is appended (recording)
     // The gripper motor's injected faults, shared with the position loop's read (not owned).
     GripperFaults* gripper_faults = nullptr;
+    // The motor's true torque constant (a fitted device's, Twin::motor_k_tau()); 0: the
+    // driver's, gripper.k_tau. The current sensor reads the applied torque over it.
+    double motor_k_tau = 0.0;
   };
   // Wires the tasks into `loop`; names are resolved now (core::UserError if missing).
   SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& spec,

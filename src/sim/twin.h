@@ -73,6 +73,11 @@ class Twin {
   // Injected gripper-motor faults (the schedule the sensing stack shares, not owned) and the
   // monitor's thresholds; set before the first Run.
   void SetGripperFaults(GripperFaults* faults, const sensors::GripperMonitor::Spec& monitor);
+  // The gripper motor's true torque constant: a fitted device's (gains twin.gripper.k_tau), else
+  // the gripper file's; 0 without a gripper.
+  [[nodiscard]] double motor_k_tau() const {
+    return plant_k_tau_ ? *plant_k_tau_ : (config_.gripper ? config_.gripper->params.k_tau : 0.0);
+  }
   // FNV-1a hash of qpos, qvel and time, for determinism checks.
   [[nodiscard]] std::uint64_t StateHash() const;
 

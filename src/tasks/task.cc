@@ -225,6 +225,7 @@ Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const Run
   ss.tare_seconds = 0.8 * task.settle_seconds_;
   ss.log = options.sensing_log;
   ss.gripper_faults = gripper_faults_.get();
+  ss.motor_k_tau = twin_->motor_k_tau();
   sensing_ = std::make_unique<sim::SensingStack>(m, d, &twin_->loop(), ss, cfg.mjcf_path);
 
   if (wants_depth_ || wants_fisheye_ || !options.video.empty()) {

@@ -113,6 +113,21 @@ TEST(BottleTask, WithGraspForcePlacesWithoutItSlipsAndSeedsRepeat) {
   EXPECT_EQ(a2.metrics, a.metrics);
 }
 
+// A fitted device whose motor is stronger than the driver believes (gains twin.gripper.k_tau):
+// the grasp-force estimate (the driver's constant times the measured current) still reads the
+// 10 N the policy regulates, and the pads press k_tau / 0.2 times harder.
+TEST(BottleTask, AStrongerMotorThanTheDriverBelievesSqueezesHarder) {
+  auto task = MakeTask("bottle_pick_place");
+  auto with = MakeReferencePolicy("ref-grasp-force");
+  sim::Gains device;
+  device.twin.values["gripper.k_tau"] = 0.3;
+  RunOptions o;
+  o.gains = &device;
+  const EpisodeResult a = task->Run(*with, 5, o);
+  EXPECT_TRUE(a.success) << a.outcome << ": " << a.reason;
+  EXPECT_NEAR(a.metrics.at("mean_pad_force_N"), 15.0, 1.5);
+}
+
 TEST(BottleTask, WithoutForceSensingAFirmerGraspHoldsTheRigidBottleToo) {
   // The strongest modality-free baselines: squeezing harder than the 10 N the force policy
   // regulates costs nothing here (README "Against the strongest modality-free baselines").
