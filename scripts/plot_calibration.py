@@ -30,8 +30,11 @@ def plot_convergence(out, summary):
         return
     k = [int(r["evaluation"]) for r in rows]
     fig, ax = plt.subplots(figsize=(7, 4.2), dpi=110)
-    ax.scatter(k, [float(r["objective"]) for r in rows], s=12, color="#4c72b0",
-               label="evaluation (training logs)")
+    for stage, color, label in (("nlopt", "#4c72b0", "NLopt evaluation"),
+                                ("levenberg_marquardt", "#dd8452", "Levenberg-Marquardt step")):
+        pts = [(int(r["evaluation"]), float(r["objective"])) for r in rows if r["stage"] == stage]
+        if pts:
+            ax.scatter(*zip(*pts), s=12, color=color, label=label)
     ax.step(k, [float(r["best"]) for r in rows], where="post", color="black", lw=1.5,
             label="best so far")
     ax.set_yscale("log")

@@ -172,9 +172,15 @@ int CmdCalibrate(const CalibrateArgs& a) {
       "calibrate: %zu parameters, %zu training and %zu held-out logs, %s, budget %d, %d threads\n",
       spec.params.size(), train.size(), heldout.size(), spec.algorithm.c_str(), budget,
       opt.threads);
+  int refine_steps = 0;
   opt.progress = [&](const calib::Convergence& c) {
-    std::fprintf(stderr, "calibrate: %3d/%d objective %.6g (best %.6g)  [%.0f s]\n",
-                 c.evaluation + 1, budget, c.objective, c.best, elapsed());
+    if (c.refine)
+      std::fprintf(stderr,
+                   "calibrate: Levenberg-Marquardt step %d: objective %.6g (best %.6g)  [%.0f s]\n",
+                   ++refine_steps, c.objective, c.best, elapsed());
+    else
+      std::fprintf(stderr, "calibrate: %3d/%d objective %.6g (best %.6g)  [%.0f s]\n",
+                   c.evaluation + 1, budget, c.objective, c.best, elapsed());
   };
   const calib::CalibResult r = calib::Calibrate(spec, train, heldout, opt);
   const double wall = elapsed();
@@ -218,11 +224,12 @@ int CmdCalibrate(const CalibrateArgs& a) {
 
   std::ostringstream csv;
   csv.precision(10);
-  csv << "evaluation,objective,best";
+  csv << "evaluation,stage,objective,best";
   for (const auto& n : r.dynamic) csv << "," << n;
   csv << "\n";
   for (const auto& c : r.history) {
-    csv << c.evaluation << "," << c.objective << "," << c.best;
+    csv << c.evaluation << "," << (c.refine ? "levenberg_marquardt" : "nlopt") << "," << c.objective
+        << "," << c.best;
     for (double x : c.x) csv << "," << x;
     csv << "\n";
   }

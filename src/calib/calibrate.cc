@@ -530,7 +530,7 @@ CalibResult Calibrate(const CalibSpec& spec, const std::vector<Log>& train,
     to.threads = options.threads;
     to.budget = ps.budget;
     to.progress = [&](int index, const tune::Evaluation& e, const tune::Evaluation& best) {
-      Convergence c{index, e.objective, best.objective, e.x};
+      Convergence c{index, false, e.objective, best.objective, e.x};
       res.history.push_back(c);
       if (options.progress) options.progress(c);
     };
@@ -583,7 +583,7 @@ CalibResult Calibrate(const CalibSpec& spec, const std::vector<Log>& train,
         const ResidualRows rn =
             Residuals(fit_logs, streams, spec.stream_scale, to_params(un), &cache);
         const double cn = rn.r.squaredNorm();
-        Convergence c{evaluation++, cn, std::min(cn, cost), {}};
+        Convergence c{evaluation++, true, cn, std::min(cn, cost), {}};
         for (std::size_t k = 0; k < p; ++k)
           c.x.push_back(std::exp(un[static_cast<Eigen::Index>(k)]));
         res.history.push_back(c);

@@ -95,6 +95,7 @@ struct StreamError {
 
 struct Convergence {
   int evaluation = 0;
+  bool refine = false;  // a Levenberg-Marquardt step (else NLopt's)
   double objective = 0.0, best = 0.0;
   std::vector<double> x;
 };
