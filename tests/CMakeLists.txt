@@ -224,7 +224,9 @@ set_tests_properties(cli.binary.arm_home_5s PROPERTIES LABELS integration
 
 omniumi_test(calib_test SOURCES calib/protocol_test.cc calib/calibrate_test.cc
              DEPS omniumi_calib LABEL integration)
+target_include_directories(calib_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 if(NOT OMNIUMI_SANITIZE)
   omniumi_test(calib_recovery_test SOURCES calib/recovery_test.cc DEPS omniumi_calib
                LABEL integration)
+  target_include_directories(calib_recovery_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endif()

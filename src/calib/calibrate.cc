@@ -265,10 +265,7 @@ void NoiseAndDrift(const std::vector<std::vector<double>>& axes, const std::vect
 }  // namespace
 
 void WriteLogs(const std::string& path, const std::vector<Log>& logs) {
-  const fs::path out(path);
-  const fs::path tmp = out.string() + ".tmp";
-  try {
-    data::H5File file = data::H5File::Create(tmp.string());
+  data::WriteHdf5Atomically(path, [&](data::H5File& file) {
     const data::H5Group root = file.Root();
     root.Attr("omniumi_protocol_log_version", static_cast<std::int64_t>(kLogVersion));
     const data::H5Group d = root.Create("data");
@@ -306,13 +303,7 @@ void WriteLogs(const std::string& path, const std::vector<Log>& logs) {
       raw.Write("ft", data::H5Type::kF64, {n, 6}, ft.data());
       raw.Write("ft_pose", data::H5Type::kF64, {n, 4, 4}, pose.data());
     }
-    file.Close();
-    fs::rename(tmp, out);
-  } catch (...) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw;
-  }
+  });
 }
 
 std::vector<Log> ReadLogs(const std::string& path) {
@@ -427,7 +418,8 @@ CalibSpec SpecFromNode(const YAML::Node& node, const std::string& where) {
       ps.lo = p.Number("lo", std::nullopt, info.lo);
       ps.hi = p.Number("hi", std::nullopt, info.lo);
       if (!(ps.lo < ps.hi)) p.Fail("lo", "must be below hi");
-      if (ps.log && !(ps.lo > 0.0)) p.Fail("lo", "must be > 0 on a log scale (or log: false)");
+      // Levenberg-Marquardt steps in log(parameter) whatever NLopt's scale.
+      if (!(ps.lo > 0.0)) p.Fail("lo", "must be > 0 (the fit steps in log(parameter))");
       if (ps.initial < ps.lo || ps.initial > ps.hi)
         p.Fail("initial",
                "the initial value " + std::to_string(ps.initial) + " is outside [lo, hi]");

@@ -1,7 +1,5 @@
 #include "data/dataset.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -168,10 +166,8 @@ RecordSummary Record(
     auto pol = policy::MakePolicy(r.policy, r.task);
     for (const auto& kv : r.params) tasks::ApplyParam(*task, *pol, kv);
   }
-  const std::string tmp = r.out + ".tmp-" + std::to_string(::getpid());
   RecordSummary sum;
-  try {
-    H5File file = H5File::Create(tmp);
+  WriteHdf5Atomically(r.out, [&](H5File& file) {
     const H5Group root = file.Root();
     const H5Group data = root.Create("data");
     nlohmann::json kwargs = {{"policy", r.policy}, {"seed", r.seed}};
@@ -266,13 +262,7 @@ RecordSummary Record(
     data.Attr("total", sum.samples);
     data.Attr("omniumi_spec_version", static_cast<std::int64_t>(policy::kSpecVersion));
     data.Attr("depth_downsample", static_cast<std::int64_t>(r.depth_downsample));
-    file.Close();
-    fs::rename(tmp, out);
-  } catch (...) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw;
-  }
+  });
   sum.bytes = fs::file_size(out);
   return sum;
 }

@@ -1,6 +1,9 @@
 #include "data/hdf5.h"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
 
 #include "core/status.h"
 
@@ -258,6 +261,20 @@ void H5File::Close() {
   if (id_.get() >= 0 && H5Fflush(id_.get(), H5F_SCOPE_GLOBAL) < 0)
     throw UserError(path_ + ": cannot flush (disk full?)");
   id_ = H5Id();
+}
+
+void WriteHdf5Atomically(const std::string& path, const std::function<void(H5File&)>& write) {
+  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+  try {
+    H5File file = H5File::Create(tmp);
+    write(file);
+    file.Close();
+    std::filesystem::rename(tmp, path);
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw;
+  }
 }
 
 }  // namespace omniumi::data

@@ -6,6 +6,7 @@
 #include <hdf5.h>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -70,5 +71,10 @@ class H5File {
   H5Id id_;
   std::string path_;
 };
+
+// Writes an HDF5 file through a temporary sibling (PATH.tmp-<pid>) renamed into place at the
+// end: `write` fills it; on any exception the temporary is removed and the exception goes on, so
+// an interrupted writer leaves no half-written file.
+void WriteHdf5Atomically(const std::string& path, const std::function<void(H5File&)>& write);
 
 }  // namespace omniumi::data

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "calib/record_log.h"
 #include "core/status.h"
 #include "data/hdf5.h"
 
@@ -25,22 +26,14 @@ std::string SpecError(const std::string& yaml) {
   return "";
 }
 
-Log Record(const std::string& protocol, std::uint64_t seed, const sim::TwinParams& device,
-           std::uint64_t device_seed) {
-  Log l;
-  l.script = MakeScript(protocol, seed);
-  SimOptions o;
-  o.noise = true;
-  o.device_seed = device_seed;
-  l.streams = Simulate(l.script, device, o);
-  return l;
-}
+using testing::Record;
 
 TEST(CalibrationLogs, RoundTripThroughHdf5) {
   const std::string path = ::testing::TempDir() + "/logs.hdf5";
   const std::vector<Log> logs = {Record("gripper_free", 1, {}, 2), Record("ft_static", 1, {}, 3)};
   WriteLogs(path, logs);
-  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  for (const auto& e : fs::directory_iterator(::testing::TempDir()))  // no temporary left
+    EXPECT_EQ(e.path().filename().string().find("logs.hdf5.tmp"), std::string::npos);
   const std::vector<Log> back = ReadLogs(path);
   ASSERT_EQ(back.size(), 2u);
   for (std::size_t k = 0; k < 2; ++k) {

@@ -13,23 +13,14 @@
 #include <cstdio>
 
 #include "calib/calibrate.h"
+#include "calib/record_log.h"
 #include "sim/scene.h"
 #include "sim/sensor_models.h"
 
 namespace omniumi::calib {
 namespace {
 
-Log Record(const std::string& protocol, std::uint64_t seed, const sim::TwinParams& device,
-           std::uint64_t device_seed) {
-  Log l;
-  l.script = MakeScript(protocol, seed);
-  l.source = protocol + "#" + std::to_string(seed);
-  SimOptions o;
-  o.noise = true;
-  o.device_seed = device_seed;
-  l.streams = Simulate(l.script, device, o);
-  return l;
-}
+using testing::Record;
 
 TEST(CalibrationRecovery, FitsAHiddenDeviceAndItsHeldOutLogs) {
   const sim::TwinParams device = RandomDevice(20261222, 0.3);
