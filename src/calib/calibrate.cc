@@ -37,16 +37,18 @@ void WriteInts(const data::H5Group& g, const std::string& name, const std::vecto
   g.Write(name, data::H5Type::kI64, {static_cast<std::int64_t>(w.size())}, w.data());
 }
 
-std::vector<double> ReadVec(const data::H5Group& g, const std::string& name, std::size_t n,
-                            std::size_t cols = 1) {
+std::vector<double> ReadVec(const std::string& file, const data::H5Group& g,
+                            const std::string& name, std::size_t n, std::size_t cols = 1) {
   std::vector<std::int64_t> shape;
   std::vector<double> v = g.Read(name, &shape);
   std::size_t expect = n * cols;
   if (v.size() != expect || shape.empty() || static_cast<std::size_t>(shape[0]) != n)
-    throw UserError(g.path() + "/" + name + ": expected " + std::to_string(n) + " rows of " +
-                    std::to_string(cols) + ", got " + std::to_string(v.size()) + " values");
+    throw UserError(file + ": " + g.path() + "/" + name + ": expected " + std::to_string(n) +
+                    " rows of " + std::to_string(cols) + ", got " + std::to_string(v.size()) +
+                    " values");
   for (double x : v)
-    if (!std::isfinite(x)) throw UserError(g.path() + "/" + name + ": a value is not finite");
+    if (!std::isfinite(x))
+      throw UserError(file + ": " + g.path() + "/" + name + ": a value is not finite");
   return v;
 }
 
@@ -331,11 +333,11 @@ std::vector<Log> ReadLogs(const std::string& path) {
     std::vector<std::int64_t> shape;
     const std::size_t n = in.Read("width_command", &shape).size();
     if (n == 0) throw UserError(path + ": " + name + ": empty log");
-    s.width_command = ReadVec(in, "width_command", n);
-    s.block_z = ReadVec(in, "block_z", n);
-    for (double v : ReadVec(in, "block_in", n)) s.block_in.push_back(v != 0.0 ? 1 : 0);
-    for (double v : ReadVec(in, "recorded", n)) s.recorded.push_back(v != 0.0 ? 1 : 0);
-    const std::vector<double> q = ReadVec(in, "hand_quat", n, 4);
+    s.width_command = ReadVec(path, in, "width_command", n);
+    s.block_z = ReadVec(path, in, "block_z", n);
+    for (double v : ReadVec(path, in, "block_in", n)) s.block_in.push_back(v != 0.0 ? 1 : 0);
+    for (double v : ReadVec(path, in, "recorded", n)) s.recorded.push_back(v != 0.0 ? 1 : 0);
+    const std::vector<double> q = ReadVec(path, in, "hand_quat", n, 4);
     for (std::size_t i = 0; i < n; ++i) {
       Eigen::Quaterniond h(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]);
       if (std::abs(h.norm() - 1.0) > 1e-3)
@@ -345,14 +347,14 @@ std::vector<Log> ReadLogs(const std::string& path) {
     }
     const data::H5Group raw = demo.Open("raw");
     Streams& st = log.streams;
-    st.t = ReadVec(raw, "gripper_stamp", n);
-    st.gripper_width = ReadVec(raw, "gripper_width", n);
-    st.motor_velocity = ReadVec(raw, "motor_velocity", n);
-    st.motor_current = ReadVec(raw, "motor_current", n);
-    st.current_command = ReadVec(raw, "current_command", n);
-    st.block_force = ReadVec(raw, "block_force", n);
-    st.block_shear = ReadVec(raw, "block_shear", n);
-    const std::vector<double> ft = ReadVec(raw, "ft", n, 6);
+    st.t = ReadVec(path, raw, "gripper_stamp", n);
+    st.gripper_width = ReadVec(path, raw, "gripper_width", n);
+    st.motor_velocity = ReadVec(path, raw, "motor_velocity", n);
+    st.motor_current = ReadVec(path, raw, "motor_current", n);
+    st.current_command = ReadVec(path, raw, "current_command", n);
+    st.block_force = ReadVec(path, raw, "block_force", n);
+    st.block_shear = ReadVec(path, raw, "block_shear", n);
+    const std::vector<double> ft = ReadVec(path, raw, "ft", n, 6);
     for (std::size_t i = 0; i < n; ++i) {
       core::Vector6d w;
       for (int a = 0; a < 6; ++a) w[a] = ft[6 * i + static_cast<std::size_t>(a)];

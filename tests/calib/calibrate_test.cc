@@ -83,7 +83,8 @@ TEST(CalibrationLogs, MalformedFilesNameWhatIsWrong) {
     raw.Write("gripper_stamp", data::H5Type::kF64, {9}, ten.data());
     f.Close();
   }
-  EXPECT_NE(message(dir + "/short.hdf5").find("raw/gripper_stamp: expected 10 rows"),
+  EXPECT_NE(message(dir + "/short.hdf5")
+                .find("short.hdf5: /data/demo_0/raw/gripper_stamp: expected 10 rows"),
             std::string::npos)
       << message(dir + "/short.hdf5");
 }
