@@ -128,13 +128,11 @@ std::string StreamsCsv(const calib::Log& log, const calib::Streams& nom, const c
   }
   for (const auto& s : names) o << "," << s << "_logged," << s << "_nominal," << s << "_fitted";
   o << "\n";
-  static constexpr const char* kBias[] = {"ft.bias_fx_N",  "ft.bias_fy_N",  "ft.bias_fz_N",
-                                          "ft.bias_tx_Nm", "ft.bias_ty_Nm", "ft.bias_tz_Nm"};
   for (std::size_t i = 0; i < log.script.size(); ++i) {
     o << log.streams.t[i] << "," << log.script.recorded[i];
     if (log.script.protocol == "ft_static") {
       for (int a = 0; a < 6; ++a) {
-        const auto it = fitted.values.find(kBias[a]);
+        const auto it = fitted.values.find(sim::kFtBiasKeys[a]);
         const double b = it == fitted.values.end() ? 0.0 : it->second;
         o << "," << log.streams.ft[i][a] << "," << nom.ft[i][a] << "," << fit.ft[i][a] + b;
       }

@@ -26,8 +26,6 @@ using core::UserError;
 namespace {
 
 constexpr int kLogVersion = 1;
-constexpr const char* kForceBias[] = {"ft.bias_fx_N", "ft.bias_fy_N", "ft.bias_fz_N"};
-constexpr const char* kTorqueBias[] = {"ft.bias_tx_Nm", "ft.bias_ty_Nm", "ft.bias_tz_Nm"};
 
 void WriteVec(const data::H5Group& g, const std::string& name, const std::vector<double>& v) {
   g.Write(name, data::H5Type::kF64, {static_cast<std::int64_t>(v.size())}, v.data());
@@ -75,7 +73,7 @@ double FtMse(const Log& log, const Streams& sim, const sim::TwinParams& p, bool 
   double s = 0.0;
   long n = 0;
   for (int a = 0; a < 3; ++a) {
-    const double* b = Value(p, torque ? kTorqueBias[a] : kForceBias[a]);
+    const double* b = Value(p, sim::kFtBiasKeys[torque ? 3 + a : a]);
     const int axis = torque ? 3 + a : a;
     for (std::size_t i = 0; i < log.streams.ft.size() && i < sim.ft.size(); ++i) {
       if (!log.script.recorded[i]) continue;
@@ -726,7 +724,7 @@ CalibResult Calibrate(const CalibSpec& spec, const std::vector<Log>& train,
                                   a < 3 ? profile.ft.drift_force : profile.ft.drift_torque);
         const double se = std::sqrt(sd * sd / static_cast<double>(n) + q * q * T / 3.0);
         const double spread = a < 3 ? profile.ft.bias_force : profile.ft.bias_torque;
-        stats[a < 3 ? kForceBias[a] : kTorqueBias[a - 3]] = {mean, se / std::max(spread, 1e-12)};
+        stats[sim::kFtBiasKeys[a]] = {mean, se / std::max(spread, 1e-12)};
       }
     }
   }

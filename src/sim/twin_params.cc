@@ -13,8 +13,6 @@ namespace {
 
 constexpr const char* kFingers[] = {"finger_left", "finger_right"};
 constexpr const char* kPads[] = {"pad_left_geom", "pad_right_geom"};
-constexpr const char* kBiasKeys[] = {"ft.bias_fx_N",  "ft.bias_fy_N",  "ft.bias_fz_N",
-                                     "ft.bias_tx_Nm", "ft.bias_ty_Nm", "ft.bias_tz_Nm"};
 
 std::vector<TwinParamInfo> MakeList() {
   std::vector<TwinParamInfo> v = {
@@ -30,7 +28,7 @@ std::vector<TwinParamInfo> MakeList() {
       {"ft.drift_torque_Nm_per_sqrt_s", "N m/sqrt(s)", "F/T torque drift (random walk)", 0.0},
   };
   for (int i = 0; i < 6; ++i)
-    v.push_back({kBiasKeys[i], i < 3 ? "N" : "N m", "the F/T device's zero offset", -INFINITY});
+    v.push_back({kFtBiasKeys[i], i < 3 ? "N" : "N m", "the F/T device's zero offset", -INFINITY});
   v.push_back({"motor_current.noise_A", "A", "motor-current reading white noise (std)", 0.0});
   return v;
 }
@@ -120,7 +118,7 @@ std::map<std::string, double> NominalTwinParams(const mjModel* m, const GripperP
       {"motor_current.noise_A", profile.motor_current.noise},
   };
   for (std::size_t i = 0; i < 6; ++i)
-    v[kBiasKeys[i]] = profile.ft.device_bias_set ? profile.ft.device_bias[i] : 0.0;
+    v[kFtBiasKeys[i]] = profile.ft.device_bias_set ? profile.ft.device_bias[i] : 0.0;
   return v;
 }
 
@@ -162,11 +160,11 @@ void ApplyTwinParams(const TwinParams& p, SensorProfile* profile) {
   set("ft.drift_torque_Nm_per_sqrt_s", &profile->ft.drift_torque);
   set("motor_current.noise_A", &profile->motor_current.noise);
   for (std::size_t i = 0; i < 6; ++i) {
-    if (p.Has(kBiasKeys[i])) {
+    if (p.Has(kFtBiasKeys[i])) {
       // One bias key fixes the device's offset; the others are zero unless given.
       if (!profile->ft.device_bias_set) profile->ft.device_bias.fill(0.0);
       profile->ft.device_bias_set = true;
-      profile->ft.device_bias[i] = p.values.at(kBiasKeys[i]);
+      profile->ft.device_bias[i] = p.values.at(kFtBiasKeys[i]);
     }
   }
 }

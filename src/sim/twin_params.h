@@ -36,6 +36,10 @@
 
 namespace omniumi::sim {
 
+// The F/T zero offset's six keys, force x y z then torque x y z (the sensor frame's axes).
+inline constexpr const char* kFtBiasKeys[6] = {"ft.bias_fx_N",  "ft.bias_fy_N",  "ft.bias_fz_N",
+                                               "ft.bias_tx_Nm", "ft.bias_ty_Nm", "ft.bias_tz_Nm"};
+
 struct TwinParamInfo {
   std::string name;  // dotted path
   std::string unit, doc;
