@@ -638,6 +638,9 @@ int RunCli(int argc, const char* const* argv) {
       ->check(CLI::Range(1, 1024));
   tune->add_option("--seed", tu.seed, "Seed of the optimiser (global algorithms)")->default_val(0);
   tune->add_option("--out", tu.out, "Results directory");
+  tune->add_option("--device", tu.device,
+                   "Tune for this device: a gains file's twin: section (fitted.yaml of 'omniumi "
+                   "calibrate'); best.yaml carries it. Default: the nominal twin");
   tune->add_flag("--list", tu.list, "List the problems, evaluators, terms and algorithms");
   tune->add_flag("--no-plot", tu.no_plot, "Skip convergence.png (no matplotlib needed)");
 

@@ -84,6 +84,13 @@ int CmdTune(const TuneArgs& a) {
   if (a.out.empty()) throw UserError("--out DIR is required");
   const tune::ProblemSpec spec = tune::LoadProblem(a.problem);
   const auto ev = tune::MakeEvaluator(spec.evaluator);
+  if (!a.device.empty()) {
+    const sim::Gains device = sim::LoadGains(a.device);
+    if (device.twin.empty())
+      throw UserError("--device " + a.device +
+                      ": no twin: section (a fitted device: fitted.yaml of 'omniumi calibrate')");
+    ev->set_device(device.twin);
+  }
   if (!a.algorithm.empty()) tune::CheckAlgorithm(a.algorithm, "--algorithm");
   tune::TuneOptions opt;
   opt.algorithm = a.algorithm;
@@ -97,10 +104,10 @@ int CmdTune(const TuneArgs& a) {
   if (ec || !fs::is_directory(a.out)) throw UserError("--out: cannot create directory " + a.out);
 
   const auto wall0 = std::chrono::steady_clock::now();
-  std::fprintf(stderr, "tune: %s (%s), %s, budget %d, %zu training seeds on %d threads\n",
-               spec.name.c_str(), spec.evaluator.c_str(),
-               (a.algorithm.empty() ? spec.algorithm : a.algorithm).c_str(), budget,
-               spec.train_seeds.size(), opt.threads);
+  std::fprintf(stderr, "tune: %s (%s)%s%s, %s, budget %d, %zu training seeds on %d threads\n",
+               spec.name.c_str(), spec.evaluator.c_str(), a.device.empty() ? "" : " for device ",
+               a.device.c_str(), (a.algorithm.empty() ? spec.algorithm : a.algorithm).c_str(),
+               budget, spec.train_seeds.size(), opt.threads);
   opt.progress = [&](int i, const tune::Evaluation& e, const tune::Evaluation& best) {
     const double s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -144,6 +151,7 @@ int CmdTune(const TuneArgs& a) {
   j["problem"] = spec.name;
   j["problem_file"] = spec.source;
   j["evaluator"] = spec.evaluator;
+  j["device"] = a.device.empty() ? json(nullptr) : json(a.device);
   j["algorithm"] = r.algorithm;
   j["seed"] = a.seed;
   j["budget"] = budget;
@@ -169,7 +177,8 @@ int CmdTune(const TuneArgs& a) {
 
   std::string comment = "omniumi tune --problem " + spec.name + " --algorithm " + r.algorithm +
                         " --budget " + std::to_string(budget) + " --seed " +
-                        std::to_string(a.seed) + "\n";
+                        std::to_string(a.seed) +
+                        (a.device.empty() ? std::string() : " --device " + a.device) + "\n";
   comment += "objective " + Num(r.initial.objective) + " -> " + Num(r.best.objective) +
              " (training seeds), " + Num(r.heldout_initial.objective) + " -> " +
              Num(r.heldout_best.objective) + " (held-out seeds)\n";

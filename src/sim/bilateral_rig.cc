@@ -4,16 +4,40 @@
 #include "sim/scene.h"
 
 namespace omniumi::sim {
+namespace {
+
+// The scene's model with a device's parameters written in (the slave motor's torque range scaled
+// to its constant at the driver's current limit).
+ModelPtr LoadRigModel(const SceneConfig& cfg, const GripperParams& params, const TwinParams* twin) {
+  ModelPtr m = LoadModel(cfg.mjcf_path);
+  if (twin == nullptr || twin->empty()) return m;
+  ApplyTwinParams(*twin, m.get(), cfg.mjcf_path);
+  const auto k = twin->values.find("gripper.k_tau");
+  if (k != twin->values.end()) {
+    const int act = RequireId(m.get(), mjOBJ_ACTUATOR, "gripper_motor", cfg.mjcf_path);
+    m->actuator_ctrlrange[2 * act] *= k->second / params.k_tau;
+    m->actuator_ctrlrange[2 * act + 1] *= k->second / params.k_tau;
+  }
+  return m;
+}
+
+double PlantKTau(const GripperParams& params, const TwinParams* twin) {
+  if (twin == nullptr) return params.k_tau;
+  const auto k = twin->values.find("gripper.k_tau");
+  return k == twin->values.end() ? params.k_tau : k->second;
+}
+
+}  // namespace
 
 BilateralRig::BilateralRig(const std::string& scene, const control::BilateralGripper::Spec& spec,
-                           Operator op)
+                           Operator op, const TwinParams* twin)
     : cfg_(ResolveScene(scene)),
-      m_(LoadModel(cfg_.mjcf_path)),
-      d_(MakeData(m_.get())),
       params_(LoadGripperParams(DataDir() + "/models/gripper/gripper.yaml")),
+      m_(LoadRigModel(cfg_, params_, twin)),
+      d_(MakeData(m_.get())),
       bilateral_(spec),
       slave_(m_.get(), d_.get(),
-             {"gripper_travel", true, "gripper_motor", params_.k_tau, params_.r_g,
+             {"gripper_travel", true, "gripper_motor", PlantKTau(params_, twin), params_.r_g,
               params_.width_open, params_.r_g},
              cfg_.mjcf_path),
       master_(m_.get(), d_.get(),

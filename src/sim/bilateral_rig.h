@@ -14,6 +14,7 @@
 #include "sim/model.h"
 #include "sim/mujoco_hal.h"
 #include "sim/scene_config.h"
+#include "sim/twin_params.h"
 
 namespace omniumi::sim {
 
@@ -28,7 +29,11 @@ class BilateralRig {
     double damping = 0.01;                // N m s/rad
     std::function<double(double)> theta;  // trigger angle the operator aims at (rad) vs time
   };
-  BilateralRig(const std::string& scene, const control::BilateralGripper::Spec& spec, Operator op);
+  // twin: a fitted device's parameters (gains file `twin:`), written into the slave gripper's
+  // model; gripper.k_tau is the slave motor's true constant (the driver keeps gripper.yaml's,
+  // and the torque range follows the same current limit), as in Twin.
+  BilateralRig(const std::string& scene, const control::BilateralGripper::Spec& spec, Operator op,
+               const TwinParams* twin = nullptr);
   BilateralRig(const BilateralRig&) = delete;
   BilateralRig& operator=(const BilateralRig&) = delete;
 
@@ -52,9 +57,9 @@ class BilateralRig {
 
  private:
   SceneConfig cfg_;
+  GripperParams params_;
   ModelPtr m_;
   DataPtr d_;
-  GripperParams params_;
   control::BilateralGripper bilateral_;
   MujocoGripper slave_, master_;
   Loop loop_;

@@ -89,6 +89,7 @@ class WhiteboardSchedule final : public Evaluator {
   }
   sim::Gains ToGains(const std::vector<double>& x) const override {
     sim::Gains g;
+    g.twin = device();
     g.k_min = std::min(x[0], x[1]);  // a schedule is never stiffer at large force
     g.k_max = x[1];
     g.f_scale = x[2];
@@ -139,7 +140,7 @@ class BilateralGripperProblem final : public Evaluator {
     long n = 0;
     bool diverged = false;
     {
-      sim::BilateralRig rig("handheld_free", bs, op);
+      sim::BilateralRig rig("handheld_free", bs, op, &gains.twin);
       rig.Run(5.0, [&] {
         const double t = rig.data()->time;
         if (!std::isfinite(rig.master().motor_velocity) ||
@@ -163,7 +164,7 @@ class BilateralGripperProblem final : public Evaluator {
     double err = 0.0, ref_sum = 0.0, vel_sq = 0.0;
     long m = 0, k = 0;
     {
-      sim::BilateralRig rig("handheld_block", bs, op);
+      sim::BilateralRig rig("handheld_block", bs, op, &gains.twin);
       const double r_g = rig.params().r_g;
       const double hold_from = 0.3 + ramp + 0.5, hold_to = 0.3 + ramp + 1.5;
       rig.Run(0.3 + ramp + 3.5, [&] {
@@ -194,6 +195,7 @@ class BilateralGripperProblem final : public Evaluator {
   }
   sim::Gains ToGains(const std::vector<double>& x) const override {
     sim::Gains g;
+    g.twin = device();
     g.bilateral_kp = x[0];
     g.bilateral_kd = x[1];
     g.bilateral_a = x[2];
@@ -310,6 +312,7 @@ class JointImpedanceProblem final : public Evaluator {
   }
   sim::Gains ToGains(const std::vector<double>& x) const override {
     sim::Gains g;
+    g.twin = device();
     g.joint_stiffness = {x[0], x[0], x[0], x[0], x[1], x[1], x[1]};
     g.joint_damping = std::vector<double>(7, x[2]);
     return g;

@@ -65,8 +65,17 @@ class Evaluator {
   [[nodiscard]] virtual std::map<std::string, double> default_settings() const = 0;
   [[nodiscard]] virtual Score Evaluate(const ProblemSpec& spec, const std::vector<double>& x,
                                        std::uint64_t seed) const = 0;
-  // The gains file for x (best.yaml).
+  // The gains file for x (best.yaml): the candidate's gains, and the device's `twin:` section.
   [[nodiscard]] virtual sim::Gains ToGains(const std::vector<double>& x) const = 0;
+
+  // The device the gains are tuned for (`omniumi tune --device`: a fitted device, the twin:
+  // section of `omniumi calibrate`'s fitted.yaml); empty: the nominal twin. Every episode of
+  // Evaluate runs on it, and ToGains carries it into best.yaml.
+  void set_device(const sim::TwinParams& device) { device_ = device; }
+  [[nodiscard]] const sim::TwinParams& device() const { return device_; }
+
+ private:
+  sim::TwinParams device_;
 };
 
 struct EvaluatorInfo {

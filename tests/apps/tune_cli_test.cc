@@ -88,6 +88,41 @@ TEST(TuneCli, GainsChangeWhatATaskEpisodeDoes) {
   fs::remove_all(dir);
 }
 
+// --device: the gains are tuned on a fitted device (a twin: section), which best.yaml carries;
+// a file without one is refused.
+TEST(TuneCli, TunesForAFittedDevice) {
+  const std::string dir = TempDir("tune_device");
+  fs::create_directories(dir);
+  const std::string device = dir + "/device.yaml";
+  std::ofstream(device) << "twin:\n  gripper: {k_tau: 0.3, coulomb_N: 0.2}\n";
+  std::vector<double> objective;
+  for (const bool with : {false, true}) {
+    std::vector<std::string> args = {
+        "tune", "--problem", "bilateral_gripper",       "--budget", "1", "--no-plot", "--threads",
+        "2",    "--out",     dir + (with ? "/d" : "/n")};
+    if (with) args.insert(args.end(), {"--device", device});
+    const Result r = Cli(args);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto j = nlohmann::json::parse(Slurp(dir + (with ? "/d" : "/n") + "/summary.json"));
+    objective.push_back(j["objective_initial"].get<double>());
+    const std::string best = Slurp(dir + (with ? "/d" : "/n") + "/best.yaml");
+    EXPECT_EQ(best.find("twin:") != std::string::npos, with) << best;
+    if (with) {
+      EXPECT_NE(best.find("k_tau: 0.3"), std::string::npos) << best;
+    }
+  }
+  EXPECT_NE(objective[0], objective[1]);  // the same gains score differently on this device
+  const std::string plain = dir + "/plain.yaml";
+  std::ofstream(plain) << "bilateral: {kp: 0.5}\n";
+  testing::ExpectOneLineUserError(
+      Cli({"tune", "--problem", "bilateral_gripper", "--device", plain, "--out", dir + "/x"}),
+      "no twin: section");
+  testing::ExpectOneLineUserError(Cli({"tune", "--problem", "bilateral_gripper", "--device",
+                                       dir + "/missing.yaml", "--out", dir + "/x"}),
+                                  "missing.yaml");
+  fs::remove_all(dir);
+}
+
 TEST(TuneCli, BadInputIsAOneLineError) {
   const std::string out = TempDir("tune_bad");
   testing::ExpectOneLineUserError(Cli({"tune", "--out", out}), "--problem");

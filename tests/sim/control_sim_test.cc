@@ -292,5 +292,35 @@ TEST(ControlSim, BilateralMasterRendersOneOverATimesTheSlaveTorqueOnARigidGrasp)
   EXPECT_EQ(DataWarningCount(rig.data()), 0);
 }
 
+// A fitted device's twin: section reaches the rig's slave gripper: a motor 1.5x as strong as the
+// driver believes squeezes the block harder for the same commands, and friction written into the
+// finger slides is in the model.
+TEST(ControlSim, BilateralRigRunsOnAFittedDevice) {
+  const auto squeeze = [](const TwinParams* twin) {
+    BilateralRig rig("handheld_block", BilateralSpec(),
+                     {0.5, 0.01, [](double t) { return std::min(0.4, 0.1 * t); }}, twin);
+    double force = 0.0;
+    long n = 0;
+    rig.Run(7.0, [&] {
+      if (rig.data()->time < 6.0) return;
+      force += rig.grasp_force();
+      ++n;
+    });
+    EXPECT_EQ(DataWarningCount(rig.data()), 0);
+    return force / static_cast<double>(n);
+  };
+  TwinParams device;
+  device.values["gripper.k_tau"] = 0.3;
+  device.values["gripper.coulomb_N"] = 0.2;
+  const double nominal = squeeze(nullptr), strong = squeeze(&device);
+  std::printf("bilateral rigid grasp: %.2f N nominal, %.2f N with k_tau 0.3\n", nominal, strong);
+  EXPECT_GT(nominal, 1.0);
+  EXPECT_GT(strong, 1.2 * nominal);
+  BilateralRig rig("handheld_free", BilateralSpec(), {}, &device);
+  const int j = mj_name2id(rig.model(), mjOBJ_JOINT, "finger_left");
+  ASSERT_GE(j, 0);
+  EXPECT_DOUBLE_EQ(rig.model()->dof_frictionloss[rig.model()->jnt_dofadr[j]], 0.2);
+}
+
 }  // namespace
 }  // namespace omniumi::sim
