@@ -43,6 +43,9 @@ gripper:                              # gripper motor health (optional section)
 tactile:                              # visuotactile pads (camera behind the gel)
   rate_hz: 30
   latency_s: 0.040                    # exposure + readout + transport
+  youngs_modulus_Pa: 3.0e5            # the gel's stiffness (sensors/tactile.h elastic model)
+  marker_noise_m: 0                   # white noise per tracked marker coordinate (std; a fitted
+                                      #   device's from omniumi calibrate)
 tracker:                              # pose tracking of the device (UMI-style, relative to start)
   rate_hz: 100
   latency_s: 0.020

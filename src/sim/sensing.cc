@@ -58,12 +58,14 @@ SensingStack::SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& 
                            const std::string& model_name)
     : spec_(spec),
       d_(d),
-      gel_(sensors::ElasticMarkerModel::Spec{}),
+      gel_(
+          sensors::ElasticMarkerModel::Spec{.youngs_modulus = spec.profile.tactile.youngs_modulus}),
       grasp_({.k_tau = spec.gripper.k_tau,
               .r_g = spec.gripper.r_g,
               .rate_hz = spec.profile.motor_current.rate_hz}),
       assembler_(HubSpecFromProfile(spec.profile), spec.seed, spec.episode),
       tracker_noise_(spec.seed, spec.episode, "tracker_noise"),
+      marker_noise_(spec.seed, spec.episode, "tactile_marker_noise"),
       tracker_losses_(spec.profile.tracker.faults.rate_hz, spec.profile.tracker.faults.duration_s,
                       core::Rng(spec.seed, spec.episode, "tracker_faults")),
       monitor_(MonitorSpec(spec.profile.ft)),
@@ -178,10 +180,13 @@ SensingStack::SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& 
         return s;
       });
   loop->Add("sensing.tactile", Stage::kRead, p.tactile.rate_hz, [this](double t, double) {
-    (void)tac_l_->Read(t, dm_.data());
-    assembler_.PushTactile(0, t, dm_);
-    (void)tac_r_->Read(t, dm_.data());
-    assembler_.PushTactile(1, t, dm_);
+    const double sd = spec_.profile.tactile.marker_noise;
+    for (int pad = 0; pad < 2; ++pad) {
+      (void)(pad == 0 ? tac_l_ : tac_r_)->Read(t, dm_.data());
+      if (sd > 0.0)
+        for (Eigen::Index i = 0; i < dm_.size(); ++i) dm_[i] += marker_noise_.Normal(0.0, sd);
+      assembler_.PushTactile(pad, t, dm_);
+    }
     return core::Status::Ok();
   });
   loop->Add("sensing.tracker", Stage::kRead, p.tracker.rate_hz, [this](double t, double) {

@@ -133,6 +133,7 @@ class SensingStack {
   sensors::GraspForceEstimator grasp_;
   sensors::ObservationAssembler assembler_;
   core::Rng tracker_noise_;
+  core::Rng marker_noise_;  // profile tactile.marker_noise_m (drawn only when > 0)
   core::PoissonEvents tracker_losses_;
   int tcp_site_ = -1;
   Eigen::Isometry3d T_sensor_tcp_ = Eigen::Isometry3d::Identity();

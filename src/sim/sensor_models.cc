@@ -117,6 +117,8 @@ SensorProfile LoadSensorProfile(const std::string& yaml_path) {
     YamlNode t = root.Child("tactile");
     p.tactile.rate_hz = t.Number("rate_hz", std::nullopt, 1e-3);
     p.tactile.latency = t.Number("latency_s", std::nullopt, 0.0);
+    p.tactile.youngs_modulus = t.Number("youngs_modulus_Pa", p.tactile.youngs_modulus, 1e3, 1e9);
+    p.tactile.marker_noise = t.Number("marker_noise_m", p.tactile.marker_noise, 0.0, 1e-2);
     t.Finish();
   }
   {

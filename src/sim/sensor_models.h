@@ -91,8 +91,12 @@ struct GripperHealthProfile {
   GripperFaultProfile faults;
   GripperMonitorProfile monitor;
 };
+// The pads' gel and marker tracking (profile tactile): the gel's Young's modulus (the elastic
+// marker model's stiffness) and the white noise of each tracked marker coordinate (std, m; the
+// default profile's markers are noise-free).
 struct TactileProfile {
   double rate_hz = 30, latency = 0;
+  double youngs_modulus = 3e5, marker_noise = 0.0;
 };
 // Tracking loss (profile tracker.faults): Poisson events of rate_hz, each lasting an exponential
 // time of mean duration_s, during which the tracker reports no pose (occlusion, SLAM lost).

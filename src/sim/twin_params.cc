@@ -30,6 +30,9 @@ std::vector<TwinParamInfo> MakeList() {
   for (int i = 0; i < 6; ++i)
     v.push_back({kFtBiasKeys[i], i < 3 ? "N" : "N m", "the F/T device's zero offset", -INFINITY});
   v.push_back({"motor_current.noise_A", "A", "motor-current reading white noise (std)", 0.0});
+  v.push_back(
+      {"tactile.youngs_modulus_Pa", "Pa", "the pads' gel stiffness (elastic marker model)", 1e3});
+  v.push_back({"tactile.marker_noise_m", "m", "tracked marker coordinate white noise (std)", 0.0});
   return v;
 }
 
@@ -77,7 +80,8 @@ TwinParams ParseTwinParams(YamlNode& twin) {
     s.Finish();
   }
   twin.Finish();
-  if (p.empty()) twin.Fail("", "sets no parameter (expected gripper, pad, ft or motor_current)");
+  if (p.empty())
+    twin.Fail("", "sets no parameter (expected gripper, pad, ft, motor_current or tactile)");
   return p;
 }
 
@@ -116,6 +120,8 @@ std::map<std::string, double> NominalTwinParams(const mjModel* m, const GripperP
       {"ft.drift_force_N_per_sqrt_s", profile.ft.drift_force},
       {"ft.drift_torque_Nm_per_sqrt_s", profile.ft.drift_torque},
       {"motor_current.noise_A", profile.motor_current.noise},
+      {"tactile.youngs_modulus_Pa", profile.tactile.youngs_modulus},
+      {"tactile.marker_noise_m", profile.tactile.marker_noise},
   };
   for (std::size_t i = 0; i < 6; ++i)
     v[kFtBiasKeys[i]] = profile.ft.device_bias_set ? profile.ft.device_bias[i] : 0.0;
@@ -159,6 +165,8 @@ void ApplyTwinParams(const TwinParams& p, SensorProfile* profile) {
   set("ft.drift_force_N_per_sqrt_s", &profile->ft.drift_force);
   set("ft.drift_torque_Nm_per_sqrt_s", &profile->ft.drift_torque);
   set("motor_current.noise_A", &profile->motor_current.noise);
+  set("tactile.youngs_modulus_Pa", &profile->tactile.youngs_modulus);
+  set("tactile.marker_noise_m", &profile->tactile.marker_noise);
   for (std::size_t i = 0; i < 6; ++i) {
     if (p.Has(kFtBiasKeys[i])) {
       // One bias key fixes the device's offset; the others are zero unless given.

@@ -22,6 +22,9 @@
 //                                  #   bias_tz_Nm): replaces the bias drawn from the seed
 //     motor_current:
 //       noise_A: 0.01
+//     tactile:                     # the sensor profile's tactile section
+//       youngs_modulus_Pa: 3.0e5   # the gel's stiffness in the elastic marker model
+//       marker_noise_m: 0          # white noise of each tracked marker coordinate (std)
 //
 // Parameters are named by their dotted path ("gripper.k_tau"), as in calibration specs.
 

@@ -209,6 +209,7 @@ TEST(Tactile, MarkerNormRisesMonotonicallyWithTheSqueezeOnARigidBlock) {
 
 #include "sim/sensing.h"
 #include "sim/twin.h"
+#include "sim/twin_params.h"
 
 namespace omniumi::sim {
 namespace {
@@ -217,12 +218,13 @@ struct FrameRun {
   std::vector<sensors::ObservationFrame> frames;
 };
 
-FrameRun RunFrames(double drop, std::uint64_t seed) {
+FrameRun RunFrames(double drop, std::uint64_t seed, const TwinParams& device = {}) {
   SceneConfig cfg = ResolveScene("handheld_block");
   Twin twin(cfg, Twin::Options::WithSeed(seed));
   SensingStack::Spec spec;
   spec.profile = LoadSensorProfile(DefaultSensorProfilePath());
   spec.profile.hub.drop_probability = drop;
+  ApplyTwinParams(device, &spec.profile);
   spec.gripper = LoadGripperParams(DataDir() + "/models/gripper/gripper.yaml");
   spec.payload.mass = 0.646;  // as calibrate-ft identifies it
   spec.payload.com << 0, 0, 0.0434;
@@ -281,6 +283,32 @@ TEST(ObservationFrames, DropsAreToleratedAndReported) {
       EXPECT_TRUE(f.status[sensors::kWrench].valid);
     }
   }
+}
+
+// A fitted device's gel and marker noise (twin: tactile) reach the frames: a gel twice as stiff
+// halves every marker offset, and noisy markers read their noise before the pads touch.
+TEST(ObservationFrames, TheDevicesGelAndMarkerNoiseReachTheTactileFrames) {
+  const FrameRun nominal = RunFrames(0.0, 2);
+  TwinParams stiff;
+  stiff.values["tactile.youngs_modulus_Pa"] = 6e5;  // the profile's 3e5 doubled
+  const FrameRun s = RunFrames(0.0, 2, stiff);
+  TwinParams noisy;
+  noisy.values["tactile.marker_noise_m"] = 1e-5;
+  const FrameRun n = RunFrames(0.0, 2, noisy);
+  ASSERT_EQ(s.frames.size(), nominal.frames.size());
+  ASSERT_EQ(n.frames.size(), nominal.frames.size());
+  double loaded = 0.0;
+  for (std::size_t i = 0; i < nominal.frames.size(); ++i) {
+    const auto& a = nominal.frames[i].tactile_left;
+    loaded = std::max(loaded, a.norm());
+    EXPECT_LE((s.frames[i].tactile_left - 0.5 * a).norm(), 1e-12 + 1e-9 * a.norm()) << i;
+    if (nominal.frames[i].t > 0.2 && nominal.frames[i].t < 0.8) {  // open, before the squeeze
+      EXPECT_EQ(a.norm(), 0.0);
+      EXPECT_NEAR(n.frames[i].tactile_left.norm() / std::sqrt(126.0), 1e-5, 0.25e-5) << i;
+    }
+  }
+  EXPECT_GT(loaded, 1e-4);
+  EXPECT_EQ(nominal.frames.back().wrench, n.frames.back().wrench);  // other streams untouched
 }
 
 TEST(ObservationFrames, SameSeedSameFrames) {

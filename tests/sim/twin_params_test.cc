@@ -59,11 +59,18 @@ TEST(TwinParams, WritesTheModelAndTheProfile) {
   EXPECT_EQ(nominal.at("gripper.inertia_kg"), 0.5);
   EXPECT_EQ(nominal.at("pad.friction"), 0.5);
   EXPECT_EQ(nominal.at("ft.bias_fx_N"), 0.0);
+  EXPECT_EQ(nominal.at("tactile.youngs_modulus_Pa"), 3e5);  // models/sensors/default.yaml
+  EXPECT_EQ(nominal.at("tactile.marker_noise_m"), 0.0);
 
   TwinParams p;
-  p.values = {{"gripper.coulomb_N", 0.2}, {"gripper.inertia_kg", 0.7},
-              {"pad.timeconst_s", 0.003}, {"pad.friction", 0.8},
-              {"ft.bias_ty_Nm", 0.05},    {"motor_current.noise_A", 0.03}};
+  p.values = {{"gripper.coulomb_N", 0.2},
+              {"gripper.inertia_kg", 0.7},
+              {"pad.timeconst_s", 0.003},
+              {"pad.friction", 0.8},
+              {"ft.bias_ty_Nm", 0.05},
+              {"motor_current.noise_A", 0.03},
+              {"tactile.youngs_modulus_Pa", 4e5},
+              {"tactile.marker_noise_m", 2e-6}};
   ApplyTwinParams(p, m.get(), cfg.mjcf_path);
   SensorProfile q = profile;
   ApplyTwinParams(p, &q);
@@ -76,6 +83,8 @@ TEST(TwinParams, WritesTheModelAndTheProfile) {
   EXPECT_TRUE(q.ft.device_bias_set);
   EXPECT_EQ(q.ft.device_bias[4], 0.05);
   EXPECT_EQ(q.ft.device_bias[0], 0.0);
+  EXPECT_EQ(q.tactile.youngs_modulus, 4e5);
+  EXPECT_EQ(q.tactile.marker_noise, 2e-6);
 
   // A model without the gripper's parts says what is missing.
   const std::string bare = ::testing::TempDir() + "/bare.xml";
