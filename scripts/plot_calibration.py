@@ -16,7 +16,8 @@ import sys
 from plotkit import out_dir, plt, save
 
 UNITS = {"gripper_width": "m", "motor_velocity": "rad/s", "motor_current": "A",
-         "block_force": "N", "block_shear": "N"}
+         "block_force": "N", "block_shear": "N", "tactile_left_norm": "m",
+         "tactile_right_norm": "m"}
 
 
 def read_csv(path):
@@ -31,6 +32,7 @@ def plot_convergence(out, summary):
     k = [int(r["evaluation"]) for r in rows]
     fig, ax = plt.subplots(figsize=(7, 4.2), dpi=110)
     for stage, color, label in (("nlopt", "#4c72b0", "NLopt evaluation"),
+                                ("screen", "#55a868", "screened start"),
                                 ("levenberg_marquardt", "#dd8452", "Levenberg-Marquardt step")):
         pts = [(int(r["evaluation"]), float(r["objective"])) for r in rows if r["stage"] == stage]
         if pts:
@@ -38,7 +40,7 @@ def plot_convergence(out, summary):
     ax.step(k, [float(r["best"]) for r in rows], where="post", color="black", lw=1.5,
             label="best so far")
     ax.set_yscale("log")
-    ax.set_xlabel("evaluation (NLopt, then Levenberg-Marquardt steps)")
+    ax.set_xlabel("evaluation (NLopt, the screened starts, then Levenberg-Marquardt steps)")
     ax.set_ylabel("objective: sum over streams of MSE / scale^2")
     ax.set_title(f"omniumi calibrate: {summary['algorithm']}, {summary['stop']}", fontsize=9)
     ax.legend(fontsize=8)

@@ -1,5 +1,6 @@
 # Calibration spec (omniumi calibrate --params): every parameter of the gripper, the pads, the
-# F/T sensor and the current sensor the three protocols excite (docs/calibration.md).
+# F/T sensor, the current sensor and the tactile pads the four protocols excite
+# (docs/calibration.md).
 # Replay-fitted parameters need bounds (searched on a log scale); the initial value is the
 # nominal twin's (models/gripper, models/sensors/default.yaml) unless `initial:` is given.
 params:
@@ -20,6 +21,8 @@ params:
   ft.drift_force_N_per_sqrt_s: {}
   ft.drift_torque_Nm_per_sqrt_s: {}
   motor_current.noise_A: {}
+  tactile.youngs_modulus_Pa: {}   # from the pad_press and gripper_block logs' marker frames
+  tactile.marker_noise_m: {}
 # The scale of each stream's error: its resolution or noise (the objective sums MSE / scale^2).
 streams:
   gripper_width: 2.0e-5    # m (an encoder of 4096 counts per motor turn: 19 um of width)

@@ -116,9 +116,36 @@ nlohmann::json ParamJson(const calib::ParamResult& p) {
 }
 
 // t, logged, nominal twin, fitted twin for every stream of one log (the plots' input).
+// A pad_press log's: one row per tactile frame, each pad's marker-field norm ||dm|| (m).
+std::string TactileCsv(const calib::Log& log, const calib::Streams& nom,
+                       const calib::Streams& fit) {
+  std::ostringstream o;
+  o.precision(9);
+  o << "t,recorded";
+  for (const char* pad : {"left", "right"})
+    for (const char* w : {"logged", "nominal", "fitted"}) o << ",tactile_" << pad << "_norm_" << w;
+  o << "\n";
+  constexpr auto kPad = static_cast<std::size_t>(sensors::kMarkerDims);
+  const auto norm = [&](const std::vector<double>& m, std::size_t frame, std::size_t pad) {
+    double s2 = 0.0;
+    const std::size_t at = (2 * frame + pad) * kPad;
+    for (std::size_t i = at; i < at + kPad && i < m.size(); ++i) s2 += m[i] * m[i];
+    return std::sqrt(s2);
+  };
+  for (std::size_t f = 0; f < log.streams.tactile_t.size(); ++f) {
+    o << log.streams.tactile_t[f] << ",1";
+    for (std::size_t pad = 0; pad < 2; ++pad)
+      o << "," << norm(log.streams.tactile_markers, f, pad) << ","
+        << norm(nom.tactile_markers, f, pad) << "," << norm(fit.tactile_markers, f, pad);
+    o << "\n";
+  }
+  return o.str();
+}
+
 std::string StreamsCsv(const calib::Log& log, const calib::Streams& nom, const calib::Streams& fit,
                        const sim::TwinParams& fitted) {
   std::vector<std::string> names = calib::FitStreams(log.script.protocol);
+  if (names.empty() && !log.streams.tactile_t.empty()) return TactileCsv(log, nom, fit);
   std::ostringstream o;
   o.precision(9);
   o << "t,recorded";
@@ -170,12 +197,16 @@ int CmdCalibrate(const CalibrateArgs& a) {
       "calibrate: %zu parameters, %zu training and %zu held-out logs, %s, budget %d, %d threads\n",
       spec.params.size(), train.size(), heldout.size(), spec.algorithm.c_str(), budget,
       opt.threads);
-  int refine_steps = 0;
+  int refine_steps = 0, screened = 0;
   opt.progress = [&](const calib::Convergence& c) {
-    if (c.refine)
+    if (c.stage == calib::Stage::kLevenbergMarquardt)
       std::fprintf(stderr,
-                   "calibrate: Levenberg-Marquardt step %d: objective %.6g (best %.6g)  [%.0f s]\n",
-                   ++refine_steps, c.objective, c.best, elapsed());
+                   "calibrate: Levenberg-Marquardt start %d/%d step %d: objective %.6g (best "
+                   "%.6g)  [%.0f s]\n",
+                   c.start + 1, spec.starts, ++refine_steps, c.objective, c.best, elapsed());
+    else if (c.stage == calib::Stage::kScreen)
+      std::fprintf(stderr, "calibrate: screen %d/%d objective %.6g (best %.6g)  [%.0f s]\n",
+                   ++screened, spec.screen, c.objective, c.best, elapsed());
     else
       std::fprintf(stderr, "calibrate: %3d/%d objective %.6g (best %.6g)  [%.0f s]\n",
                    c.evaluation + 1, budget, c.objective, c.best, elapsed());
@@ -194,6 +225,13 @@ int CmdCalibrate(const CalibrateArgs& a) {
   j["objective_initial"] = r.objective_initial;
   j["objective_best"] = r.objective_best;
   j["identifiable_rel_se"] = spec.identifiable_rel_se;
+  j["starts"] = {
+      {"count", r.start_costs.size()}, {"final_objective", r.start_costs}, {"best", r.best_start}};
+  j["fit_check"] = {
+      {"passed", r.fit_ok}, {"limit", spec.fit_check}, {"streams", nlohmann::json::array()}};
+  for (const auto& c : r.fit_check)
+    j["fit_check"]["streams"].push_back(
+        {{"stream", c.stream}, {"train_rms", c.rms}, {"scale", c.scale}, {"ratio", c.ratio()}});
   j["params"] = nlohmann::json::array();
   for (const auto& p : r.params) j["params"].push_back(ParamJson(p));
   j["correlation"] = {{"params", r.dynamic}, {"matrix", r.correlation}};
@@ -222,11 +260,11 @@ int CmdCalibrate(const CalibrateArgs& a) {
 
   std::ostringstream csv;
   csv.precision(10);
-  csv << "evaluation,stage,objective,best";
+  csv << "evaluation,stage,start,objective,best";
   for (const auto& n : r.dynamic) csv << "," << n;
   csv << "\n";
   for (const auto& c : r.history) {
-    csv << c.evaluation << "," << (c.refine ? "levenberg_marquardt" : "nlopt") << "," << c.objective
+    csv << c.evaluation << "," << calib::StageName(c.stage) << "," << c.start << "," << c.objective
         << "," << c.best;
     for (double x : c.x) csv << "," << x;
     csv << "\n";
@@ -277,11 +315,26 @@ int CmdCalibrate(const CalibrateArgs& a) {
       std::printf("%.4g -> %.4g (%s)\n", b, f,
                   f > 0.0 ? (Num(b / f) + "x").c_str() : "at the noise floor");
   }
+  if (!r.fit_ok) {
+    std::string worst;
+    double ratio_max = 0.0;
+    for (const auto& c : r.fit_check)
+      if (c.ratio() > ratio_max) {
+        ratio_max = c.ratio();
+        worst = c.stream;
+      }
+    std::printf(
+        "calibrate: FIT CHECK FAILED: the fitted twin leaves %s at %sx its scale on the training "
+        "logs (limit %sx): a local minimum, or a model that cannot explain these logs. No "
+        "replay-fitted estimate is called identifiable; try more starts (spec 'starts:') or "
+        "check the logs\n",
+        worst.c_str(), Num(ratio_max).c_str(), Num(spec.fit_check).c_str());
+  }
   int plot_rc = 0;
   if (!a.no_plot) plot_rc = RunPlotScript("plot_calibration.py", a.out);
   std::printf("results: %s/fitted.yaml, summary.json, convergence.csv, streams_*.csv%s\n",
               a.out.c_str(), a.no_plot || plot_rc != 0 ? "" : ", convergence.png, streams_*.png");
-  return plot_rc == 0 ? 0 : 1;
+  return plot_rc == 0 && r.fit_ok ? 0 : 1;
 }
 
 }  // namespace
@@ -289,11 +342,13 @@ int CmdCalibrate(const CalibrateArgs& a) {
 void RegisterCalibCommands(CLI::App* app,
                            std::vector<std::pair<CLI::App*, std::function<int()>>>* commands) {
   auto pa = std::make_shared<ProtocolArgs>();
-  auto* protocol = app->add_subcommand(
-      "protocol",
-      "Run an excitation protocol (gripper_free, gripper_block, ft_static) on a simulated "
-      "device and write its log for 'calibrate' (docs/calibration.md)");
-  protocol->add_option("--name", pa->name, "gripper_free | gripper_block | ft_static")->required();
+  auto* protocol =
+      app->add_subcommand("protocol",
+                          "Run an excitation protocol (gripper_free, gripper_block, pad_press, "
+                          "ft_static) on a simulated "
+                          "device and write its log for 'calibrate' (docs/calibration.md)");
+  protocol->add_option("--name", pa->name, "gripper_free | gripper_block | pad_press | ft_static")
+      ->required();
   protocol->add_option("--out", pa->out, "Output log .hdf5 (written whole at the end)")->required();
   protocol->add_option("--repeats", pa->repeats, "Runs, each with its own script and noise")
       ->default_val(1)

@@ -222,6 +222,27 @@ Eigen::MatrixXd Jacobian(const std::vector<const Log*>& logs,
   return J;
 }
 
+// Why a statistical parameter cannot be estimated from the training logs.
+std::string MissingLog(const std::string& name) {
+  return std::string("no training log carries it (") +
+         (name.rfind("ft.", 0) == 0        ? "an ft_static log"
+          : name.rfind("tactile.", 0) == 0 ? "a pad_press log, with tactile frames of loaded pads,"
+                                           : "a gripper_free or gripper_block log") +
+         " is needed)";
+}
+
+// The i-th point (i >= 1) of the Halton sequence in [0, 1), coordinate `dim` (base: its prime).
+double Halton(int i, int dim) {
+  static constexpr int kPrimes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53};
+  const int base = kPrimes[static_cast<std::size_t>(dim) % std::size(kPrimes)];
+  double f = 1.0, r = 0.0;
+  for (int n = i; n > 0; n /= base) {
+    f /= base;
+    r += f * (n % base);
+  }
+  return r;
+}
+
 struct Stat {
   double value = 0.0, rel_se = 1.0;
 };
@@ -302,6 +323,12 @@ void WriteLogs(const std::string& path, const std::vector<Log>& logs) {
       const auto n = static_cast<std::int64_t>(st.t.size());
       raw.Write("ft", data::H5Type::kF64, {n, 6}, ft.data());
       raw.Write("ft_pose", data::H5Type::kF64, {n, 4, 4}, pose.data());
+      if (!st.tactile_t.empty()) {
+        WriteVec(raw, "tactile_stamp", st.tactile_t);
+        raw.Write("tactile_markers", data::H5Type::kF64,
+                  {static_cast<std::int64_t>(st.tactile_t.size()), kTactileFrame},
+                  st.tactile_markers.data());
+      }
     }
   });
 }
@@ -358,6 +385,13 @@ std::vector<Log> ReadLogs(const std::string& path) {
       for (int a = 0; a < 6; ++a) w[a] = ft[6 * i + static_cast<std::size_t>(a)];
       st.ft.push_back(w);
     }
+    // Tactile frames (optional: a log without them fits no tactile parameter).
+    if (raw.Has("tactile_stamp")) {
+      std::vector<std::int64_t> tshape;
+      const std::size_t nt = raw.Read("tactile_stamp", &tshape).size();
+      st.tactile_t = ReadVec(path, raw, "tactile_stamp", nt);
+      st.tactile_markers = ReadVec(path, raw, "tactile_markers", nt, kTactileFrame);
+    }
     logs.push_back(std::move(log));
   }
   if (logs.empty()) throw UserError(path + ": no demo_<i> group in data/");
@@ -371,7 +405,7 @@ const std::vector<std::string>& FitStreams(const std::string& protocol) {
   static const std::vector<std::string> none;
   if (protocol == "gripper_free") return free;
   if (protocol == "gripper_block") return block;
-  return none;
+  return none;  // ft_static, pad_press: their parameters come from residual statistics
 }
 
 const std::vector<double>& StreamByName(const Streams& s, const std::string& name) {
@@ -386,7 +420,7 @@ const std::vector<double>& StreamByName(const Streams& s, const std::string& nam
 }
 
 bool IsStatistical(const std::string& p) {
-  return p.rfind("ft.", 0) == 0 || p.rfind("motor_current.", 0) == 0;
+  return p.rfind("ft.", 0) == 0 || p.rfind("motor_current.", 0) == 0 || p.rfind("tactile.", 0) == 0;
 }
 
 namespace {
@@ -451,6 +485,11 @@ CalibSpec SpecFromNode(const YAML::Node& node, const std::string& where) {
   spec.budget = static_cast<int>(root.Number("budget", 150.0, 1.0, 100000.0));
   spec.identifiable_rel_se = root.Number("identifiable_rel_se", 0.01, 1e-9, 1.0);
   spec.refine_iterations = static_cast<int>(root.Number("refine_iterations", 10.0, 0.0, 1000.0));
+  spec.starts = static_cast<int>(root.Number("starts", 1.0, 1.0, 100.0));
+  spec.screen = static_cast<int>(root.Number("screen", 8.0 * spec.starts, 0.0, 100000.0));
+  if (spec.starts > 1 && spec.screen < spec.starts - 1)
+    root.Fail("screen", "must be at least starts - 1 (the points the extra starts come from)");
+  spec.fit_check = root.Number("fit_check", 3.0, 1.0, 1e6);
   root.Finish();
   return spec;
 }
@@ -465,14 +504,47 @@ CalibSpec LoadCalibSpec(const std::string& path) {
   return SpecFromNode(sim::ParseYamlFile(path), path);
 }
 
+const char* StageName(Stage s) {
+  switch (s) {
+    case Stage::kNlopt:
+      return "nlopt";
+    case Stage::kScreen:
+      return "screen";
+    case Stage::kLevenbergMarquardt:
+      return "levenberg_marquardt";
+  }
+  return "?";
+}
+
 double StreamError::ModelError(double rms) const {
   return std::sqrt(std::max(0.0, rms * rms - noise * noise));
 }
 
 double StreamRms(const Log& log, const Streams& sim, const std::string& stream,
-                 const sim::TwinParams& params) {
+                 const sim::TwinParams& params, const Streams* loaded_by) {
   if (stream == "ft_force") return std::sqrt(FtMse(log, sim, params, false));
   if (stream == "ft_torque") return std::sqrt(FtMse(log, sim, params, true));
+  if (stream == "tactile_markers") {
+    const auto& a = log.streams.tactile_markers;
+    const auto& b = sim.tactile_markers;
+    if (a.size() != b.size())
+      throw UserError(log.source + ": " + std::to_string(log.streams.tactile_t.size()) +
+                      " tactile frames, where the replay takes " +
+                      std::to_string(sim.tactile_t.size()));
+    const std::vector<double>* mask = loaded_by ? &loaded_by->tactile_markers : nullptr;
+    if (mask && mask->size() != a.size()) mask = nullptr;
+    constexpr auto kPad = static_cast<std::size_t>(sensors::kMarkerDims);
+    double e2 = 0.0;
+    long n = 0;
+    for (std::size_t f = 0; f + kPad <= a.size(); f += kPad) {
+      bool loaded = mask == nullptr;
+      for (std::size_t i = f; i < f + kPad && !loaded; ++i) loaded = (*mask)[i] != 0.0;
+      if (!loaded) continue;
+      for (std::size_t i = f; i < f + kPad; ++i) e2 += (a[i] - b[i]) * (a[i] - b[i]);
+      n += static_cast<long>(kPad);
+    }
+    return n == 0 ? 0.0 : std::sqrt(e2 / static_cast<double>(n));
+  }
   return std::sqrt(
       Mse(log.script.recorded, StreamByName(log.streams, stream), StreamByName(sim, stream)));
 }
@@ -502,6 +574,18 @@ CalibResult Calibrate(const CalibSpec& spec, const std::vector<Log>& train,
   if (!dyn.empty() && fit_logs.empty())
     throw UserError("the spec fits " + dyn.front() +
                     " by replay, but no training log is of gripper_free or gripper_block");
+  // The statistical parameters' logs, checked before the fit spends its budget.
+  for (const auto& p : spec.params) {
+    if (!IsStatistical(p.name)) continue;
+    bool carried = false;
+    for (const Log& l : train) {
+      if (p.name.rfind("ft.", 0) == 0) carried = carried || l.script.protocol == "ft_static";
+      if (p.name.rfind("motor_current.", 0) == 0)
+        carried = carried || !FitStreams(l.script.protocol).empty();
+      if (p.name.rfind("tactile.", 0) == 0) carried = carried || !l.streams.tactile_t.empty();
+    }
+    if (!carried) throw UserError(spec.source + ": params." + p.name + ": " + MissingLog(p.name));
+  }
 
   // 1. The replay fit.
   sim::TwinParams fitted;
@@ -522,7 +606,7 @@ CalibResult Calibrate(const CalibSpec& spec, const std::vector<Log>& train,
     to.threads = options.threads;
     to.budget = ps.budget;
     to.progress = [&](int index, const tune::Evaluation& e, const tune::Evaluation& best) {
-      Convergence c{index, false, e.objective, best.objective, e.x};
+      Convergence c{index, Stage::kNlopt, e.objective, best.objective, e.x, -1};
       res.history.push_back(c);
       if (options.progress) options.progress(c);
     };
@@ -536,6 +620,10 @@ CalibResult Calibrate(const CalibSpec& spec, const std::vector<Log>& train,
 
     // 2. Levenberg-Marquardt on the same objective (as a sum of squared residuals) from
     // NLopt's best: derivative-free search finds the basin, Gauss-Newton steps reach its floor.
+    // With `starts` > 1 the objective is also screened on `screen` points spread over the bounds
+    // (a Halton sequence in log space) and LM runs from the best starts - 1 of them too: a
+    // protocol's logs can hold more than one basin (device 1 of docs/calibration.md), and the
+    // lowest floor wins.
     std::vector<double> lo, hi;
     for (const ParamSpec* ps_ : dyn_spec) {
       lo.push_back(std::log(ps_->lo));
@@ -548,57 +636,118 @@ CalibResult Calibrate(const CalibSpec& spec, const std::vector<Log>& train,
         t.values[dyn[k]] = std::exp(u[static_cast<Eigen::Index>(k)]);
       return t;
     };
+    const auto to_x = [&](const Eigen::VectorXd& u) {
+      std::vector<double> x;
+      for (std::size_t k = 0; k < p; ++k) x.push_back(std::exp(u[static_cast<Eigen::Index>(k)]));
+      return x;
+    };
+    int evaluation = static_cast<int>(res.history.size());
+    const auto record = [&](Convergence c) {
+      res.history.push_back(c);
+      if (options.progress) options.progress(c);
+    };
+    struct Run {
+      Eigen::VectorXd u;
+      ResidualRows rows;
+      double cost = 0.0;
+      int iterations = 0;
+    };
+    const auto levenberg_marquardt = [&](const Eigen::VectorXd& u0, int start) {
+      Run run{u0, Residuals(fit_logs, streams, spec.stream_scale, to_params(u0), &cache), 0.0, 0};
+      run.cost = run.rows.r.squaredNorm();
+      double lambda = 1e-3;
+      for (int it = 0; it < spec.refine_iterations; ++it) {
+        const Eigen::MatrixXd J = Jacobian(fit_logs, streams, spec.stream_scale, to_params(run.u),
+                                           dyn, options.threads, &cache, run.rows.r.size());
+        const Eigen::MatrixXd A = J.transpose() * J;
+        const Eigen::VectorXd g = J.transpose() * run.rows.r;
+        bool accepted = false;
+        double gain = 0.0;
+        for (int attempt = 0; attempt < 8 && !accepted; ++attempt) {
+          Eigen::MatrixXd M = A;
+          M.diagonal() += lambda * A.diagonal().cwiseMax(1e-12);
+          // r = logged - sim(u): r(u + d) ~ r + J d, so d = -(J'J + lambda D)^-1 J' r.
+          Eigen::VectorXd un = run.u - M.ldlt().solve(g);
+          for (std::size_t k = 0; k < p; ++k) {
+            const auto kk = static_cast<Eigen::Index>(k);
+            un[kk] = std::clamp(un[kk], lo[k], hi[k]);
+          }
+          const ResidualRows rn =
+              Residuals(fit_logs, streams, spec.stream_scale, to_params(un), &cache);
+          const double cn = rn.r.squaredNorm();
+          record({evaluation++, Stage::kLevenbergMarquardt, cn, std::min(cn, run.cost), to_x(un),
+                  start});
+          if (std::isfinite(cn) && cn < run.cost) {
+            gain = (run.cost - cn) / run.cost;
+            run.u = un;
+            run.rows = rn;
+            run.cost = cn;
+            lambda = std::max(lambda / 3.0, 1e-9);
+            accepted = true;
+          } else {
+            lambda *= 4.0;
+          }
+        }
+        ++run.iterations;
+        if (!accepted || gain < 1e-6) break;
+      }
+      return run;
+    };
     Eigen::VectorXd u(static_cast<Eigen::Index>(p));
     for (std::size_t k = 0; k < p; ++k)
       u[static_cast<Eigen::Index>(k)] = std::log(fitted.values.at(dyn[k]));
-    ResidualRows rows = Residuals(fit_logs, streams, spec.stream_scale, fitted, &cache);
-    double cost = rows.r.squaredNorm();
-    double lambda = 1e-3;
-    int evaluation = static_cast<int>(res.history.size());
-    res.refine_iterations = 0;
-    for (int it = 0; it < spec.refine_iterations; ++it) {
-      const Eigen::MatrixXd J = Jacobian(fit_logs, streams, spec.stream_scale, to_params(u), dyn,
-                                         options.threads, &cache, rows.r.size());
-      const Eigen::MatrixXd A = J.transpose() * J;
-      const Eigen::VectorXd g = J.transpose() * rows.r;
-      bool accepted = false;
-      double gain = 0.0;
-      for (int attempt = 0; attempt < 8 && !accepted; ++attempt) {
-        Eigen::MatrixXd M = A;
-        M.diagonal() += lambda * A.diagonal().cwiseMax(1e-12);
-        // r = logged - sim(u): r(u + d) ~ r + J d, so d = -(J'J + lambda D)^-1 J' r.
-        Eigen::VectorXd un = u - M.ldlt().solve(g);
-        for (std::size_t k = 0; k < p; ++k) {
-          const auto kk = static_cast<Eigen::Index>(k);
-          un[kk] = std::clamp(un[kk], lo[k], hi[k]);
-        }
-        const ResidualRows rn =
-            Residuals(fit_logs, streams, spec.stream_scale, to_params(un), &cache);
-        const double cn = rn.r.squaredNorm();
-        Convergence c{evaluation++, true, cn, std::min(cn, cost), {}};
+    std::vector<Eigen::VectorXd> starts = {u};
+    if (spec.starts > 1) {
+      std::vector<Eigen::VectorXd> screen(static_cast<std::size_t>(spec.screen));
+      std::vector<double> cost(screen.size());
+      for (std::size_t i = 0; i < screen.size(); ++i) {
+        screen[i].resize(static_cast<Eigen::Index>(p));
         for (std::size_t k = 0; k < p; ++k)
-          c.x.push_back(std::exp(un[static_cast<Eigen::Index>(k)]));
-        res.history.push_back(c);
-        if (options.progress) options.progress(c);
-        if (std::isfinite(cn) && cn < cost) {
-          gain = (cost - cn) / cost;
-          u = un;
-          rows = rn;
-          cost = cn;
-          lambda = std::max(lambda / 3.0, 1e-9);
-          accepted = true;
-        } else {
-          lambda *= 4.0;
-        }
+          screen[i][static_cast<Eigen::Index>(k)] =
+              lo[k] + (hi[k] - lo[k]) * Halton(static_cast<int>(i) + 1, static_cast<int>(k));
       }
-      ++res.refine_iterations;
-      if (!accepted || gain < 1e-6) break;
+      ParallelFor(static_cast<int>(screen.size()), options.threads, [&](int i) {
+        const auto ii = static_cast<std::size_t>(i);
+        cost[ii] = Residuals(fit_logs, streams, spec.stream_scale, to_params(screen[ii]), &cache)
+                       .r.squaredNorm();
+      });
+      std::vector<std::size_t> order(screen.size());
+      std::iota(order.begin(), order.end(), 0);
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return (std::isfinite(cost[a]) ? cost[a] : INFINITY) <
+               (std::isfinite(cost[b]) ? cost[b] : INFINITY);
+      });
+      double best_screen = INFINITY;
+      for (std::size_t i = 0; i < screen.size(); ++i) {
+        best_screen = std::min(best_screen, cost[i]);
+        record({evaluation++, Stage::kScreen, cost[i], best_screen, to_x(screen[i]), -1});
+      }
+      for (std::size_t i = 0;
+           i < order.size() && starts.size() < static_cast<std::size_t>(spec.starts); ++i)
+        if (std::isfinite(cost[order[i]])) starts.push_back(screen[order[i]]);
     }
+    res.refine_iterations = 0;
+    Run best;
+    for (std::size_t k = 0; k < starts.size(); ++k) {
+      Run run = levenberg_marquardt(starts[k], static_cast<int>(k));
+      res.refine_iterations += run.iterations;
+      res.start_costs.push_back(run.cost);
+      if (k == 0 || run.cost < best.cost) {
+        best = std::move(run);
+        res.best_start = static_cast<int>(k);
+      }
+    }
+    u = best.u;
+    ResidualRows rows = best.rows;
+    const double cost = best.cost;
     fitted = to_params(u);
     res.objective_best = std::min(res.objective_best, cost);
     if (res.refine_iterations > 0)
       res.stop +=
-          ", then " + std::to_string(res.refine_iterations) + " Levenberg-Marquardt iterations";
+          ", then " + std::to_string(res.refine_iterations) + " Levenberg-Marquardt iterations" +
+          (starts.size() > 1 ? " from " + std::to_string(starts.size()) + " starts (best: start " +
+                                   std::to_string(res.best_start) + ")"
+                             : std::string());
 
     // 3. Identifiability: the Gauss-Newton covariance of log(parameters), each stream weighted
     // by its measured residual (not below its scale).
@@ -728,16 +877,68 @@ CalibResult Calibrate(const CalibSpec& spec, const std::vector<Log>& train,
       }
     }
   }
+  {
+    // The gel's modulus scales every marker offset by 1/E (the elastic model is linear and does
+    // not act back on the contacts): the logged frames against the fitted twin's at the nominal
+    // modulus give the scale a by least squares, E = E_nominal / a. The markers' noise comes from
+    // the pads the replay leaves unloaded (its markers exactly at rest: what is logged there is
+    // the noise alone), else from what the scale leaves.
+    double lg_sim = 0.0, sim_sim = 0.0;
+    std::vector<std::pair<const Log*, Streams>> sims;
+    for (const Log& l : train) {
+      if (l.streams.tactile_t.empty()) continue;
+      SimOptions so;
+      so.models = &cache;
+      sims.emplace_back(&l, Simulate(l.script, fitted, so));
+      const Streams& sim = sims.back().second;
+      if (sim.tactile_markers.size() != l.streams.tactile_markers.size())
+        throw UserError(l.source + ": " + std::to_string(l.streams.tactile_t.size()) +
+                        " tactile frames, where the protocol's replay takes " +
+                        std::to_string(sim.tactile_t.size()) + " (one every 1/rate_hz)");
+      for (std::size_t i = 0; i < sim.tactile_markers.size(); ++i) {
+        lg_sim += l.streams.tactile_markers[i] * sim.tactile_markers[i];
+        sim_sim += sim.tactile_markers[i] * sim.tactile_markers[i];
+      }
+    }
+    if (!sims.empty() && sim_sim > 0.0) {
+      const double a = lg_sim / sim_sim;
+      double e2 = 0.0, rest2 = 0.0;
+      long n = 0, n_rest = 0;
+      constexpr auto kPad = static_cast<std::size_t>(sensors::kMarkerDims);
+      for (const auto& [l, sim] : sims)
+        for (std::size_t f = 0; f < sim.tactile_markers.size(); f += kPad) {
+          bool unloaded = true;
+          for (std::size_t i = f; i < f + kPad; ++i)
+            unloaded = unloaded && sim.tactile_markers[i] == 0.0;
+          for (std::size_t i = f; i < f + kPad; ++i) {
+            const double e = l->streams.tactile_markers[i] - a * sim.tactile_markers[i];
+            e2 += e * e;
+            ++n;
+            if (unloaded) {
+              rest2 += e * e;
+              ++n_rest;
+            }
+          }
+        }
+      const double sd = std::sqrt(e2 / static_cast<double>(n));
+      if (a > 0.0)
+        stats["tactile.youngs_modulus_Pa"] = {nominal.at("tactile.youngs_modulus_Pa") / a,
+                                              sd / std::sqrt(sim_sim) / a};
+      if (n_rest > 0)
+        stats["tactile.marker_noise_m"] = {std::sqrt(rest2 / static_cast<double>(n_rest)),
+                                           1.0 / std::sqrt(2.0 * static_cast<double>(n_rest))};
+      else
+        stats["tactile.marker_noise_m"] = {sd, 1.0 / std::sqrt(2.0 * static_cast<double>(n))};
+    }
+  }
   for (const auto& p : spec.params) {
     if (!IsStatistical(p.name)) continue;
     const auto it = stats.find(p.name);
     if (it == stats.end())
-      throw UserError(spec.source + ": params." + p.name + ": no training log carries it (" +
-                      (p.name.rfind("ft.", 0) == 0 ? "an ft_static log" : "a gripper log") +
-                      " is needed)");
+      throw UserError(spec.source + ": params." + p.name + ": " + MissingLog(p.name));
     ParamResult r;
     r.name = p.name;
-    r.method = "residual statistics";
+    r.method = p.name == "tactile.youngs_modulus_Pa" ? "replay scale" : "residual statistics";
     r.nominal = nominal.at(p.name);
     r.initial = p.initial;
     r.estimate = it->second.value;
@@ -757,6 +958,10 @@ CalibResult Calibrate(const CalibSpec& spec, const std::vector<Log>& train,
     all.push_back("ft_force");
     all.push_back("ft_torque");
   }
+  bool any_tactile = false;
+  for (const auto* set : {&train, &heldout})
+    for (const Log& l : *set) any_tactile = any_tactile || !l.streams.tactile_t.empty();
+  if (any_tactile) all.push_back("tactile_markers");
   std::map<std::string, StreamError> errs;
   for (const auto& s : all) errs[s].stream = s;
   const auto accumulate = [&](const std::vector<Log>& logs, bool held) {
@@ -769,9 +974,11 @@ CalibResult Calibrate(const CalibSpec& spec, const std::vector<Log>& train,
       const Streams fit = Simulate(l.script, fitted, so);
       std::vector<std::string> ss = FitStreams(l.script.protocol);
       if (l.script.protocol == "ft_static") ss = {"ft_force", "ft_torque"};
+      if (!l.streams.tactile_t.empty()) ss.push_back("tactile_markers");
       for (const auto& s : ss) {
         if (!errs.count(s)) continue;
-        const double b = StreamRms(l, nom, s, {}), a = StreamRms(l, fit, s, fitted);
+        // Tactile: over the pads the nominal replay loads (both twins on the same frames).
+        const double b = StreamRms(l, nom, s, {}, &nom), a = StreamRms(l, fit, s, fitted, &nom);
         before[s] += b * b;
         after[s] += a * a;
         ++count[s];
@@ -806,8 +1013,22 @@ CalibResult Calibrate(const CalibSpec& spec, const std::vector<Log>& train,
     if (s == "block_force" || s == "block_shear") e.noise = kLoadCellNoiseN;
     if (s == "ft_force") e.noise = fitted_or("ft.noise_force_N", profile.ft.noise_force);
     if (s == "ft_torque") e.noise = fitted_or("ft.noise_torque_Nm", profile.ft.noise_torque);
+    if (s == "tactile_markers")
+      e.noise = fitted_or("tactile.marker_noise_m", profile.tactile.marker_noise);
   }
   for (const auto& s : all) res.streams.push_back(errs[s]);
+
+  // 6. The self-check on the replay fit's training streams (none without a replay fit).
+  for (const auto& s : dyn.empty() ? std::vector<std::string>{} : streams) {
+    const StreamError& e = errs[s];
+    if (e.logs_train == 0) continue;
+    res.fit_check.push_back({s, e.train_after, spec.stream_scale.at(s)});
+    if (!(res.fit_check.back().ratio() <= spec.fit_check)) res.fit_ok = false;
+  }
+  // The gel's modulus is a scale on the replay's loads: it inherits a failed fit's force error.
+  if (!res.fit_ok)
+    for (auto& r : res.params)
+      if (!IsStatistical(r.name) || r.method == "replay scale") r.identifiable = false;
   return res;
 }
 

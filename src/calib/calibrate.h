@@ -61,6 +61,7 @@ struct ParamSpec {
 //   streams: {gripper_width: 2.0e-5, ...}      # the scale of each stream's error (its
 //                                              #   resolution or noise, in its unit)
 //   algorithm: bobyqa   budget: 150   refine_iterations: 10   identifiable_rel_se: 0.01
+//   starts: 1   screen: 0   fit_check: 3                 # multi-start and the self-check
 struct CalibSpec {
   std::string source;
   std::vector<ParamSpec> params;
@@ -69,6 +70,9 @@ struct CalibSpec {
   int budget = 150;
   double identifiable_rel_se = 0.01;
   int refine_iterations = 10;  // Levenberg-Marquardt iterations after NLopt (0: none)
+  int starts = 1;  // Levenberg-Marquardt runs: NLopt's best and the best starts - 1 screened
+  int screen = 0;  // points screened over the bounds when starts > 1
+  double fit_check = 3.0;  // the self-check's limit on training RMS / scale
 };
 CalibSpec LoadCalibSpec(const std::string& path);
 CalibSpec ParseCalibSpec(const std::string& yaml_text, const std::string& where);
@@ -93,11 +97,26 @@ struct StreamError {
   [[nodiscard]] double ModelError(double rms) const;
 };
 
+enum class Stage { kNlopt, kScreen, kLevenbergMarquardt };
+const char* StageName(Stage s);  // "nlopt", "screen", "levenberg_marquardt"
+
 struct Convergence {
   int evaluation = 0;
-  bool refine = false;  // a Levenberg-Marquardt step (else NLopt's)
-  double objective = 0.0, best = 0.0;
+  Stage stage = Stage::kNlopt;
+  double objective = 0.0;
+  double best = 0.0;  // the stage's best so far (a Levenberg-Marquardt run's: its own)
   std::vector<double> x;
+  int start = -1;  // the Levenberg-Marquardt run's start (0: NLopt's best), else -1
+};
+
+// The fit's self-check: a twin that explains the logs leaves each training stream's RMS near its
+// noise, which the spec's scale is at least; a stream left above fit_check x its scale means a
+// local minimum or a model that cannot explain the logs, and no replay-fitted estimate is called
+// identifiable.
+struct FitCheck {
+  std::string stream;
+  double rms = 0.0, scale = 0.0;
+  [[nodiscard]] double ratio() const { return rms / scale; }
 };
 
 struct CalibResult {
@@ -107,7 +126,12 @@ struct CalibResult {
   std::vector<StreamError> streams;
   std::vector<Convergence> history;
   std::string algorithm, stop;
-  int refine_iterations = 0;
+  int refine_iterations = 0;        // over every start
+  std::vector<double> start_costs;  // each Levenberg-Marquardt run's final objective
+  int best_start = 0;
+  // The self-check (FitCheck): every training stream of the replay fit, and whether all passed.
+  std::vector<FitCheck> fit_check;
+  bool fit_ok = true;
   double objective_initial = 0.0, objective_best = 0.0;
   sim::TwinParams fitted;  // every fitted parameter
 };
@@ -123,8 +147,10 @@ CalibResult Calibrate(const CalibSpec& spec, const std::vector<Log>& train,
                       const std::vector<Log>& heldout, const CalibOptions& options);
 
 // RMS of logged - simulated over the recorded samples of a log (stream by name; "ft_force" and
-// "ft_torque" pool the three axes, with the F/T bias of `params` added to the simulation).
+// "ft_torque" pool the three axes, with the F/T bias of `params` added to the simulation;
+// "tactile_markers" pools every marker coordinate of the tactile frames, of the pads that
+// `loaded_by`'s replay loads when given: the unloaded ones read the markers' noise alone).
 double StreamRms(const Log& log, const Streams& sim, const std::string& stream,
-                 const sim::TwinParams& params);
+                 const sim::TwinParams& params, const Streams* loaded_by = nullptr);
 
 }  // namespace omniumi::calib

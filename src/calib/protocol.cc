@@ -86,6 +86,29 @@ Script GripperBlock(core::Rng& rng) {
   return s;
 }
 
+// Presses of the pads onto the block's faces at spots along the approach axis: the block moves to
+// the spot while the gripper is open, then the pads close on it, hold and open again.
+Script PadPress(core::Rng& rng) {
+  Script s;
+  const double near = kBlockWidth + 0.006;
+  double z = 0.0;
+  Hold(&s, 0.2, kOpenWidth, true);
+  for (int k = 0; k < 6; ++k) {
+    const double z_next = rng.Uniform(-0.008, 0.008);
+    const int move = static_cast<int>(std::lround(0.15 / kDt));
+    for (int i = 1; i <= move; ++i) Hold(&s, kDt, kOpenWidth, true, z + (z_next - z) * i / move);
+    z = z_next;
+    Ramp(&s, 0.15, kOpenWidth, near, z);
+    const double target = kBlockWidth - rng.Uniform(0.0005, 0.004);
+    Ramp(&s, 0.25, near, target, z);
+    Hold(&s, 0.2, target, true, z);
+    Ramp(&s, 0.1, target, near, z);
+    Ramp(&s, 0.05, near, kOpenWidth, z);
+  }
+  Hold(&s, 0.1, kOpenWidth, true, z);
+  return s;
+}
+
 Script FtStatic(core::Rng& rng) {
   Script s;
   const Eigen::Quaterniond down(0, 1, 0, 0);  // the keyframe's hand: gripper pointing down
@@ -117,22 +140,28 @@ Script FtStatic(core::Rng& rng) {
 }  // namespace
 
 const std::vector<std::string>& ProtocolNames() {
-  static const std::vector<std::string> names = {"gripper_free", "gripper_block", "ft_static"};
+  static const std::vector<std::string> names = {"gripper_free", "gripper_block", "pad_press",
+                                                 "ft_static"};
   return names;
 }
 
 void CheckProtocol(const std::string& name, const std::string& where) {
-  for (const auto& n : ProtocolNames())
+  std::string choices;
+  for (const auto& n : ProtocolNames()) {
     if (n == name) return;
-  throw core::UserError(where + ": unknown protocol '" + name +
-                        "' (choose gripper_free, gripper_block or ft_static)");
+    choices += (choices.empty() ? "" : ", ") + n;
+  }
+  throw core::UserError(where + ": unknown protocol '" + name + "' (choose " + choices + ")");
 }
+
+bool HasTactile(const std::string& protocol) { return protocol == "pad_press"; }
 
 Script MakeScript(const std::string& protocol, std::uint64_t seed) {
   CheckProtocol(protocol, "protocol");
   core::Rng rng(seed, 0, "protocol." + protocol);
   Script s = protocol == "gripper_free"    ? GripperFree(rng)
              : protocol == "gripper_block" ? GripperBlock(rng)
+             : protocol == "pad_press"     ? PadPress(rng)
                                            : FtStatic(rng);
   s.protocol = protocol;
   return s;
@@ -159,7 +188,9 @@ sim::TwinParams RandomDevice(std::uint64_t seed, double range) {
           info.name.find("_N") != std::string::npos && info.name.find("_Nm") == std::string::npos;
       p.values[info.name] = rng.Normal(0.0, force ? profile.ft.bias_force : profile.ft.bias_torque);
     } else {
-      p.values[info.name] = nominal.at(info.name) * rng.Uniform(1.0 - range, 1.0 + range);
+      const double base =
+          info.name == "tactile.marker_noise_m" ? kDeviceMarkerNoiseM : nominal.at(info.name);
+      p.values[info.name] = base * rng.Uniform(1.0 - range, 1.0 + range);
     }
   }
   // MuJoCo keeps a contact's time constant at two physics steps or more (refsafe): a stiffer
@@ -191,7 +222,17 @@ Streams Simulate(const Script& script, const sim::TwinParams& params, const SimO
     profile.ft.device_bias_set = true;
     profile.ft.device_bias.fill(0.0);
     profile.motor_current.noise = profile.motor_current.quantization = 0.0;
+    profile.tactile.marker_noise = 0.0;
   }
+  const bool tactile = HasTactile(script.protocol);
+  const sensors::ElasticMarkerModel gel(
+      sensors::ElasticMarkerModel::Spec{.youngs_modulus = profile.tactile.youngs_modulus});
+  sim::SimTactileSensor tac_l(m, d, "pad_left_geom", "pad_left", gel, cfg.mjcf_path);
+  sim::SimTactileSensor tac_r(m, d, "pad_right_geom", "pad_right", gel, cfg.mjcf_path);
+  core::Rng marker_noise(options.device_seed, 0, "tactile_marker_noise");
+  const long frame_every =
+      std::max(1L, std::lround(1.0 / (profile.tactile.rate_hz * kBenchTimestep)));
+  sensors::MarkerField dm;
   sim::SimForceTorqueSensor ft(m, d, profile.ft, options.device_seed, 0, cfg.mjcf_path);
   sim::CurrentSensorModel current(profile.motor_current, options.device_seed, 0, "motor_current");
   core::Rng load_cell(options.device_seed, 0, "load_cell");
@@ -243,6 +284,17 @@ Streams Simulate(const Script& script, const sim::TwinParams& params, const SimO
     (void)ft.Read(d->time, &w);
     s.ft.push_back(w.w);
     s.ft_pose.push_back(sim::SitePose(d, ft.site()));
+    if (tactile && static_cast<long>(k) % frame_every == 0) {
+      s.tactile_t.push_back(d->time - t0);
+      for (sim::SimTactileSensor* pad : {&tac_l, &tac_r}) {
+        (void)pad->Read(d->time, dm.data());
+        for (Eigen::Index i = 0; i < dm.size(); ++i)
+          s.tactile_markers.push_back(dm[i] +
+                                      (profile.tactile.marker_noise > 0.0
+                                           ? marker_noise.Normal(0.0, profile.tactile.marker_noise)
+                                           : 0.0));
+      }
+    }
     if (++k < n) set_inputs(k);
   });
   return s;

@@ -10,6 +10,12 @@
 //                  the block is pulled 8 mm along the approach axis while held (6 s). The
 //                  block's load cell gives the squeeze (k_tau against the current) and the shear
 //                  in slip (the pads' friction); the width under load, the pads' softness.
+//   pad_press      the gel pads pressed onto the reference block's flat faces: six presses at
+//                  spots drawn along the pads' approach axis and depths drawn from the seed, no
+//                  slip (5.7 s). Its logged marker fields (30 Hz) against the replay give the
+//                  gel's stiffness, the unloaded frames between presses the markers' noise. (Only
+//                  this protocol logs tactile frames: in gripper_block's slip the marker field
+//                  hinges on where the pads micro-slip, which a twin a few % off does not repeat.)
 //   ft_static      eight static orientations of the device, 0.6 s to settle then 1 s recorded
 //                  each (12.8 s): the F/T zero offset, noise and drift.
 //
@@ -24,6 +30,7 @@
 #include <Eigen/Geometry>
 
 #include "core/rotation.h"
+#include "sensors/tactile.h"
 #include "sim/model.h"
 #include "sim/twin_params.h"
 
@@ -56,13 +63,24 @@ struct Streams {
   std::vector<double> block_shear;         // N, the load cell's force along world z
   std::vector<core::Vector6d> ft;          // raw F/T reading, sensor frame
   std::vector<Eigen::Isometry3d> ft_pose;  // sensor pose in the world
+  // Tactile frames at the profile's rate (pad_press): the time of each and both pads' marker
+  // offsets, left then right (2 x 126 values a frame, m, pad frames).
+  std::vector<double> tactile_t;
+  std::vector<double> tactile_markers;  // tactile_t.size() x kTactileFrame
 };
+inline constexpr int kTactileFrame = 2 * sensors::kMarkerDims;
+// Whether a protocol's logs carry tactile frames.
+bool HasTactile(const std::string& protocol);
 
 // The bench's physics step (s): also the sample period of every stream.
 inline constexpr double kBenchTimestep = 0.001;
 
 // The load cell's noise (std, N): a reference instrument, known, not fitted.
 inline constexpr double kLoadCellNoiseN = 0.02;
+
+// A drawn device's marker noise (std, m) before the +-range factor: the nominal twin's markers
+// are noise-free, a device's are not (sub-pixel centroid tracking, ~1/10 px at ~50 um/px).
+inline constexpr double kDeviceMarkerNoiseM = 5e-6;
 
 struct SimOptions {
   bool noise = false;             // sensor noise, bias and drift (a device); off: the ideal twin
@@ -76,7 +94,8 @@ Streams Simulate(const Script& script, const sim::TwinParams& params, const SimO
 
 // A simulated device drawn around the nominal twin (seeded): every parameter of TwinParamList()
 // times U(1 - range, 1 + range), the F/T zero offset from the profile's device-to-device spread,
-// the pads' time constant no stiffer than MuJoCo allows (2 steps).
+// the pads' time constant no stiffer than MuJoCo allows (2 steps), the marker noise around
+// kDeviceMarkerNoiseM.
 sim::TwinParams RandomDevice(std::uint64_t seed, double range);
 
 // The twin's nominal parameters (every TwinParamList() entry) on the calibration bench.

@@ -58,6 +58,27 @@ TEST(CalibCli, RecordsLogsFitsThemAndTheFitLoadsBack) {
   EXPECT_EQ(r.code, 0) << r.err;
 }
 
+// A fit that does not explain its logs says so, writes its outputs and exits 1.
+TEST(CalibCli, AFailedFitCheckIsExitCode1) {
+  const std::string d = TempDir("calib_check");
+  const std::string device = d + "/device.yaml", free = d + "/free.hdf5";
+  std::ofstream(device) << "twin:\n  gripper: {k_tau: 0.15, viscous_Ns_per_m: 3.0}\n";
+  Result r = Cli({"protocol", "--name", "gripper_free", "--device", device, "--out", free});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string spec = d + "/spec.yaml";
+  std::ofstream(spec) << "params:\n  gripper.k_tau: {lo: 0.1, hi: 0.4, initial: 0.3}\n"
+                         "  gripper.viscous_Ns_per_m: {lo: 0.5, hi: 8, initial: 1.0}\n"
+                         "budget: 1\nrefine_iterations: 0\n";
+  r = Cli({"calibrate", "--logs", free, "--params", spec, "--out", d + "/fit", "--no-plot"});
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.out.find("FIT CHECK FAILED"), std::string::npos) << r.out;
+  std::ifstream in(fs::path(d) / "fit" / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_FALSE(j["fit_check"]["passed"].get<bool>());
+  EXPECT_FALSE(j["params"][0]["identifiable"].get<bool>());
+  EXPECT_TRUE(fs::exists(fs::path(d) / "fit" / "fitted.yaml"));
+}
+
 TEST(CalibCli, BadInputIsOneLineAndExitCode2) {
   const std::string d = TempDir("calib_bad");
   testing::ExpectOneLineUserError(Cli({"protocol", "--name", "press", "--out", d + "/x.hdf5"}),

@@ -30,7 +30,7 @@ using testing::Record;
 
 TEST(CalibrationLogs, RoundTripThroughHdf5) {
   const std::string path = ::testing::TempDir() + "/logs.hdf5";
-  const std::vector<Log> logs = {Record("gripper_free", 1, {}, 2), Record("ft_static", 1, {}, 3)};
+  const std::vector<Log> logs = {Record("gripper_free", 1, {}, 2), Record("pad_press", 1, {}, 3)};
   WriteLogs(path, logs);
   for (const auto& e : fs::directory_iterator(::testing::TempDir()))  // no temporary left
     EXPECT_EQ(e.path().filename().string().find("logs.hdf5.tmp"), std::string::npos);
@@ -44,6 +44,7 @@ TEST(CalibrationLogs, RoundTripThroughHdf5) {
     EXPECT_EQ(back[k].streams.block_shear, logs[k].streams.block_shear);
     ASSERT_EQ(back[k].streams.ft.size(), logs[k].streams.ft.size());
     EXPECT_EQ(back[k].streams.ft[100], logs[k].streams.ft[100]);
+    EXPECT_EQ(back[k].streams.tactile_markers, logs[k].streams.tactile_markers);
     EXPECT_NEAR(back[k].script.hand[500].angularDistance(logs[k].script.hand[500]), 0.0, 1e-12);
   }
   EXPECT_EQ(back[1].source, path + "#demo_1");
@@ -114,6 +115,58 @@ TEST(CalibrationSpec, ParsesAndNamesEveryError) {
   EXPECT_NE(SpecError("params: {ft.noise_force_N: {}}\nbudjet: 3").find("budjet: unknown key"),
             std::string::npos);
   EXPECT_NE(SpecError("").find("empty"), std::string::npos);
+  EXPECT_NE(SpecError("params: {ft.noise_force_N: {}}\nstarts: 4\nscreen: 2").find("screen"),
+            std::string::npos);
+  EXPECT_NE(SpecError("params: {ft.noise_force_N: {}}\nfit_check: 0.5").find("fit_check"),
+            std::string::npos);
+  const CalibSpec m = ParseCalibSpec("params: {ft.noise_force_N: {}}\nstarts: 3\n", "s.yaml");
+  EXPECT_EQ(m.starts, 3);
+  EXPECT_EQ(m.screen, 24);  // 8 x starts unless given
+  EXPECT_EQ(m.fit_check, 3.0);
+}
+
+// The self-check: a fit stopped far from a device that the logs pin down leaves its streams far
+// above their scales and claims no replayed parameter; the truth passes. Multi-start runs
+// Levenberg-Marquardt from NLopt's best and the best screened points and keeps the lowest.
+TEST(Calibrate, TheFitChecksItselfAndMultiStartKeepsTheLowestFloor) {
+  sim::TwinParams device;
+  device.values = {{"gripper.k_tau", 0.15}, {"gripper.viscous_Ns_per_m", 3.0}};
+  const std::vector<Log> train = {Record("gripper_free", 1, device, 2)};
+  const auto spec = [](const std::string& k_tau, const std::string& viscous) {
+    return ParseCalibSpec("params:\n  gripper.k_tau: {lo: 0.1, hi: 0.4, initial: " + k_tau +
+                              "}\n  gripper.viscous_Ns_per_m: {lo: 0.5, hi: 8, initial: " +
+                              viscous + "}\nbudget: 1\nrefine_iterations: 0\n",
+                          "spec.yaml");
+  };
+  // Stopped at a start with twice the device's motor constant and a third of its friction: the
+  // streams are off by far more than their scales.
+  const CalibResult off = Calibrate(spec("0.3", "1.0"), train, {}, {});
+  EXPECT_FALSE(off.fit_ok);
+  ASSERT_FALSE(off.fit_check.empty());
+  double worst = 0.0;
+  for (const auto& c : off.fit_check) worst = std::max(worst, c.ratio());
+  std::printf("fit check off the device: worst stream %.1fx its scale\n", worst);
+  EXPECT_GT(worst, 3.0);
+  for (const auto& p : off.params) EXPECT_FALSE(p.identifiable) << p.name;
+  // At the truth every stream is at its noise.
+  const CalibResult at = Calibrate(spec("0.15", "3.0"), train, {}, {});
+  EXPECT_TRUE(at.fit_ok);
+  for (const auto& c : at.fit_check) EXPECT_LE(c.ratio(), 3.0) << c.stream;
+  // Three starts from a spread screen: each run's floor is reported, the lowest kept.
+  CalibSpec multi = spec("0.3", "1.0");
+  multi.refine_iterations = 2;
+  multi.starts = 3;
+  multi.screen = 4;
+  CalibOptions opt;
+  opt.threads = 2;
+  const CalibResult r = Calibrate(multi, train, {}, opt);
+  ASSERT_EQ(r.start_costs.size(), 3u);
+  EXPECT_EQ(r.start_costs[static_cast<std::size_t>(r.best_start)],
+            *std::min_element(r.start_costs.begin(), r.start_costs.end()));
+  EXPECT_EQ(r.objective_best, r.start_costs[static_cast<std::size_t>(r.best_start)]);
+  int screened = 0;
+  for (const auto& c : r.history) screened += c.stage == Stage::kScreen ? 1 : 0;
+  EXPECT_EQ(screened, 4);
 }
 
 // The statistical parameters alone (no replay fit): the F/T zero offset and noise, the current
@@ -146,6 +199,35 @@ TEST(Calibrate, ResidualStatisticsRecoverTheSensors) {
   // A parameter no log carries is an error, not a silent default.
   const CalibSpec ft_only = ParseCalibSpec("params: {ft.noise_force_N: {}}\n", "s.yaml");
   EXPECT_THROW((void)Calibrate(ft_only, {train[1]}, {}, {}), core::UserError);
+}
+
+// The gel's modulus and the markers' noise from pad_press frames; a held-out press scores the
+// fitted twin's marker error at the noise floor.
+TEST(Calibrate, TactileFramesGiveTheGelAndTheMarkersNoise) {
+  sim::TwinParams device;
+  device.values = {{"tactile.youngs_modulus_Pa", 3.6e5}, {"tactile.marker_noise_m", 3e-6}};
+  const std::vector<Log> train = {Record("pad_press", 1, device, 2)};
+  const std::vector<Log> held = {Record("pad_press", 9, device, 3)};
+  const CalibSpec spec = ParseCalibSpec(
+      "params: {tactile.youngs_modulus_Pa: {}, tactile.marker_noise_m: {}}\n", "spec.yaml");
+  const CalibResult r = Calibrate(spec, train, held, {});
+  std::map<std::string, ParamResult> by;
+  for (const auto& p : r.params) by[p.name] = p;
+  EXPECT_NEAR(by["tactile.youngs_modulus_Pa"].estimate, 3.6e5, 3.6e5 * 0.01);
+  EXPECT_EQ(by["tactile.youngs_modulus_Pa"].method, "replay scale");
+  EXPECT_TRUE(by["tactile.youngs_modulus_Pa"].identifiable);
+  EXPECT_NEAR(by["tactile.marker_noise_m"].estimate, 3e-6, 3e-6 * 0.03);
+  bool found = false;
+  for (const auto& s : r.streams) {
+    if (s.stream != "tactile_markers") continue;
+    found = true;
+    EXPECT_GT(s.ModelError(s.heldout_before), 5.0 * s.ModelError(s.heldout_after));
+    EXPECT_NEAR(s.heldout_after, 3e-6, 0.3e-6);
+  }
+  EXPECT_TRUE(found);
+  // Without tactile frames there is nothing to fit them from.
+  EXPECT_THROW((void)Calibrate(spec, {Record("gripper_free", 1, device, 2)}, {}, {}),
+               core::UserError);
 }
 
 }  // namespace

@@ -86,6 +86,43 @@ TEST(Protocol, EachParameterMovesTheStreamsItShould) {
   EXPECT_EQ(MaxAbsDiff(Simulate(free, mu, o).gripper_width, f0.gripper_width), 0.0);
 }
 
+// pad_press logs carry tactile frames at the profile's 30 Hz (the other protocols none), which
+// load when the pads press the block; the gel's modulus scales them as 1/E exactly (the elastic model does not
+// act back on the contacts) and leaves the physics alone; the markers' noise is the device's.
+TEST(Protocol, TactileFramesScaleWithTheGelAndCarryTheMarkersNoise) {
+  sim::ModelCache cache;
+  SimOptions o;
+  o.models = &cache;
+  const Script press = MakeScript("pad_press", 3);
+  EXPECT_NE(press.block_z, MakeScript("pad_press", 4).block_z);  // spots drawn from the seed
+  const Streams a = Simulate(press, {}, o);
+  ASSERT_EQ(a.tactile_markers.size(), a.tactile_t.size() * kTactileFrame);
+  EXPECT_NEAR(static_cast<double>(a.tactile_t.size()),
+              30.0 * static_cast<double>(press.size()) * kBenchTimestep, 2.0);
+  double peak = 0.0;
+  for (double v : a.tactile_markers) peak = std::max(peak, std::abs(v));
+  EXPECT_GT(peak, 1e-5);  // pressed: markers move by tens of microns
+  EXPECT_TRUE(Simulate(MakeScript("gripper_free", 0), {}, o).tactile_t.empty());
+  EXPECT_TRUE(Simulate(MakeScript("gripper_block", 0), {}, o).tactile_t.empty());
+  sim::TwinParams stiff;
+  stiff.values["tactile.youngs_modulus_Pa"] = 2.0 * BenchNominal().at("tactile.youngs_modulus_Pa");
+  const Streams b = Simulate(press, stiff, o);
+  EXPECT_EQ(b.block_force, a.block_force);
+  ASSERT_EQ(b.tactile_markers.size(), a.tactile_markers.size());
+  for (std::size_t i = 0; i < a.tactile_markers.size(); i += 97)
+    EXPECT_NEAR(b.tactile_markers[i], 0.5 * a.tactile_markers[i], 1e-12);
+  sim::TwinParams noisy;
+  noisy.values["tactile.marker_noise_m"] = 4e-6;
+  SimOptions device = o;
+  device.noise = true;
+  device.device_seed = 3;
+  const Streams n = Simulate(press, noisy, device);
+  double e2 = 0.0;
+  for (std::size_t i = 0; i < n.tactile_markers.size(); ++i)
+    e2 += std::pow(n.tactile_markers[i] - a.tactile_markers[i], 2);
+  EXPECT_NEAR(std::sqrt(e2 / static_cast<double>(n.tactile_markers.size())), 4e-6, 0.2e-6);
+}
+
 TEST(Protocol, RandomDevicesAreSeededAndWithinTheirRange) {
   const auto nominal = BenchNominal();
   const sim::TwinParams a = RandomDevice(11, 0.3), b = RandomDevice(11, 0.3),
@@ -94,9 +131,12 @@ TEST(Protocol, RandomDevicesAreSeededAndWithinTheirRange) {
   EXPECT_NE(a.values, c.values);
   for (const auto& [k, v] : a.values) {
     if (k.rfind("ft.bias_", 0) == 0) continue;
-    EXPECT_GE(v, nominal.at(k) * 0.7 - 1e-12) << k;
-    EXPECT_LE(v, nominal.at(k) * 1.3 + 1e-12) << k;
+    // The nominal twin's markers are noise-free; a device's noise is drawn around a typical one.
+    const double base = k == "tactile.marker_noise_m" ? kDeviceMarkerNoiseM : nominal.at(k);
+    EXPECT_GE(v, base * 0.7 - 1e-12) << k;
+    EXPECT_LE(v, base * 1.3 + 1e-12) << k;
   }
+  EXPECT_EQ(nominal.at("tactile.marker_noise_m"), 0.0);
   EXPECT_GE(a.values.at("pad.timeconst_s"), 2 * kBenchTimestep);
 }
 

@@ -57,7 +57,8 @@ TEST(CalibrationRecovery, FitsAHiddenDeviceAndItsHeldOutLogs) {
       EXPECT_FALSE(p.identifiable) << p.name;
     }
   }
-  EXPECT_GE(identifiable, 15);  // every parameter but the two drifts
+  EXPECT_EQ(identifiable, static_cast<int>(r.params.size()) - 2);  // all but the two drifts
+  EXPECT_TRUE(r.fit_ok);
   for (const auto& s : r.streams) {
     const double before = s.ModelError(s.heldout_before), after = s.ModelError(s.heldout_after);
     std::printf("%-16s held-out model error %10.4g -> %10.4g\n", s.stream.c_str(), before, after);
