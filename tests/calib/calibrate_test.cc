@@ -228,6 +228,17 @@ TEST(Calibrate, TactileFramesGiveTheGelAndTheMarkersNoise) {
   // Without tactile frames there is nothing to fit them from.
   EXPECT_THROW((void)Calibrate(spec, {Record("gripper_free", 1, device, 2)}, {}, {}),
                core::UserError);
+  // A log with fewer frames than its replay takes (another camera rate) is named, not misread.
+  Log cut = train[0];
+  cut.streams.tactile_t.pop_back();
+  cut.streams.tactile_markers.resize(cut.streams.tactile_t.size() * kTactileFrame);
+  try {
+    (void)Calibrate(spec, {cut}, {}, {});
+    ADD_FAILURE() << "no error";
+  } catch (const core::UserError& e) {
+    EXPECT_NE(std::string(e.what()).find(cut.source + ": "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("tactile frames"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
