@@ -115,8 +115,8 @@ nlohmann::json ParamJson(const calib::ParamResult& p) {
           {"identifiable", p.identifiable}};
 }
 
-// t, logged, nominal twin, fitted twin for every stream of one log (the plots' input).
-// A pad_press log's: one row per tactile frame, each pad's marker-field norm ||dm|| (m).
+// A pad_press log's plot input: one row per tactile frame, each pad's marker-field norm ||dm||
+// (m), logged, nominal twin, fitted twin.
 std::string TactileCsv(const calib::Log& log, const calib::Streams& nom,
                        const calib::Streams& fit) {
   std::ostringstream o;
@@ -142,6 +142,7 @@ std::string TactileCsv(const calib::Log& log, const calib::Streams& nom,
   return o.str();
 }
 
+// t, logged, nominal twin, fitted twin for every stream of one log (the plots' input).
 std::string StreamsCsv(const calib::Log& log, const calib::Streams& nom, const calib::Streams& fit,
                        const sim::TwinParams& fitted) {
   std::vector<std::string> names = calib::FitStreams(log.script.protocol);
@@ -345,8 +346,8 @@ void RegisterCalibCommands(CLI::App* app,
   auto* protocol =
       app->add_subcommand("protocol",
                           "Run an excitation protocol (gripper_free, gripper_block, pad_press, "
-                          "ft_static) on a simulated "
-                          "device and write its log for 'calibrate' (docs/calibration.md)");
+                          "ft_static) on a simulated device and write its log for 'calibrate' "
+                          "(docs/calibration.md)");
   protocol->add_option("--name", pa->name, "gripper_free | gripper_block | pad_press | ft_static")
       ->required();
   protocol->add_option("--out", pa->out, "Output log .hdf5 (written whole at the end)")->required();
