@@ -379,8 +379,10 @@ void RegisterCalibCommands(CLI::App* app,
   auto ca = std::make_shared<CalibrateArgs>();
   auto* cal = app->add_subcommand(
       "calibrate",
-      "Fit the twin's gripper, pad and sensor parameters to a device's protocol logs (NLopt "
-      "replay fit, residual statistics): fitted.yaml for --gains, summary.json, plots");
+      "Fit the twin's gripper, pad, F/T, current and tactile parameters to a device's protocol "
+      "logs (NLopt replay fit, residual statistics): fitted.yaml for --gains and tune --device, "
+      "summary.json, plots. Exit 1 when the fit's self-check fails (a training stream left "
+      "above fit_check x its scale: no replayed estimate is then called identifiable)");
   cal->add_option("--logs", ca->logs, "Training logs .hdf5 (repeatable; omniumi protocol)")
       ->required();
   cal->add_option("--heldout", ca->heldout, "Held-out logs .hdf5 (repeatable): errors only");
