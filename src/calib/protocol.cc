@@ -230,6 +230,8 @@ Streams Simulate(const Script& script, const sim::TwinParams& params, const SimO
   sim::SimTactileSensor tac_l(m, d, "pad_left_geom", "pad_left", gel, cfg.mjcf_path);
   sim::SimTactileSensor tac_r(m, d, "pad_right_geom", "pad_right", gel, cfg.mjcf_path);
   core::Rng marker_noise(options.device_seed, 0, "tactile_marker_noise");
+  tac_l.SetMarkerNoise(profile.tactile.marker_noise, &marker_noise);
+  tac_r.SetMarkerNoise(profile.tactile.marker_noise, &marker_noise);
   const long frame_every =
       std::max(1L, std::lround(1.0 / (profile.tactile.rate_hz * kBenchTimestep)));
   sensors::MarkerField dm;
@@ -288,11 +290,7 @@ Streams Simulate(const Script& script, const sim::TwinParams& params, const SimO
       s.tactile_t.push_back(d->time - t0);
       for (sim::SimTactileSensor* pad : {&tac_l, &tac_r}) {
         (void)pad->Read(d->time, dm.data());
-        for (Eigen::Index i = 0; i < dm.size(); ++i)
-          s.tactile_markers.push_back(dm[i] +
-                                      (profile.tactile.marker_noise > 0.0
-                                           ? marker_noise.Normal(0.0, profile.tactile.marker_noise)
-                                           : 0.0));
+        s.tactile_markers.insert(s.tactile_markers.end(), dm.data(), dm.data() + dm.size());
       }
     }
     if (++k < n) set_inputs(k);

@@ -12,19 +12,13 @@ ModelPtr LoadRigModel(const SceneConfig& cfg, const GripperParams& params, const
   ModelPtr m = LoadModel(cfg.mjcf_path);
   if (twin == nullptr || twin->empty()) return m;
   ApplyTwinParams(*twin, m.get(), cfg.mjcf_path);
-  const auto k = twin->values.find("gripper.k_tau");
-  if (k != twin->values.end()) {
-    const int act = RequireId(m.get(), mjOBJ_ACTUATOR, "gripper_motor", cfg.mjcf_path);
-    m->actuator_ctrlrange[2 * act] *= k->second / params.k_tau;
-    m->actuator_ctrlrange[2 * act + 1] *= k->second / params.k_tau;
-  }
+  ScaleTorqueRange(m.get(), RequireId(m.get(), mjOBJ_ACTUATOR, "gripper_motor", cfg.mjcf_path),
+                   params.k_tau, MotorConstant(*twin, params.k_tau));
   return m;
 }
 
 double PlantKTau(const GripperParams& params, const TwinParams* twin) {
-  if (twin == nullptr) return params.k_tau;
-  const auto k = twin->values.find("gripper.k_tau");
-  return k == twin->values.end() ? params.k_tau : k->second;
+  return twin == nullptr ? params.k_tau : MotorConstant(*twin, params.k_tau);
 }
 
 }  // namespace

@@ -82,6 +82,8 @@ SensingStack::SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& 
   tac_l_ = std::make_unique<SimTactileSensor>(m, d, "pad_left_geom", "pad_left", gel_, model_name);
   tac_r_ =
       std::make_unique<SimTactileSensor>(m, d, "pad_right_geom", "pad_right", gel_, model_name);
+  tac_l_->SetMarkerNoise(p.tactile.marker_noise, &marker_noise_);
+  tac_r_->SetMarkerNoise(p.tactile.marker_noise, &marker_noise_);
   tcp_site_ = RequireId(m, mjOBJ_SITE, spec.tcp_site, model_name);
   // The TCP in the sensor frame, from the model's mount (constant: both are on the tool side).
   mj_kinematics(m, d);
@@ -180,13 +182,10 @@ SensingStack::SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& 
         return s;
       });
   loop->Add("sensing.tactile", Stage::kRead, p.tactile.rate_hz, [this](double t, double) {
-    const double sd = spec_.profile.tactile.marker_noise;
-    for (int pad = 0; pad < 2; ++pad) {
-      (void)(pad == 0 ? tac_l_ : tac_r_)->Read(t, dm_.data());
-      if (sd > 0.0)
-        for (Eigen::Index i = 0; i < dm_.size(); ++i) dm_[i] += marker_noise_.Normal(0.0, sd);
-      assembler_.PushTactile(pad, t, dm_);
-    }
+    (void)tac_l_->Read(t, dm_.data());
+    assembler_.PushTactile(0, t, dm_);
+    (void)tac_r_->Read(t, dm_.data());
+    assembler_.PushTactile(1, t, dm_);
     return core::Status::Ok();
   });
   loop->Add("sensing.tracker", Stage::kRead, p.tracker.rate_hz, [this](double t, double) {

@@ -348,6 +348,8 @@ hal::Status SimTactileSensor::Read(double /*t*/, double* marker_offsets) {
   model_.Compute(loads_.data(), nloads_, &dm_, &depth_);
   Eigen::Map<sensors::MarkerField> out(marker_offsets);
   out = dm_;
+  if (noise_sd_ > 0.0 && noise_rng_ != nullptr)
+    for (Eigen::Index i = 0; i < out.size(); ++i) out[i] += noise_rng_->Normal(0.0, noise_sd_);
   return hal::Status::Ok();
 }
 

@@ -189,6 +189,12 @@ class SimTactileSensor final : public hal::TactileSensor {
   [[nodiscard]] int markers() const override { return sensors::kMarkers; }
   // marker_offsets: 126 values [dx0, dy0, ...] in metres, pad frame.
   hal::Status Read(double t, double* marker_offsets) override;
+  // The tracked markers' white noise (std, m; profile tactile.marker_noise_m), drawn from `rng`
+  // in Read only when sd > 0. The rng is the caller's: both pads may share one stream.
+  void SetMarkerNoise(double sd, core::Rng* rng) {
+    noise_sd_ = sd;
+    noise_rng_ = rng;
+  }
   // The loads of the last Read (pad frame), and the indentation per marker.
   [[nodiscard]] int loads() const { return nloads_; }
   [[nodiscard]] const sensors::PadLoad& load(int i) const { return loads_[static_cast<size_t>(i)]; }
@@ -200,6 +206,8 @@ class SimTactileSensor final : public hal::TactileSensor {
   const mjData* d_;
   const sensors::ElasticMarkerModel& model_;
   int geom_ = -1, site_ = -1, nloads_ = 0;
+  double noise_sd_ = 0.0;
+  core::Rng* noise_rng_ = nullptr;
   std::array<sensors::PadLoad, 32> loads_{};
   sensors::MarkerField dm_ = sensors::MarkerField::Zero();
   sensors::MarkerDepth depth_ = sensors::MarkerDepth::Zero();

@@ -134,11 +134,7 @@ void Twin::WireGripper(const GripperConfig& g) {
   // The MJCF's torque range is the driver's current limit times the file's constant: the same
   // current limit gives this motor's torque.
   spec.k_tau = plant_k_tau_ ? *plant_k_tau_ : g.params.k_tau;
-  if (plant_k_tau_) {
-    mjModel* mm = model_.get();
-    mm->actuator_ctrlrange[2 * act] *= *plant_k_tau_ / g.params.k_tau;
-    mm->actuator_ctrlrange[2 * act + 1] *= *plant_k_tau_ / g.params.k_tau;
-  }
+  if (plant_k_tau_) ScaleTorqueRange(model_.get(), act, g.params.k_tau, spec.k_tau);
   spec.length_per_rad = g.params.r_g;
   spec.width_open = g.params.width_open;
   spec.width_per_rad = g.params.r_g;

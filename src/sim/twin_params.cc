@@ -155,6 +155,16 @@ void ApplyTwinParams(const TwinParams& p, mjModel* m, const std::string& model_n
   }
 }
 
+double MotorConstant(const TwinParams& p, double driver_k_tau) {
+  const auto it = p.values.find("gripper.k_tau");
+  return it == p.values.end() ? driver_k_tau : it->second;
+}
+
+void ScaleTorqueRange(mjModel* m, int actuator, double driver_k_tau, double plant_k_tau) {
+  m->actuator_ctrlrange[2 * actuator] *= plant_k_tau / driver_k_tau;
+  m->actuator_ctrlrange[2 * actuator + 1] *= plant_k_tau / driver_k_tau;
+}
+
 void ApplyTwinParams(const TwinParams& p, SensorProfile* profile) {
   const auto set = [&](const char* k, double* field) {
     const auto it = p.values.find(k);

@@ -76,4 +76,11 @@ void ApplyTwinParams(const TwinParams& p, mjModel* m, const std::string& model_n
 // Writes the sensor parameters into the profile.
 void ApplyTwinParams(const TwinParams& p, SensorProfile* profile);
 
+// The motor's true torque constant: gripper.k_tau when set, else the driver's.
+double MotorConstant(const TwinParams& p, double driver_k_tau);
+// The MJCF's torque range of `actuator` is the driver's current limit times the driver's
+// constant; the same current limit on a motor of constant plant_k_tau gives this range scaled by
+// plant / driver (exactly unchanged when they are equal).
+void ScaleTorqueRange(mjModel* m, int actuator, double driver_k_tau, double plant_k_tau);
+
 }  // namespace omniumi::sim
