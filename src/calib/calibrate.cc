@@ -1,17 +1,14 @@
 #include "calib/calibrate.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <filesystem>
 #include <functional>
-#include <mutex>
 #include <numeric>
-#include <thread>
 
 #include <Eigen/SVD>
 
+#include "core/parallel.h"
 #include "core/status.h"
 #include "data/hdf5.h"
 #include "sim/model.h"
@@ -180,28 +177,6 @@ ResidualRows Residuals(const std::vector<const Log*>& logs, const std::vector<st
   return out;
 }
 
-// Runs fn(0..n-1) on `threads` workers; the first exception is rethrown after all joined.
-void ParallelFor(int n, int threads, const std::function<void(int)>& fn) {
-  std::atomic<int> next{0};
-  std::exception_ptr error;
-  std::mutex mutex;
-  const auto work = [&] {
-    for (int i = next++; i < n; i = next++) {
-      try {
-        fn(i);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(mutex);
-        if (!error) error = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::min(threads, n); ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
-}
-
 // d residual / d log(parameter) by central differences (step h in log space).
 Eigen::MatrixXd Jacobian(const std::vector<const Log*>& logs,
                          const std::vector<std::string>& streams,
@@ -210,7 +185,7 @@ Eigen::MatrixXd Jacobian(const std::vector<const Log*>& logs,
                          Eigen::Index rows) {
   constexpr double h = 0.02;
   Eigen::MatrixXd J(rows, static_cast<Eigen::Index>(names.size()));
-  ParallelFor(static_cast<int>(names.size()), threads, [&](int j) {
+  core::ParallelFor(static_cast<int>(names.size()), threads, [&](int j) {
     const auto name = names[static_cast<std::size_t>(j)];
     sim::TwinParams up = at, dn = at;
     up.values[name] *= std::exp(h);
@@ -706,7 +681,7 @@ CalibResult Calibrate(const CalibSpec& spec, const std::vector<Log>& train,
           screen[i][static_cast<Eigen::Index>(k)] =
               lo[k] + (hi[k] - lo[k]) * Halton(static_cast<int>(i) + 1, static_cast<int>(k));
       }
-      ParallelFor(static_cast<int>(screen.size()), options.threads, [&](int i) {
+      core::ParallelFor(static_cast<int>(screen.size()), options.threads, [&](int i) {
         const auto ii = static_cast<std::size_t>(i);
         cost[ii] = Residuals(fit_logs, streams, spec.stream_scale, to_params(screen[ii]), &cache)
                        .r.squaredNorm();
