@@ -35,9 +35,10 @@ target_compile_definitions(omniumi_sim PUBLIC OMNIUMI_SOURCE_DIR="${OMNIUMI_ROOT
 
 omniumi_library(omniumi_tasks
   SOURCES tasks/action.cc tasks/action_noise.cc tasks/task.cc tasks/metrics.cc tasks/ink.cc tasks/bottle_task.cc tasks/cup_task.cc tasks/whiteboard_task.cc
-          tasks/ref_policies.cc
+          tasks/ref_policies.cc tasks/demo_stats.cc
           tasks/registry.cc tasks/episode_perf.cc
-  DEPS omniumi_sim)
+  DEPS omniumi_sim
+  PRIVATE_DEPS yaml-cpp)
 
 # Learned policies: the observation/action spec, the policy-server protocol and its client.
 omniumi_library(omniumi_policy

@@ -37,7 +37,8 @@ omniumi_test(film_video_test SOURCES sim/film_video_test.cc DEPS omniumi_sim LAB
 omniumi_test(tasks_unit_test SOURCES tasks/metrics_test.cc tasks/ink_test.cc tasks/action_noise_test.cc
              tasks/ref_policies_test.cc DEPS omniumi_tasks
              LABEL unit)
-omniumi_test(tasks_test SOURCES tasks/task_test.cc tasks/device_fault_test.cc DEPS omniumi_tasks
+omniumi_test(tasks_test SOURCES tasks/task_test.cc tasks/device_fault_test.cc tasks/demo_stats_test.cc
+             DEPS omniumi_tasks
              LABEL integration)
 
 omniumi_test(bench_unit_test SOURCES bench/stats_test.cc bench/report_test.cc

@@ -14,9 +14,10 @@ rows:
   - task: whiteboard_erase
     policies: [ref-wrench, ref-no-wrench, models/policies/whiteboard_erase-with]
     episodes: 3
-# The gaps the paper suite shows (50 seeds a row: 50/50 over 0/50, 50/50 over 0/50, 50/50 over
-# 13/50): CI fails when a change makes one vanish here, as well as on a regression of a row.
+# The gaps the paper suite shows (50 seeds a row: 50/50 over 0/50 for the bottle and the
+# whiteboard): CI fails when a change makes one vanish here, as well as on a regression of a row.
+# The cups show none since ref-no-tactile's opening comes from demonstrations in the quantity it
+# commands (47/50 against 50/50; README "Demonstration statistics"), so none is gated.
 gaps:
   - {better: bottle_pick_place/ref-grasp-force, than: bottle_pick_place/ref-no-grasp-force}
-  - {better: nested_cup_release/ref-tactile, than: nested_cup_release/ref-no-tactile}
   - {better: whiteboard_erase/ref-wrench, than: whiteboard_erase/ref-no-wrench}

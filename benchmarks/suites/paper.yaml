@@ -40,9 +40,10 @@ rows:
   - task: nested_cup_release
     policy: models/policies/nested_cup_release-without
   # The strongest modality-free baselines (#18): what an engineer without the sensor would field
-  # first, each labelled with what it reads.
+  # first, each labelled with what it reads (ref-demo-command: the demonstrations' commanded width,
+  # models/policies/demo_stats.yaml).
   - task: bottle_pick_place
-    policies: [ref-stall-hold, ref-full-close]
+    policies: [ref-stall-hold, ref-full-close, ref-demo-command]
     label: encoder
   - task: whiteboard_erase
     policy: ref-ff-force
@@ -63,10 +64,11 @@ rows:
     policy: ref-no-wrench
     label: depth from training seeds
     params: {press_depth_m: 0.0085}
-# The ablation gaps as the paper states them: each fails the run when this suite no longer shows
-# it (the lower end of the 95 % interval of the difference above 0). The learned pairs are not
-# gated: their study (docs/learning.md) shows no gap.
+# The ablation gaps as the paper states them that this suite shows: each fails the run when it
+# no longer does (the lower end of the 95 % interval of the difference above 0). The cups' is not
+# gated: with its opening from the demonstrations in the quantity it commands, ref-no-tactile
+# releases 47/50 (README "Demonstration statistics"). The learned pairs are not gated: their
+# study (docs/learning.md) shows no gap.
 gaps:
   - {better: bottle_pick_place/ref-grasp-force, than: bottle_pick_place/ref-no-grasp-force}
   - {better: whiteboard_erase/ref-wrench, than: whiteboard_erase/ref-no-wrench}
-  - {better: nested_cup_release/ref-tactile, than: nested_cup_release/ref-no-tactile}

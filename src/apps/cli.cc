@@ -762,6 +762,7 @@ int RunCli(int argc, const char* const* argv) {
 
   std::vector<std::pair<CLI::App*, std::function<int()>>> registered;
   RegisterCalibCommands(&app, &registered);
+  RegisterDemoStatsCommand(&app, &registered);
 
   RequireNumbersInRange(&app);
   try {

@@ -1,17 +1,24 @@
 #include "apps/demo_cmds.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <optional>
 #include <sstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "apps/files.h"
+#include "bench/suite.h"
 #include "core/status.h"
 #include "demo/study.h"
 #include "sim/scene.h"
+#include "tasks/demo_stats.h"
 
 namespace omniumi::app {
 
@@ -71,7 +78,114 @@ std::string Markdown(const json& j) {
   return md.str();
 }
 
+struct DemoStatsArgs {
+  std::uint64_t seed = 800000;
+  int episodes = 20, threads = 0;
+  std::string out, check;
+};
+
+// Refuses training seeds that a suite under the data dir evaluates.
+void RequireTrainingSeeds(std::uint64_t seed, int episodes) {
+  const std::uint64_t last = seed + static_cast<std::uint64_t>(episodes) - 1;
+  for (const std::string& name : bench::ListSuites()) {
+    const bench::SeedRange r = bench::SuiteSeeds(name);
+    if (r.count == 0 || seed > r.first + r.count - 1 || last < r.first) continue;
+    throw UserError("--seed " + std::to_string(seed) + " --episodes " + std::to_string(episodes) +
+                    ": seeds " + std::to_string(seed) + ".." + std::to_string(last) +
+                    " overlap suite '" + name + "' (it evaluates seeds " + std::to_string(r.first) +
+                    ".." + std::to_string(r.first + r.count - 1) +
+                    "): demonstration statistics come from seeds no suite evaluates");
+  }
+}
+
+int CmdDemoStats(const DemoStatsArgs& a) {
+  if (!a.out.empty()) RequireParentDirectory("--out", a.out);
+  std::optional<tasks::DemoStats> committed;
+  if (!a.check.empty()) {
+    std::error_code ec;
+    if (!fs::is_regular_file(a.check, ec))
+      throw UserError("--check " + a.check + ": file not found");
+    std::ifstream in(a.check, std::ios::binary);
+    committed = tasks::ParseDemoStats(
+        std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()),
+        a.check);
+  }
+  const std::uint64_t seed = committed ? committed->seed : a.seed;
+  const int episodes = committed ? committed->episodes : a.episodes;
+  RequireTrainingSeeds(seed, episodes);
+  const int threads = a.threads > 0
+                          ? a.threads
+                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const auto wall0 = std::chrono::steady_clock::now();
+  int last = -1;
+  const tasks::DemoStats stats =
+      tasks::ComputeDemoStats(seed, episodes, threads, [&](int done, int total) {
+        const int pct = 100 * done / total;
+        if (pct / 10 == last / 10 && done != total) return;
+        last = pct;
+        const double s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+        std::fprintf(stderr, "demo-stats: %d/%d demonstrations [%.0f s]\n", done, total, s);
+      });
+  std::printf("demonstration statistics, training seeds %llu..%llu (%d episodes per task):\n",
+              static_cast<unsigned long long>(seed),
+              static_cast<unsigned long long>(seed + static_cast<std::uint64_t>(episodes) - 1),
+              episodes);
+  int differ = 0;
+  for (const auto& s : stats.stats) {
+    std::printf("  %-26s %7.3f mm  (range %.3f..%.3f, %d episodes of %s)\n", s.key.c_str(),
+                1e3 * s.value, 1e3 * s.lo, 1e3 * s.hi, s.episodes, s.policy.c_str());
+    if (committed) {
+      const double c = committed->Get(s.key);
+      if (std::abs(c - s.value) > 1e-9) {
+        std::printf("    differs from %s: %.6f mm\n", a.check.c_str(), 1e3 * c);
+        ++differ;
+      }
+    }
+  }
+  const std::string command = "omniumi demo-stats --seed " + std::to_string(seed) + " --episodes " +
+                              std::to_string(episodes) + " --out models/policies/demo_stats.yaml";
+  if (!a.out.empty()) {
+    WriteFileAtomically("--out", a.out, tasks::FormatDemoStats(stats, command));
+    std::printf("written: %s\n", a.out.c_str());
+  }
+  std::printf("(%.0f s)\n",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count());
+  if (committed) {
+    if (differ > 0) {
+      std::printf("%d statistic(s) differ from %s: remake it with '%s'\n", differ, a.check.c_str(),
+                  command.c_str());
+      return 1;
+    }
+    std::printf("every statistic matches %s\n", a.check.c_str());
+  }
+  return 0;
+}
+
 }  // namespace
+
+void RegisterDemoStatsCommand(CLI::App* app,
+                              std::vector<std::pair<CLI::App*, std::function<int()>>>* commands) {
+  auto da = std::make_shared<DemoStatsArgs>();
+  auto* cmd = app->add_subcommand(
+      "demo-stats",
+      "The numbers the modality-free reference policies take from demonstrations (squeeze, "
+      "release opening, press depth), measured on episodes of the with-modality reference "
+      "policies on training seeds no suite evaluates; --out writes the file the policies load "
+      "(models/policies/demo_stats.yaml), --check recomputes a file (exit 1 when it differs)");
+  cmd->add_option("--seed", da->seed, "First training seed (every task)")->default_val(800000);
+  cmd->add_option("--episodes", da->episodes, "Demonstrations per task")
+      ->default_val(20)
+      ->check(CLI::Range(1, 10000));
+  cmd->add_option("--threads", da->threads, "Episodes in parallel (default: one per core)")
+      ->check(CLI::Range(1, 1024));
+  cmd->add_option("--out", da->out, "Write the statistics file (YAML) here");
+  cmd->add_option("--check", da->check,
+                  "Recompute this statistics file on its own seeds; exit 1 when a value differs")
+      ->excludes(cmd->get_option("--seed"))
+      ->excludes(cmd->get_option("--episodes"));
+  commands->emplace_back(cmd, [da] { return CmdDemoStats(*da); });
+}
 
 int CmdDemoQuality(const DemoQualityArgs& a) {
   if (a.out.empty()) throw UserError("--out DIR is required");

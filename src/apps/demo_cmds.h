@@ -1,8 +1,15 @@
 #pragma once
-// `omniumi demo-quality`: the demonstration-quality study (demo/study.h).
+// `omniumi demo-quality`: the demonstration-quality study (demo/study.h); `omniumi demo-stats`:
+// the reference policies' demonstration statistics (tasks/demo_stats.h), which registers its own
+// subcommand.
 
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <utility>
+#include <vector>
+
+#include <CLI/CLI.hpp>
 
 namespace omniumi::app {
 
@@ -13,5 +20,9 @@ struct DemoQualityArgs {
   std::string out;
 };
 int CmdDemoQuality(const DemoQualityArgs& a);
+
+// Adds `demo-stats` to `app`; its entry of *commands runs it when CLI11 parsed it.
+void RegisterDemoStatsCommand(CLI::App* app,
+                              std::vector<std::pair<CLI::App*, std::function<int()>>>* commands);
 
 }  // namespace omniumi::app

@@ -308,6 +308,21 @@ std::vector<std::string> ListSuites() {
   return names;
 }
 
+SeedRange SuiteSeeds(const std::string& name) {
+  const std::string where = (SuiteDir() / (name + ".yaml")).string();
+  const YAML::Node root = sim::ParseYamlFile(where);
+  if (!root.IsMap()) throw UserError(where + ": expected a mapping with name, seed and rows");
+  SeedRange r;
+  if (root["seed"]) r.first = Scalar<std::uint64_t>(root["seed"], where + ": seed");
+  int most = root["episodes"] ? Scalar<int>(root["episodes"], where + ": episodes") : 0;
+  if (const YAML::Node rows = root["rows"]; rows && rows.IsSequence())
+    for (const auto& row : rows)
+      if (row.IsMap() && row["episodes"])
+        most = std::max(most, Scalar<int>(row["episodes"], where + ": rows: episodes"));
+  r.count = static_cast<std::uint64_t>(std::max(0, most));
+  return r;
+}
+
 Suite LoadSuite(const std::string& name_or_file) {
   fs::path path = name_or_file;
   const bool is_file = name_or_file.find('/') != std::string::npos || path.extension() == ".yaml" ||

@@ -82,6 +82,13 @@ void ApplySweeps(Suite* suite, const std::vector<SweepAxis>& axes,
 // Names of the suites under the data dir.
 std::vector<std::string> ListSuites();
 
+// The seeds a suite under the data dir evaluates: its seed and its largest row's episode count
+// (read from the file without checking the rows; core::UserError for an unreadable file).
+struct SeedRange {
+  std::uint64_t first = 0, count = 0;
+};
+SeedRange SuiteSeeds(const std::string& name);
+
 struct SuiteOverrides {
   int episodes = 0;  // > 0: every row runs this many
   bool has_seed = false;

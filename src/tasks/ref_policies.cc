@@ -5,6 +5,7 @@
 
 #include "core/status.h"
 #include "sensors/depth_perception.h"
+#include "tasks/demo_stats.h"
 
 namespace omniumi::tasks {
 
@@ -45,10 +46,14 @@ constexpr double kFingerRange =
 //                       regulates it to 10 N (2.5x the 4 N slip limit of a 0.57 kg bottle at
 //                       mu 0.7) for the rest of the carry;
 //   ref-no-grasp-force  has only the width: closes until the fingers stall on the bottle and
-//                       then commands the width its demonstrations show at the grasp, the stall
-//                       width less the 0.4 mm the pads compress under the demonstrators' ~10 N
-//                       (a rigid bottle gives the width no other trace of the force);
-// and two more without force sensing, the ones an engineer without it would field first:
+//                       then commands the width its demonstrations show in the air, the stall
+//                       width less what the encoder width fell by under the demonstrators'
+//                       ~10 N (bottle_measured_squeeze_m, tasks/demo_stats.h: a rigid bottle
+//                       gives the width no other trace of the force);
+// and three more without force sensing, the ones an engineer without it would field first:
+//   ref-demo-command    as ref-no-grasp-force, but commands the width the demonstrations
+//                       *commanded* in the air (bottle_command_squeeze_m inside the stall width),
+//                       as if the demonstrations kept the gripper's commands;
 //   ref-stall-hold      reads the encoder: closes until the fingers stall and holds the command
 //                       it had reached then (well inside the bottle: the position loop keeps
 //                       squeezing);
@@ -57,20 +62,17 @@ constexpr double kFingerRange =
 //                       it so until the release.
 class BottlePolicy final : public Policy {
  public:
-  enum class Mode { kForce, kDemoWidth, kStallHold, kFullClose };
+  enum class Mode { kForce, kDemoWidth, kDemoCommand, kStallHold, kFullClose };
   explicit BottlePolicy(Mode mode)
-      : Policy(mode == Mode::kForce ? std::vector<ParamDoc>{{"grasp_force_N", 10.0, 0.5, 40.0,
-                                                             "grasp force it regulates to (N)"}}
-                                    : std::vector<ParamDoc>{}),
-        use_force_(mode == Mode::kForce),
-        mode_(mode),
-        move_(kSpeed, kDt) {}
+      : Policy(Docs(mode)), use_force_(mode == Mode::kForce), mode_(mode), move_(kSpeed, kDt) {}
   [[nodiscard]] std::string name() const override {
     switch (mode_) {
       case Mode::kForce:
         return "ref-grasp-force";
       case Mode::kDemoWidth:
         return "ref-no-grasp-force";
+      case Mode::kDemoCommand:
+        return "ref-demo-command";
       case Mode::kStallHold:
         return "ref-stall-hold";
       case Mode::kFullClose:
@@ -81,6 +83,7 @@ class BottlePolicy final : public Policy {
   [[nodiscard]] bool wants_depth() const override { return true; }
   void Reset(std::uint64_t) override {
     force_ = use_force_ ? params_.Get("grasp_force_N") : 0.0;
+    squeeze_ = params_.Has("squeeze_m") ? params_.Get("squeeze_m") : 0.0;
     phase_ = Phase::kLocate;
     width_ = kOpen;
     timer_ = 0;
@@ -126,9 +129,9 @@ class BottlePolicy final : public Policy {
           const double w = o.gripper_width;
           if (!contact_) {
             // Stalled: the command is well inside the measured width and the width stopped.
-            if (w - width_ > 0.002 && std::abs(w - last_width_) < 0.0002) {
+            if (GraspStalled(w, last_width_, width_)) {
               contact_ = true;
-              if (mode_ == Mode::kDemoWidth) width_ = w - kDemoSqueeze;
+              if (mode_ == Mode::kDemoWidth || mode_ == Mode::kDemoCommand) width_ = w - squeeze_;
             } else {
               width_ = mode_ == Mode::kFullClose ? 0.0 : width_ - 0.004;
             }
@@ -164,7 +167,20 @@ class BottlePolicy final : public Policy {
 
  private:
   enum class Phase { kLocate, kAbove, kDescend, kClose, kLift, kCarry, kLower, kRelease, kRetreat };
-  static constexpr double kDemoSqueeze = 0.0004;  // m
+  static std::vector<ParamDoc> Docs(Mode mode) {
+    switch (mode) {
+      case Mode::kForce:
+        return {{"grasp_force_N", 10.0, 0.5, 40.0, "grasp force it regulates to (N)"}};
+      case Mode::kDemoWidth:
+        return {{"squeeze_m", DefaultDemoStats().Get("bottle_measured_squeeze_m"), -0.005, 0.03,
+                 "commands the stall width less this (m; demonstrations' encoder width)"}};
+      case Mode::kDemoCommand:
+        return {{"squeeze_m", DefaultDemoStats().Get("bottle_command_squeeze_m"), -0.005, 0.03,
+                 "commands the stall width less this (m; demonstrations' commands)"}};
+      default:
+        return {};
+    }
+  }
   // Tray centre in the robot base frame (the workcell layout of the demonstrations).
   static constexpr double kTrayX = 0.45, kTrayY = 0.30;
 
@@ -189,7 +205,8 @@ class BottlePolicy final : public Policy {
   Mode mode_;
   WaypointFollower move_;
   Phase phase_ = Phase::kLocate;
-  double force_ = 0.0;  // N, grasp_force_N
+  double force_ = 0.0;    // N, grasp_force_N
+  double squeeze_ = 0.0;  // m, squeeze_m
   double width_ = kOpen, last_width_ = kOpen, table_z_ = 0.0;
   Eigen::Vector2d bottle_xy_ = Eigen::Vector2d::Zero();
   bool contact_ = false;
@@ -204,15 +221,17 @@ class BottlePolicy final : public Policy {
 //                   period against a few per cent from loosening; it then tightens 0.3 mm and
 //                   holds the outer cup.
 //   ref-no-tactile  has the width (and vision, which cannot see the clear inner cup through
-//                   the outer one): it opens by the median opening at which the inner cup
-//                   dropped in the demonstrations (ref-tactile, seeds 0-19: 4.55 mm, range
-//                   3.9-4.9 mm), then holds.
+//                   the outer one): it opens its command by the demonstrations' median command
+//                   opening at the release (cup_release_opening_m, tasks/demo_stats.h), then
+//                   holds.
 class CupPolicy final : public Policy {
  public:
   explicit CupPolicy(bool use_tactile)
-      : Policy(use_tactile ? std::vector<ParamDoc>{}
-                           : std::vector<ParamDoc>{{"opening_m", kDemoOpening, 0.0, 0.02,
-                                                    "width it opens by, then holds (m)"}}),
+      : Policy(use_tactile
+                   ? std::vector<ParamDoc>{}
+                   : std::vector<ParamDoc>{{"opening_m",
+                                            DefaultDemoStats().Get("cup_release_opening_m"), 0.0,
+                                            0.02, "command width it opens by, then holds (m)"}}),
         tactile_(use_tactile) {}
   [[nodiscard]] std::string name() const override {
     return tactile_ ? "ref-tactile" : "ref-no-tactile";
@@ -251,11 +270,10 @@ class CupPolicy final : public Policy {
   }
 
  private:
-  static constexpr double kRate = 0.0005;          // m/s of width
-  static constexpr double kStepRatio = 0.8;        // load falls below this x the last one ...
-  static constexpr double kMinStep = 2e-6;         // ... by at least this much marker motion (m)
-  static constexpr double kRetighten = 0.0003;     // m
-  static constexpr double kDemoOpening = 0.00455;  // m: median over 20 ref-tactile runs
+  static constexpr double kRate = 0.0005;       // m/s of width
+  static constexpr double kStepRatio = 0.8;     // load falls below this x the last one ...
+  static constexpr double kMinStep = 2e-6;      // ... by at least this much marker motion (m)
+  static constexpr double kRetighten = 0.0003;  // m
   bool tactile_, started_ = false, stopped_ = false;
   Eigen::Vector3d p_ = Eigen::Vector3d::Zero();
   double w0_ = 0.0, w_ = 0.0, opening_ = 0.0;
@@ -274,10 +292,11 @@ class CupPolicy final : public Policy {
 //                  over 0.5 s above it and corrected every period by the F/T sensor's
 //                  normal force (tared in the air above the board, eraser held);
 //   ref-no-wrench  has no force channel (f = 0): the TCP goes where its demonstrations put it,
-//                  1.3 mm below the fitted surface (where ref-wrench's TCP sits pressing
-//                  10 N): positions are all that demonstrations without the F/T sensor keep
-//                  of pressing, and the stiff position target that reproduces them presses
-//                  less than the force-scheduled virtual target did;
+//                  whiteboard_press_depth_m below the fitted surface (where ref-wrench's TCP
+//                  sits pressing 10 N; tasks/demo_stats.h): positions are all that
+//                  demonstrations without the F/T sensor keep of pressing, and the stiff
+//                  position target that reproduces them presses less than the
+//                  force-scheduled virtual target did;
 //   ref-ff-force   the sensing ablated, the action kept: ref-wrench's force f fed forward
 //                  (10 N, ramped in the same way) with no F/T feedback.
 class WhiteboardPolicy final : public Policy {
@@ -480,14 +499,11 @@ class WhiteboardPolicy final : public Policy {
     if (use_wrench)
       d.push_back({"press_force_N", 10.0, 0.0, 30.0, "normal force it wipes with (N)"});
     else
-      d.push_back({"press_depth_m", kDemoPress, -0.005, 0.02,
-                   "TCP below the fitted board while wiping (m)"});
+      d.push_back({"press_depth_m", DefaultDemoStats().Get("whiteboard_press_depth_m"), -0.005,
+                   0.02, "TCP below the fitted board while wiping (m)"});
     return d;
   }
-  static constexpr double kForceGain = 0.4;  // N of f per N of error, per period
-  // m: the TCP below the fitted surface while wiping in the demonstrations (ref-wrench, seeds
-  // 2-9: median 1.3 mm, range 0.8-2.0; felt compression and the eraser's give in the grasp).
-  static constexpr double kDemoPress = 0.0013;
+  static constexpr double kForceGain = 0.4;       // N of f per N of error, per period
   static constexpr double kSeatBelowTop = 0.019;  // m, TCP below the eraser's top at the grasp
   // The workcell layout (as in the demonstrations): where to look for the eraser and the board,
   // and the drawing area's wipe rows (base frame).
@@ -502,7 +518,7 @@ class WhiteboardPolicy final : public Policy {
   Eigen::Vector3d Grasp(double h) const {
     return {eraser_.x(), eraser_.y(), eraser_.z() - kSeatBelowTop + h};
   }
-  // TCP with the felt h above the fitted board at (x, y); ref-no-wrench presses kDemoPress in.
+  // TCP with the felt h above the fitted board at (x, y); ref-no-wrench presses depth_ in.
   Eigen::Vector3d OnBoard(const Eigen::Vector2d& xy, double h) const {
     return {xy.x(), xy.y(), plane_.HeightAt(xy.x(), xy.y()) + seat_ + h - depth_};
   }
@@ -540,7 +556,9 @@ const std::vector<PolicyInfo>& ReferencePolicies() {
       {"ref-grasp-force", "bottle_pick_place",
        "depth-located grasp, grasp force from motor current regulated to 10 N"},
       {"ref-no-grasp-force", "bottle_pick_place",
-       "same motion, width only: closes to the demonstrated grasp width"},
+       "same motion, width only: closes to the demonstrations' encoder width in the air"},
+      {"ref-demo-command", "bottle_pick_place",
+       "same motion, width only: closes to the demonstrations' commanded width in the air"},
       {"ref-stall-hold", "bottle_pick_place",
        "same motion, encoder only: closes until the fingers stall, holds that command"},
       {"ref-full-close", "bottle_pick_place",
@@ -548,13 +566,13 @@ const std::vector<PolicyInfo>& ReferencePolicies() {
       {"ref-wrench", "whiteboard_erase",
        "depth-fitted board, 10 N normal force predicted and corrected by the F/T sensor"},
       {"ref-no-wrench", "whiteboard_erase",
-       "same motion, positions only: the TCP 1.3 mm into the fitted board, as demonstrated"},
+       "same motion, positions only: the TCP as far into the fitted board as demonstrated"},
       {"ref-ff-force", "whiteboard_erase",
        "same motion, no F/T: ref-wrench's 10 N force action fed forward without feedback"},
       {"ref-tactile", "nested_cup_release",
        "loosens until the pads' marker fields step as the inner cup leaves, then holds"},
       {"ref-no-tactile", "nested_cup_release",
-       "loosens by the demonstrations' median release opening, then holds"},
+       "loosens its command by the demonstrations' median release opening, then holds"},
   };
   return list;
 }
@@ -571,6 +589,7 @@ std::unique_ptr<Policy> MakeReferencePolicy(const std::string& name) {
   using Bottle = BottlePolicy::Mode;
   if (name == "ref-grasp-force") return std::make_unique<BottlePolicy>(Bottle::kForce);
   if (name == "ref-no-grasp-force") return std::make_unique<BottlePolicy>(Bottle::kDemoWidth);
+  if (name == "ref-demo-command") return std::make_unique<BottlePolicy>(Bottle::kDemoCommand);
   if (name == "ref-stall-hold") return std::make_unique<BottlePolicy>(Bottle::kStallHold);
   if (name == "ref-full-close") return std::make_unique<BottlePolicy>(Bottle::kFullClose);
   using Board = WhiteboardPolicy::Mode;

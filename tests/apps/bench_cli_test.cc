@@ -245,7 +245,9 @@ TEST(BenchCli, SweepsAreTheSameForAnyThreadCountResumeAndNameABadKey) {
   EXPECT_EQ(sw["sweeps"][0]["key"], "drop_distance_m");
   EXPECT_EQ(sw["sweeps"][0]["points"].size(), 2u);
   const std::string md = Slurp(one / "sweep.md");
-  EXPECT_NE(md.find("| drop_distance_m | ref-tactile | ref-no-tactile |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| drop_distance_m | ref-tactile | ref-no-tactile opening_m=0.003 |"),
+            std::string::npos)
+      << md;
   // Resume: the run with its last record cut finishes to the same files; another sweep in the
   // same directory is refused.
   const std::string log = Slurp(one / "episodes.jsonl");

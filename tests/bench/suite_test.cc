@@ -37,8 +37,8 @@ TEST(Suite, ShippedSuitesLoad) {
   const Suite paper = LoadSuite("paper");
   EXPECT_EQ(paper.name, "paper");
   // 6 reference rows, the 6 learned checkpoints, then the strongest modality-free baselines.
-  ASSERT_EQ(paper.rows.size(), 17u);
-  EXPECT_EQ(paper.total_episodes(), 850);
+  ASSERT_EQ(paper.rows.size(), 18u);
+  EXPECT_EQ(paper.total_episodes(), 900);
   EXPECT_EQ(paper.rows[12].key(), "bottle_pick_place/ref-stall-hold[encoder]");
   EXPECT_EQ(paper.rows[0].key(), "bottle_pick_place/ref-grasp-force");
   EXPECT_EQ(paper.rows[6].key(), "bottle_pick_place/models/policies/bottle_pick_place-with");
@@ -47,6 +47,17 @@ TEST(Suite, ShippedSuitesLoad) {
   EXPECT_LT(ci.total_episodes(), 60);
   const auto names = ListSuites();
   EXPECT_NE(std::find(names.begin(), names.end(), "ci"), names.end());
+}
+
+TEST(Suite, SuiteSeedsAreTheSeedAndTheLongestRow) {
+  // What demo-stats keeps its training seeds clear of (paper: 0..49; ci: 1000..1005).
+  const SeedRange paper = SuiteSeeds("paper");
+  EXPECT_EQ(paper.first, 0u);
+  EXPECT_EQ(paper.count, 50u);
+  const SeedRange ci = SuiteSeeds("ci");
+  EXPECT_EQ(ci.first, 1000u);
+  EXPECT_EQ(ci.count, 6u);  // the whiteboard row's 3 episodes are fewer
+  EXPECT_THROW((void)SuiteSeeds("no_such_suite"), core::UserError);
 }
 
 TEST(Suite, SeedsFollowTheSuiteSeed) {
@@ -283,7 +294,7 @@ gaps:
   EXPECT_EQ(back.ToJson(), s.ToJson());
   // Suites without ceilings or gaps keep run.json as it was.
   Suite plain = LoadSuite("ci");
-  EXPECT_EQ(plain.gaps.size(), 3u);  // the reference ablations
+  EXPECT_EQ(plain.gaps.size(), 2u);  // the bottle's and the whiteboard's reference ablations
   plain.gaps.clear();
   EXPECT_FALSE(plain.ToJson().contains("gaps"));
   EXPECT_FALSE(plain.ToJson()["rows"][0].contains("max_success"));

@@ -4,9 +4,11 @@
 // constructed observations (no physics), so each check is about the policy alone.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
+#include "tasks/demo_stats.h"
 #include "tasks/ref_policies.h"
 #include "tasks/task.h"
 
@@ -45,12 +47,17 @@ TEST(CupPolicies, WithoutTactileTheCommandIgnoresTheMarkersOpensByItsOpeningAndH
   const auto stepped = Commands(*p, [](double t) { return t < 3.0 ? 1e-4 : 2e-5; });
   EXPECT_EQ(quiet, noisy);
   EXPECT_EQ(quiet, stepped);
-  // 0.5 mm/s of width, up to the demonstrations' 4.55 mm, then held.
+  // 0.5 mm/s of width, up to the demonstrations' opening (models/policies/demo_stats.yaml),
+  // then held.
   EXPECT_NEAR(quiet[1] - quiet[0], 0.00005, 1e-12);
   for (std::size_t i = 1; i < quiet.size(); ++i) EXPECT_GE(quiet[i], quiet[i - 1]);
-  EXPECT_NEAR(quiet.back(), kStartWidth + 0.00455, 1e-12);
-  EXPECT_NEAR(quiet[100], kStartWidth + 0.00455, 1e-12);  // reached by 10 s
-  EXPECT_LT(quiet[85], kStartWidth + 0.00455);            // and not before 8.5 s
+  const double opening = DefaultDemoStats().Get("cup_release_opening_m");
+  // The first period's command is already one step (0.05 mm) open.
+  const auto reached = static_cast<std::size_t>(std::ceil(opening / 0.00005 - 1e-9)) - 1;
+  ASSERT_LT(reached, quiet.size());
+  EXPECT_NEAR(quiet.back(), kStartWidth + opening, 1e-12);
+  EXPECT_NEAR(quiet[reached], kStartWidth + opening, 1e-12);    // reached at 0.5 mm/s ...
+  EXPECT_LT(quiet[reached - 1], kStartWidth + opening - 1e-9);  // ... and not before
 }
 
 TEST(CupPolicies, TheOpeningIsAParameter) {

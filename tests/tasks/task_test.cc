@@ -142,6 +142,19 @@ TEST(BottleTask, WithoutForceSensingAFirmerGraspHoldsTheRigidBottleToo) {
   }
 }
 
+TEST(BottleTask, TheDemonstratedCommandHoldsTheBottleAtTheDemonstratorsForce) {
+  // ref-demo-command commands what ref-grasp-force's demonstrations commanded in the air
+  // (models/policies/demo_stats.yaml): without force sensing it squeezes about the 10 N they
+  // regulated to, where ref-no-grasp-force's demonstrated *encoder* width lets the bottle slip.
+  auto task = MakeTask("bottle_pick_place");
+  auto p = MakeReferencePolicy("ref-demo-command");
+  const EpisodeResult r = task->Run(*p, 5);
+  EXPECT_TRUE(r.success) << r.outcome << ": " << r.reason;
+  EXPECT_NEAR(r.metrics.at("mean_pad_force_N"), 10.0, 3.0);
+  auto weak = MakeReferencePolicy("ref-no-grasp-force");
+  EXPECT_FALSE(task->Run(*weak, 5).success);
+}
+
 TEST(WhiteboardTask, TheForceActionFedForwardWithoutTheFtSensorErasesToo) {
   // README "The whiteboard's gap vanishes too when the force action is kept".
   auto task = MakeTask("whiteboard_erase");
