@@ -48,6 +48,12 @@ rows:
   - task: whiteboard_erase
     policy: ref-ff-force
     label: no F/T
+  - task: nested_cup_release
+    policy: ref-force-release
+    label: motor current
+  - task: nested_cup_release
+    policy: ref-width-release
+    label: encoder
   # The modality-free policies with their one constant chosen on training seeds 800000+ (never an
   # evaluation seed): the midpoint of the tested values that reach the best training success.
   #   omniumi bench --suite paper --only nested_cup_release/ref-no-tactile --seed 800000 \

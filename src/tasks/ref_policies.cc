@@ -214,7 +214,7 @@ class BottlePolicy final : public Policy {
 };
 
 // ---------------------------------------------------------------------------------------------
-// Nested-cup selective release. Both variants hold the TCP still and loosen the grip from the
+// Nested-cup selective release. Every variant holds the TCP still and loosens the grip from the
 // start-up squeeze at 0.5 mm/s of width.
 //   ref-tactile     watches both pads' marker fields: the inner cup leaving makes the load on
 //                   the pads step down (the squeeze it took goes), a fall of a fifth within one
@@ -224,23 +224,39 @@ class BottlePolicy final : public Policy {
 //                   the outer one): it opens its command by the demonstrations' median command
 //                   opening at the release (cup_release_opening_m, tasks/demo_stats.h), then
 //                   holds.
+// and, without tactile, the same step rule on what else the inner cup leaving shows:
+//   ref-force-release   on the motor-current grasp force estimate;
+//   ref-width-release   on the encoder: the fingers held open beyond the command by the cups.
 class CupPolicy final : public Policy {
  public:
-  explicit CupPolicy(bool use_tactile)
-      : Policy(use_tactile
-                   ? std::vector<ParamDoc>{}
-                   : std::vector<ParamDoc>{{"opening_m",
+  // What tells it the inner cup left: the pads' marker fields, the motor-current grasp force, the
+  // encoder (the fingers' deflection beyond the command), or nothing (a fixed opening).
+  enum class Mode { kTactile, kOpening, kForce, kWidth };
+  explicit CupPolicy(Mode mode)
+      : Policy(mode == Mode::kOpening
+                   ? std::vector<ParamDoc>{{"opening_m",
                                             DefaultDemoStats().Get("cup_release_opening_m"), 0.0,
-                                            0.02, "command width it opens by, then holds (m)"}}),
-        tactile_(use_tactile) {}
+                                            0.02, "command width it opens by, then holds (m)"}}
+                   : std::vector<ParamDoc>{}),
+        mode_(mode) {}
   [[nodiscard]] std::string name() const override {
-    return tactile_ ? "ref-tactile" : "ref-no-tactile";
+    switch (mode_) {
+      case Mode::kTactile:
+        return "ref-tactile";
+      case Mode::kOpening:
+        return "ref-no-tactile";
+      case Mode::kForce:
+        return "ref-force-release";
+      case Mode::kWidth:
+        return "ref-width-release";
+    }
+    return "";
   }
   void Reset(std::uint64_t) override {
     started_ = false;
     stopped_ = false;
     prev_load_ = 0.0;
-    opening_ = tactile_ ? 0.0 : params_.Get("opening_m");
+    opening_ = mode_ == Mode::kOpening ? params_.Get("opening_m") : 0.0;
   }
   ActionChunk Act(const TaskObservation& o) override {
     const Eigen::Vector3d hold = (o.T_base_start * o.tcp).translation();
@@ -249,20 +265,35 @@ class CupPolicy final : public Policy {
       p_ = hold;
       w0_ = w_ = o.gripper_command;
     }
-    const double load = o.frame.tactile_left.norm() + o.frame.tactile_right.norm();
+    // The load the detector watches, and the smallest fall of it that counts (its unit).
+    double load = 0.0, min_step = 0.0;
+    switch (mode_) {
+      case Mode::kTactile:
+        load = o.frame.tactile_left.norm() + o.frame.tactile_right.norm();
+        min_step = kMinMarkerStep;
+        break;
+      case Mode::kForce:
+        load = o.frame.gripper.grasp_force;
+        min_step = kMinForceStep;
+        break;
+      case Mode::kWidth:
+        load = o.gripper_width - o.gripper_command;
+        min_step = kMinDeflectionStep;
+        break;
+      case Mode::kOpening:
+        break;
+    }
     if (!stopped_) {
-      if (tactile_) {
-        // The inner cup leaving: the pads' marker motion falls by a fifth within one period
-        // (smooth loosening changes it by a few per cent; contact flicker by ~1 um).
-        if (o.t > 0.5 && load < kStepRatio * prev_load_ && prev_load_ - load > kMinStep) {
-          stopped_ = true;
-          w_ -= kRetighten;
-        } else {
-          w_ += kRate * kDt;
-        }
-      } else {
+      if (mode_ == Mode::kOpening) {
         w_ = std::min(w_ + kRate * kDt, w0_ + opening_);
         stopped_ = w_ >= w0_ + opening_;
+      } else if (o.t > 0.5 && load < kStepRatio * prev_load_ && prev_load_ - load > min_step) {
+        // The inner cup leaving: the load falls by a fifth within one period (smooth loosening
+        // changes it by a few per cent).
+        stopped_ = true;
+        w_ -= kRetighten;
+      } else {
+        w_ += kRate * kDt;
       }
     }
     prev_load_ = load;
@@ -270,11 +301,17 @@ class CupPolicy final : public Policy {
   }
 
  private:
-  static constexpr double kRate = 0.0005;       // m/s of width
-  static constexpr double kStepRatio = 0.8;     // load falls below this x the last one ...
-  static constexpr double kMinStep = 2e-6;      // ... by at least this much marker motion (m)
-  static constexpr double kRetighten = 0.0003;  // m
-  bool tactile_, started_ = false, stopped_ = false;
+  static constexpr double kRate = 0.0005;    // m/s of width
+  static constexpr double kStepRatio = 0.8;  // load falls below this x the last one, by at least:
+  static constexpr double kMinMarkerStep = 2e-6;  // m of marker motion (contact flicker ~1 um)
+  // N of grasp force: the smallest one-period fall at the drop in ref-tactile's traces on training
+  // seeds 800000-800009 (0.05-0.17 N; the estimate's one-period noise before the drop reaches
+  // 0.10-0.21 N, so this rule has no margin: README "Tasks").
+  static constexpr double kMinForceStep = 0.05;
+  static constexpr double kMinDeflectionStep = 1e-5;  // m of width beyond the command
+  static constexpr double kRetighten = 0.0003;        // m
+  Mode mode_;
+  bool started_ = false, stopped_ = false;
   Eigen::Vector3d p_ = Eigen::Vector3d::Zero();
   double w0_ = 0.0, w_ = 0.0, opening_ = 0.0;
   double prev_load_ = 0.0;
@@ -573,6 +610,10 @@ const std::vector<PolicyInfo>& ReferencePolicies() {
        "loosens until the pads' marker fields step as the inner cup leaves, then holds"},
       {"ref-no-tactile", "nested_cup_release",
        "loosens its command by the demonstrations' median release opening, then holds"},
+      {"ref-force-release", "nested_cup_release",
+       "loosens until the motor-current grasp force steps down as the inner cup leaves"},
+      {"ref-width-release", "nested_cup_release",
+       "loosens until the fingers' deflection beyond the command (encoder) steps down"},
   };
   return list;
 }
@@ -596,8 +637,11 @@ std::unique_ptr<Policy> MakeReferencePolicy(const std::string& name) {
   if (name == "ref-wrench") return std::make_unique<WhiteboardPolicy>(Board::kWrench);
   if (name == "ref-no-wrench") return std::make_unique<WhiteboardPolicy>(Board::kPositions);
   if (name == "ref-ff-force") return std::make_unique<WhiteboardPolicy>(Board::kFeedForward);
-  if (name == "ref-tactile") return std::make_unique<CupPolicy>(true);
-  if (name == "ref-no-tactile") return std::make_unique<CupPolicy>(false);
+  using Cups = CupPolicy::Mode;
+  if (name == "ref-tactile") return std::make_unique<CupPolicy>(Cups::kTactile);
+  if (name == "ref-no-tactile") return std::make_unique<CupPolicy>(Cups::kOpening);
+  if (name == "ref-force-release") return std::make_unique<CupPolicy>(Cups::kForce);
+  if (name == "ref-width-release") return std::make_unique<CupPolicy>(Cups::kWidth);
   std::string known;
   for (const auto& p : ReferencePolicies()) known += (known.empty() ? "" : ", ") + p.name;
   throw core::UserError("--policy: unknown policy '" + name + "' (known: " + known + ")");

@@ -37,8 +37,8 @@ TEST(Suite, ShippedSuitesLoad) {
   const Suite paper = LoadSuite("paper");
   EXPECT_EQ(paper.name, "paper");
   // 6 reference rows, the 6 learned checkpoints, then the strongest modality-free baselines.
-  ASSERT_EQ(paper.rows.size(), 18u);
-  EXPECT_EQ(paper.total_episodes(), 900);
+  ASSERT_EQ(paper.rows.size(), 20u);
+  EXPECT_EQ(paper.total_episodes(), 1000);
   EXPECT_EQ(paper.rows[12].key(), "bottle_pick_place/ref-stall-hold[encoder]");
   EXPECT_EQ(paper.rows[0].key(), "bottle_pick_place/ref-grasp-force");
   EXPECT_EQ(paper.rows[6].key(), "bottle_pick_place/models/policies/bottle_pick_place-with");

@@ -18,24 +18,32 @@ namespace {
 constexpr double kStartWidth = 0.05;  // m, the start-up squeeze's command
 
 // The width the policy commands each 10 Hz period for 20 s; the gripper follows its command,
-// and `markers(t)` is the pads' marker motion (m, each marker, both pads).
-template <typename Markers>
-std::vector<double> Commands(Policy& policy, Markers markers) {
+// held `deflection(t)` beyond it (m), the grasp force estimate reads `force(t)` (N) and
+// `markers(t)` is the pads' marker motion (m, each marker, both pads).
+template <typename Markers, typename Force, typename Deflection>
+std::vector<double> Commands(Policy& policy, Markers markers, Force force, Deflection deflection) {
   policy.Reset(3);
   std::vector<double> out;
   TaskObservation o;
   o.gripper_command = kStartWidth;
+  o.gripper_width = kStartWidth + deflection(0.0);
   for (int k = 0; k <= 200; ++k) {
     o.t = 0.1 * k;
     o.frame.tactile_left.setConstant(markers(o.t));
     o.frame.tactile_right.setConstant(markers(o.t));
+    o.frame.gripper.grasp_force = force(o.t);
     const ActionChunk c = policy.Act(o);
     EXPECT_EQ(c.size(), 1u);
     out.push_back(c.at(0).w_g);
     o.gripper_command = c.at(0).w_g;
-    o.gripper_width = c.at(0).w_g;
+    o.gripper_width = c.at(0).w_g + deflection(o.t + 0.1);
   }
   return out;
+}
+template <typename Markers>
+std::vector<double> Commands(Policy& policy, Markers markers) {
+  return Commands(
+      policy, markers, [](double) { return 0.5; }, [](double) { return 1e-4; });
 }
 
 TEST(CupPolicies, WithoutTactileTheCommandIgnoresTheMarkersOpensByItsOpeningAndHolds) {
@@ -82,6 +90,36 @@ TEST(CupPolicies, WithTactileTheMarkersStepStopsTheLoosening) {
   // A slow fall of a few per cent per period is loosening, not the inner cup: no stop.
   const auto slow = Commands(*p, [](double t) { return 1e-4 * (1.0 - 0.02 * t); });
   EXPECT_EQ(slow, quiet);
+}
+
+// The detectors without tactile: the same step rule on the motor-current grasp force and on the
+// fingers' deflection beyond the command; each reads only its own signal.
+TEST(CupPolicies, WithoutTactileTheForceOrTheWidthStepStopsTheLoosening) {
+  const auto markers = [](double t) { return t < 3.0 ? 1e-4 : 2e-5; };  // ignored by both
+  const auto flat_force = [](double) { return 0.5; };
+  const auto flat_deflection = [](double) { return 1e-4; };
+  const auto force_step = [](double t) { return t < 3.0 ? 0.5 : 0.3; };
+  const auto deflection_step = [](double t) { return t < 3.0 ? 1e-4 : 5e-5; };
+  for (const char* name : {"ref-force-release", "ref-width-release"}) {
+    auto p = MakeReferencePolicy(name);
+    const bool force = std::string(name) == "ref-force-release";
+    const auto quiet = Commands(*p, markers, flat_force, flat_deflection);
+    const auto stepped = force ? Commands(*p, markers, force_step, flat_deflection)
+                               : Commands(*p, markers, flat_force, deflection_step);
+    const auto other = force ? Commands(*p, markers, flat_force, deflection_step)
+                             : Commands(*p, markers, force_step, flat_deflection);
+    EXPECT_EQ(other, quiet) << name << " reads the other signal";
+    EXPECT_GT(quiet.back(), kStartWidth + 0.009) << name;  // no step: it keeps loosening
+    ASSERT_NE(stepped, quiet) << name;
+    EXPECT_NEAR(stepped[30], stepped[29] - 0.0003, 1e-9) << name;  // tightened on the step
+    EXPECT_EQ(stepped.back(), stepped[30]) << name;                // and held
+  }
+  // A fall below the minimum step is noise, not the inner cup (0.04 N of 0.15 N).
+  auto f = MakeReferencePolicy("ref-force-release");
+  const auto small = Commands(
+      *f, markers, [](double t) { return t < 3.0 ? 0.15 : 0.11; }, flat_deflection);
+  EXPECT_EQ(small, Commands(
+                       *f, markers, [](double) { return 0.15; }, flat_deflection));
 }
 
 }  // namespace
