@@ -118,12 +118,18 @@ bool Agree(const std::string& a, const std::string& b) {
   return true;
 }
 
-// The gains a sweep or a param can set: section.field of sim/gains.h's scalar fields.
+// The gains a sweep or a param can set: section.field of sim/gains.h's scalar fields, and the
+// twin section's device parameters as twin.NAME (sim/twin_params.h: pad softness, friction,
+// sensor noise, ...).
 const std::vector<std::string>& GainsFields() {
-  static const std::vector<std::string> k = {
-      "virtual_target.k_min", "virtual_target.k_max", "virtual_target.f_scale",
-      "virtual_target.shape", "hybrid.damping_ratio", "bilateral.kp",
-      "bilateral.kd",         "bilateral.a",          "bilateral.b_l"};
+  static const std::vector<std::string> k = [] {
+    std::vector<std::string> f = {
+        "virtual_target.k_min", "virtual_target.k_max", "virtual_target.f_scale",
+        "virtual_target.shape", "hybrid.damping_ratio", "bilateral.kp",
+        "bilateral.kd",         "bilateral.a",          "bilateral.b_l"};
+    for (const auto& info : sim::TwinParamList()) f.push_back("twin." + info.name);
+    return f;
+  }();
   return k;
 }
 
@@ -176,8 +182,20 @@ std::string RowGains(const Suite& suite, const SuiteRow& row) {
       throw UserError("--param " + kv + ": not a gains key=value (gains keys: " + known + ")");
     }
     const std::string field = key.substr(6), value = kv.substr(kv.find('=') + 1);
-    const auto dot = field.find('.');
-    root[field.substr(0, dot)][field.substr(dot + 1)] = value;
+    // section.field, or twin.section.field: one mapping per dotted part.
+    std::vector<std::string> path;
+    for (std::size_t at = 0;;) {
+      const auto dot = field.find('.', at);
+      path.push_back(field.substr(at, dot == std::string::npos ? std::string::npos : dot - at));
+      if (dot == std::string::npos) break;
+      at = dot + 1;
+    }
+    if (path.size() == 2)
+      root[path[0]][path[1]] = value;
+    else if (path.size() == 3)
+      root[path[0]][path[1]][path[2]] = value;
+    else
+      throw UserError("--param " + kv + ": not a gains key");
   }
   YAML::Emitter out;
   out << root;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/status.h"
+#include "sim/gains.h"
 
 namespace omniumi::bench {
 namespace {
@@ -45,6 +46,11 @@ TEST(Suite, ShippedSuitesLoad) {
   const Suite ci = LoadSuite("ci");
   EXPECT_EQ(ci.rows.size(), 9u);
   EXPECT_LT(ci.total_episodes(), 60);
+  // One knob at a time, 4 values each, for two policies per task (README "Sensitivity").
+  const Suite sens = LoadSuite("sensitivity");
+  EXPECT_EQ(sens.rows.size(), 80u);
+  EXPECT_EQ(sens.total_episodes(), 576);
+  EXPECT_TRUE(sens.gaps.empty());
   const auto names = ListSuites();
   EXPECT_NE(std::find(names.begin(), names.end(), "ci"), names.end());
 }
@@ -218,6 +224,26 @@ TEST(Sweep, EveryRowWithTheKeyRunsAtEveryValueOnTheSameSeeds) {
   // The gains reach the row's episodes on top of the suite's gains file.
   EXPECT_EQ(RowGains(s, s.rows[1]), "virtual_target:\n  k_max: 2500\n");
   EXPECT_EQ(RowGains(s, s.rows[1]).find("k_min"), std::string::npos);
+  // A device parameter (the gains file's twin section) is a sweep key as well: pad softness,
+  // sensor noise (sim/twin_params.h), nested as the gains parser reads it.
+  {
+    Suite t = LoadSuite("ci");
+    SuiteOverrides dev;
+    dev.sweeps = {"gains.twin.pad.timeconst_s=0.004,0.008"};
+    dev.only = "bottle_pick_place/ref-grasp-force";
+    ApplyOverrides(&t, dev);
+    ASSERT_EQ(t.rows.size(), 2u);
+    const std::string text = RowGains(t, t.rows[1]);
+    EXPECT_EQ(text, "twin:\n  pad:\n    timeconst_s: 0.008\n");
+    EXPECT_EQ(sim::ParseGains(text, "x").twin.values.at("pad.timeconst_s"), 0.008);
+    const auto gains_keys = GainsKeys();
+    EXPECT_NE(std::find(gains_keys.begin(), gains_keys.end(), "gains.twin.tactile.marker_noise_m"),
+              gains_keys.end());
+    Suite u = LoadSuite("ci");
+    SuiteOverrides bad;
+    bad.sweeps = {"gains.twin.pad.stiffness=1,2"};
+    EXPECT_THROW(ApplyOverrides(&u, bad), core::UserError);
+  }
   // The gap holds at each gains value: pairs that agree on k_max.
   ASSERT_EQ(s.gaps.size(), 4u);
   for (const auto& g : s.gaps) {
