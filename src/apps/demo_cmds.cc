@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -78,6 +79,20 @@ std::string Markdown(const json& j) {
   return md.str();
 }
 
+// "NAME: k/n demonstrations [s]" on stderr at every tenth of the way and at the end.
+std::function<void(int, int)> TenthsProgress(const char* name,
+                                             std::chrono::steady_clock::time_point wall0) {
+  auto last = std::make_shared<int>(-1);
+  return [name, wall0, last](int done, int total) {
+    const int pct = 100 * done / total;
+    if (pct / 10 == *last / 10 && done != total) return;
+    *last = pct;
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    std::fprintf(stderr, "%s: %d/%d demonstrations [%.0f s]\n", name, done, total, s);
+  };
+}
+
 struct DemoStatsArgs {
   std::uint64_t seed = 800000;
   int episodes = 20, threads = 0;
@@ -86,6 +101,8 @@ struct DemoStatsArgs {
 
 // Refuses training seeds that a suite under the data dir evaluates.
 void RequireTrainingSeeds(std::uint64_t seed, int episodes) {
+  if (seed > std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(episodes))
+    throw UserError("--seed " + std::to_string(seed) + ": the last seed would overflow");
   const std::uint64_t last = seed + static_cast<std::uint64_t>(episodes) - 1;
   for (const std::string& name : bench::ListSuites()) {
     const bench::SeedRange r = bench::SuiteSeeds(name);
@@ -117,16 +134,8 @@ int CmdDemoStats(const DemoStatsArgs& a) {
                           ? a.threads
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const auto wall0 = std::chrono::steady_clock::now();
-  int last = -1;
   const tasks::DemoStats stats =
-      tasks::ComputeDemoStats(seed, episodes, threads, [&](int done, int total) {
-        const int pct = 100 * done / total;
-        if (pct / 10 == last / 10 && done != total) return;
-        last = pct;
-        const double s =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-        std::fprintf(stderr, "demo-stats: %d/%d demonstrations [%.0f s]\n", done, total, s);
-      });
+      tasks::ComputeDemoStats(seed, episodes, threads, TenthsProgress("demo-stats", wall0));
   std::printf("demonstration statistics, training seeds %llu..%llu (%d episodes per task):\n",
               static_cast<unsigned long long>(seed),
               static_cast<unsigned long long>(seed + static_cast<std::uint64_t>(episodes) - 1),
@@ -200,15 +209,7 @@ int CmdDemoQuality(const DemoQualityArgs& a) {
   o.threads = a.threads > 0 ? a.threads
                             : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const auto wall0 = std::chrono::steady_clock::now();
-  int last = -1;
-  const demo::StudyResult r = demo::RunStudy(o, [&](int done, int total) {
-    const int pct = 100 * done / total;
-    if (pct / 10 == last / 10 && done != total) return;
-    last = pct;
-    const double s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    std::fprintf(stderr, "demo-quality: %d/%d demonstrations [%.0f s]\n", done, total, s);
-  });
+  const demo::StudyResult r = demo::RunStudy(o, TenthsProgress("demo-quality", wall0));
   json j = r.summary;
   j["wall_seconds"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
