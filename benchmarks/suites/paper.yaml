@@ -55,13 +55,18 @@ rows:
     policy: ref-width-release
     label: encoder
   # The modality-free policies with their one constant chosen on training seeds 800000+ (never an
-  # evaluation seed): the midpoint of the tested values that reach the best training success.
-  #   omniumi bench --suite paper --only nested_cup_release/ref-no-tactile --seed 800000 \
+  # evaluation seed): the midpoint of the longest run of tested values at the best training
+  # success, which each sweep's sweep.md prints ("Best for ...: midpoint ...").
+  # (run on the ci suite, whose one row of each policy is unlabelled: a sweep over rows of one
+  # policy that differ only in their labels finds no curve, so sweep.md would be missing)
+  #   omniumi bench --suite ci --only nested_cup_release/ref-no-tactile --seed 800000 \
   #     --episodes 20 --sweep opening_m=0.003,0.0035,...,0.0065,0.007,0.008,0.009,0.01,0.012,0.015,0.02
-  #   -> 100 % from 6 mm to 20 mm (55 % at 5, 95 % at 5.5): 13 mm
-  #   omniumi bench --suite paper --only whiteboard_erase/ref-no-wrench --seed 800000 \
+  #   -> "Best for ref-no-tactile: 100 % from 0.006 to 0.02 (9 values); midpoint 0.013"
+  #      (55 % at 5 mm, 95 % at 5.5; rerun 2026-12-22, the same counts as when it was chosen)
+  #   omniumi bench --suite ci --only whiteboard_erase/ref-no-wrench --seed 800000 \
   #     --episodes 10 --sweep press_depth_m=0.0013,0.003,0.005,0.007,0.009,0.012,0.015,0.02
-  #   -> 100 % from 5 mm to 12 mm (50 % at 3, 90 % at 15, 0 % at 20): 8.5 mm
+  #   -> "Best for ref-no-wrench: 100 % from 0.005 to 0.012 (4 values); midpoint 0.0085"
+  #      (50 % at 3 mm, 90 % at 15, 0 % at 20)
   - task: nested_cup_release
     policy: ref-no-tactile
     label: opening from training seeds

@@ -1,5 +1,6 @@
 #include "bench/sweep.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -21,6 +22,30 @@ std::string Number(double v) {
 }
 
 }  // namespace
+
+BestRun BestRunOf(const Sweep& sweep) {
+  BestRun best;
+  const auto rate = [](const Sweep::Point& p) {
+    return p.episodes > 0 ? static_cast<double>(p.successes) / p.episodes : 0.0;
+  };
+  for (const auto& p : sweep.points) best.rate = std::max(best.rate, rate(p));
+  for (std::size_t i = 0; i < sweep.points.size();) {
+    if (rate(sweep.points[i]) != best.rate) {
+      ++i;
+      continue;
+    }
+    std::size_t j = i;
+    while (j + 1 < sweep.points.size() && rate(sweep.points[j + 1]) == best.rate) ++j;
+    if (static_cast<int>(j - i + 1) > best.values) {
+      best.values = static_cast<int>(j - i + 1);
+      best.lo = sweep.points[i].value;
+      best.hi = sweep.points[j].value;
+      best.midpoint = 0.5 * (best.lo + best.hi);
+    }
+    i = j + 1;
+  }
+  return best;
+}
 
 std::string SweepMarkdown(const nlohmann::json& summary) {
   const auto sweeps = FindSweeps(summary);
@@ -55,6 +80,14 @@ std::string SweepMarkdown(const nlohmann::json& summary) {
       os << '\n';
     }
     os << '\n';
+    for (const auto* sw : cols) {
+      const BestRun b = BestRunOf(*sw);
+      if (b.values == 0) continue;
+      os << "Best for " << sw->policy << ": " << Number(100.0 * b.rate) << " % from "
+         << Number(b.lo) << " to " << Number(b.hi) << " (" << b.values
+         << (b.values == 1 ? " value" : " values") << "); midpoint " << Number(b.midpoint) << ".\n";
+    }
+    os << '\n';
   }
   return os.str();
 }
@@ -76,8 +109,17 @@ nlohmann::json SweepJson(const nlohmann::json& summary) {
            {"success_rate", p.episodes > 0 ? static_cast<double>(p.successes) / p.episodes : 0.0},
            {"ci95", {ci.first, ci.second}}});
     }
-    out["sweeps"].push_back(
-        {{"task", sw.task}, {"policy", sw.policy}, {"key", sw.key}, {"points", pts}});
+    const BestRun b = BestRunOf(sw);
+    out["sweeps"].push_back({{"task", sw.task},
+                             {"policy", sw.policy},
+                             {"key", sw.key},
+                             {"points", pts},
+                             {"best",
+                              {{"lo", b.lo},
+                               {"hi", b.hi},
+                               {"midpoint", b.midpoint},
+                               {"success_rate", b.rate},
+                               {"values", b.values}}}});
   }
   return out;
 }

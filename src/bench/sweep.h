@@ -11,6 +11,19 @@
 
 namespace omniumi::bench {
 
+struct Sweep;
+
+// Where a sweep reaches its best success rate: the longest run of neighbouring values (in value
+// order) all at that rate (the first such run on a tie), and its midpoint. This is how a
+// modality-free policy's constant is chosen on training seeds (README "Each modality-free
+// policy's one constant"); sweep.md and sweep.json carry it for every sweep.
+struct BestRun {
+  double lo = 0.0, hi = 0.0, midpoint = 0.0;
+  double rate = 0.0;  // the best success rate
+  int values = 0;     // how many swept values the run holds
+};
+BestRun BestRunOf(const Sweep& sweep);
+
 // "" when the summary holds no sweep.
 std::string SweepMarkdown(const nlohmann::json& summary);
 // {"format": "omniumi.bench.sweep/1", "sweeps": [...]}; "sweeps" empty when there is none.
