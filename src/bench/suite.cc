@@ -276,6 +276,8 @@ void ApplySweeps(Suite* suite, const std::vector<SweepAxis>& axes, const std::st
       std::string added;
       for (std::size_t i = 0; i < mine.size(); ++i) {
         const std::string kv = mine[i]->key + "=" + mine[i]->values[idx[i]];
+        // The swept value replaces the row's own setting of the key.
+        std::erase_if(x.params, [&](const std::string& p) { return KeyOf(p) == mine[i]->key; });
         x.params.push_back(kv);
         added += (added.empty() ? "" : " ") + kv;
       }

@@ -123,6 +123,32 @@ TEST(HtmlReport, HoldsTheTablesGateStripsAndPlots) {
       << gaps.substr(gaps.find("id=\"gaps\""), 800);
 }
 
+// A labelled row and an unlabelled one of the same policy, swept over the same key (bench
+// --sweep labels each made row "LABEL KEY=v"), are two curves; hand-written rows whose labels
+// differ are still one.
+TEST(HtmlReport, SweptRowsOfOnePolicyWithDifferentLabelsAreSeparateCurves) {
+  Suite s = Rows({{"ref-no-tactile", {"opening_m=0.004"}},
+                  {"ref-no-tactile", {"opening_m=0.006"}},
+                  {"ref-no-tactile", {"opening_m=0.004"}},
+                  {"ref-no-tactile", {"opening_m=0.006"}}},
+                 4);
+  s.rows[2].label = "wide opening_m=0.004";
+  s.rows[3].label = "wide opening_m=0.006";
+  const auto sweeps = FindSweeps(Summarize(s, Records(s, {1, 4, 2, 3})));
+  ASSERT_EQ(sweeps.size(), 2u);
+  EXPECT_EQ(sweeps[0].policy, "ref-no-tactile");
+  EXPECT_EQ(sweeps[1].policy, "ref-no-tactile [wide]");
+  EXPECT_EQ(sweeps[0].points[0].successes, 1);
+  EXPECT_EQ(sweeps[1].points[1].successes, 3);
+  Suite hand =
+      Rows({{"ref-tactile", {"drop_delay_s=0.1"}}, {"ref-tactile", {"drop_delay_s=0.3"}}}, 4);
+  hand.rows[0].label = "soft";
+  hand.rows[1].label = "hard";
+  const auto one = FindSweeps(Summarize(hand, Records(hand, {4, 2})));
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].policy, "ref-tactile");
+}
+
 TEST(HtmlReport, FindsSweepsOnlyWhereOneNumericParameterVaries) {
   const Suite s = Rows({{"ref-tactile", {"drop_delay_s=0.1"}},
                         {"ref-tactile", {"drop_delay_s=0.3"}},

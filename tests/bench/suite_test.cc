@@ -224,6 +224,18 @@ TEST(Sweep, EveryRowWithTheKeyRunsAtEveryValueOnTheSameSeeds) {
   // The gains reach the row's episodes on top of the suite's gains file.
   EXPECT_EQ(RowGains(s, s.rows[1]), "virtual_target:\n  k_max: 2500\n");
   EXPECT_EQ(RowGains(s, s.rows[1]).find("k_min"), std::string::npos);
+  // The swept value replaces a row's own setting of the key (the paper suite's labelled
+  // ref-no-tactile row sets opening_m=0.013).
+  {
+    Suite t = LoadSuite("paper");
+    SuiteOverrides o13;
+    o13.only = "nested_cup_release/ref-no-tactile[opening";
+    o13.sweeps = {"opening_m=0.004,0.006"};
+    ApplyOverrides(&t, o13);
+    ASSERT_EQ(t.rows.size(), 2u);
+    EXPECT_EQ(t.rows[0].params, (std::vector<std::string>{"opening_m=0.004"}));
+    EXPECT_EQ(t.rows[0].label, "opening from training seeds opening_m=0.004");
+  }
   // A device parameter (the gains file's twin section) is a sweep key as well: pad softness,
   // sensor noise (sim/twin_params.h), nested as the gains parser reads it.
   {
