@@ -1,5 +1,6 @@
 #include "apps/demo_cmds.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -145,9 +146,18 @@ int CmdDemoStats(const DemoStatsArgs& a) {
     std::printf("  %-26s %7.3f mm  (range %.3f..%.3f, %d episodes of %s)\n", s.key.c_str(),
                 1e3 * s.value, 1e3 * s.lo, 1e3 * s.hi, s.episodes, s.policy.c_str());
     if (committed) {
-      const double c = committed->Get(s.key);
-      if (std::abs(c - s.value) > 1e-9) {
-        std::printf("    differs from %s: %.6f mm\n", a.check.c_str(), 1e3 * c);
+      // The file's nine digits: value, range and episode count as the command writes them.
+      const auto& stat = committed->stats;
+      const auto c = std::find_if(stat.begin(), stat.end(),
+                                  [&](const tasks::DemoStatistic& x) { return x.key == s.key; });
+      const auto off = [](double x, double y) { return std::abs(x - y) > 1e-9; };
+      if (c == stat.end() || off(c->value, s.value) || off(c->lo, s.lo) || off(c->hi, s.hi) ||
+          c->episodes != s.episodes) {
+        if (c == stat.end())
+          std::printf("    missing from %s\n", a.check.c_str());
+        else
+          std::printf("    differs from %s: %.6f mm (range %.6f..%.6f, %d episodes)\n",
+                      a.check.c_str(), 1e3 * c->value, 1e3 * c->lo, 1e3 * c->hi, c->episodes);
         ++differ;
       }
     }
