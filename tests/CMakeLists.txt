@@ -30,10 +30,13 @@ omniumi_test(sim_test
                      sim/gains_test.cc sim/twin_params_test.cc sim/film_test.cc
              DEPS omniumi_sim omniumi_urdfdom omniumi::opencv_imgcodecs LABEL integration)
 target_compile_definitions(sim_test PRIVATE OMNIUMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(sim_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 omniumi_test(gl_context_test SOURCES sim/gl_context_test.cc DEPS omniumi_sim LABEL integration
              NO_LEAK_CHECK)
 omniumi_test(film_video_test SOURCES sim/film_video_test.cc DEPS omniumi_sim LABEL integration
              NO_LEAK_CHECK)
+target_include_directories(gl_context_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(film_video_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 omniumi_test(tasks_unit_test SOURCES tasks/metrics_test.cc tasks/ink_test.cc tasks/action_noise_test.cc
              tasks/ref_policies_test.cc DEPS omniumi_tasks
              LABEL unit)

@@ -9,6 +9,7 @@ namespace {
 
 thread_local std::string tls_source = "mujoco";
 thread_local WarningReport tls_warnings;
+thread_local WarningTally tls_tally;
 
 void OnError(const char* msg) {
   // MuJoCo is C compiled with unwind tables on Debian's x86-64/arm64 toolchains, so throwing
@@ -19,6 +20,8 @@ void OnError(const char* msg) {
 void OnWarning(const char* msg) {
   ++tls_warnings.count;
   tls_warnings.last = tls_source + ": " + msg;
+  ++tls_tally.total;
+  tls_tally.last = tls_warnings.last;
 }
 
 }  // namespace
@@ -38,6 +41,8 @@ ScopedMujocoContext::ScopedMujocoContext(std::string source) : previous_(std::mo
 ScopedMujocoContext::~ScopedMujocoContext() { tls_source = std::move(previous_); }
 
 const WarningReport& PeekMujocoWarnings() { return tls_warnings; }
+
+const WarningTally& MujocoWarningTally() { return tls_tally; }
 
 WarningReport TakeMujocoWarnings() {
   WarningReport r = std::move(tls_warnings);

@@ -38,5 +38,12 @@ struct WarningReport {
 WarningReport TakeMujocoWarnings();
 // The same, left in place (for a check that must not swallow what a later report shows).
 const WarningReport& PeekMujocoWarnings();
+// Every warning raised on this thread since it started, never reset by TakeMujocoWarnings (the
+// tests' fixture compares it before and after each test).
+struct WarningTally {
+  long total = 0;
+  std::string last;  // "source: message" of the last one
+};
+const WarningTally& MujocoWarningTally();
 
 }  // namespace omniumi::sim

@@ -6,6 +6,7 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include "common/mujoco_test.h"
 #include "control/kinematics.h"
 #include "control/robot_model.h"
 #include "core/rng.h"
@@ -19,7 +20,7 @@ namespace {
 const std::string kUrdf = std::string(OMNIUMI_SOURCE_DIR) + "/models/arm/fr3.urdf";
 const std::string kScene = std::string(OMNIUMI_SOURCE_DIR) + "/scenes/arm_home.xml";
 
-class ArmModel : public ::testing::Test {
+class ArmModel : public testing::MujocoTest {
  protected:
   ArmModel()
       : m_(LoadModel(kScene)),

@@ -14,6 +14,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "common/mujoco_test.h"
 #include "core/status.h"
 #include "sensors/fisheye.h"
 #include "sim/camera_rig.h"
@@ -78,7 +79,9 @@ std::string SphereScene(double radius) {
   return xml.str();
 }
 
-TEST(FisheyeCamera, SpheresLandWhereOpenCvProjectsThem) {
+class FisheyeCamera : public testing::MujocoTest {};
+
+TEST_F(FisheyeCamera, SpheresLandWhereOpenCvProjectsThem) {
   InstallMujocoHandlers();
   const auto m = LoadModelFromString(SphereScene(0.015), "spheres.xml");
   auto d = MakeData(m.get());
@@ -146,7 +149,9 @@ struct DepthRig {
   Renderer renderer;
 };
 
-TEST(DepthCamera, MatchesMjRayWithinOneCentimetreAtOneMetre) {
+class DepthCameraTest : public testing::MujocoTest {};
+
+TEST_F(DepthCameraTest, MatchesMjRayWithinOneCentimetreAtOneMetre) {
   DepthRig rig;
   const ModelPtr& m = rig.m;
   const DataPtr& d = rig.d;
@@ -189,7 +194,7 @@ TEST(DepthCamera, MatchesMjRayWithinOneCentimetreAtOneMetre) {
   std::printf("depth vs mj_ray: %d pixels, worst error %.2f mm\n", checked, 1e3 * worst);
 }
 
-TEST(DepthCamera, NoiseGrowsWithDistanceAndIsSeeded) {
+TEST_F(DepthCameraTest, NoiseGrowsWithDistanceAndIsSeeded) {
   DepthRig rig;
   const DataPtr& d = rig.d;
   Renderer& renderer = rig.renderer;
@@ -218,7 +223,9 @@ TEST(DepthCamera, NoiseGrowsWithDistanceAndIsSeeded) {
   EXPECT_LT(rms_a, 0.008);
 }
 
-TEST(Renderer, UnavailableBackendIsAClearError) {
+class RendererTest : public testing::MujocoTest {};
+
+TEST_F(RendererTest, UnavailableBackendIsAClearError) {
   ::setenv("OMNIUMI_EGL_LIBRARY", "/nonexistent/libEGL.so.1", 1);
   const auto m = LoadModelFromString(kDepthScene, "depth.xml");
   try {
@@ -230,7 +237,7 @@ TEST(Renderer, UnavailableBackendIsAClearError) {
   EXPECT_THROW(ParseGlBackend("vulkan"), core::UserError);
 }
 
-TEST(Renderer, SizesAboveTheOffscreenBufferAreClearErrors) {
+TEST_F(RendererTest, SizesAboveTheOffscreenBufferAreClearErrors) {
   const auto m = LoadModelFromString(kDepthScene, "depth.xml");
   auto d = MakeData(m.get());
   mj_forward(m.get(), d.get());
@@ -252,7 +259,9 @@ TEST(Renderer, SizesAboveTheOffscreenBufferAreClearErrors) {
                core::UserError);
 }
 
-TEST(CameraRig, RendersAtTheCameraRatesNotPerPhysicsStep) {
+class CameraRigTest : public testing::MujocoTest {};
+
+TEST_F(CameraRigTest, RendersAtTheCameraRatesNotPerPhysicsStep) {
   const auto m = LoadModelFromString(kDepthScene, "depth.xml");
   auto d = MakeData(m.get());
   Loop loop(m.get(), d.get());
@@ -272,7 +281,7 @@ TEST(CameraRig, RendersAtTheCameraRatesNotPerPhysicsStep) {
 // Frames rendered when read equal frames rendered at their ticks, bit for bit, on both cameras:
 // the whiteboard scene moving, its ink texture repainted while frames are pending, pixels read
 // at a few ticks only.
-TEST(CameraRig, FramesRenderedWhenReadEqualThoseRenderedAtTheirTicks) {
+TEST_F(CameraRigTest, FramesRenderedWhenReadEqualThoseRenderedAtTheirTicks) {
   const SceneConfig cfg = ResolveScene("whiteboard_erase");
   const SensorProfile profile = LoadSensorProfile(DefaultSensorProfilePath());
   struct Side {
@@ -338,7 +347,9 @@ TEST(CameraRig, FramesRenderedWhenReadEqualThoseRenderedAtTheirTicks) {
 
 // A renderer kept from another episode of the scene (its own randomisation, the ink painted)
 // draws what a new one does: the pool is invisible in the pixels.
-TEST(RendererPool, AKeptRendererDrawsWhatANewOneDoes) {
+class RendererPoolTest : public testing::MujocoTest {};
+
+TEST_F(RendererPoolTest, AKeptRendererDrawsWhatANewOneDoes) {
   const SceneConfig cfg = ResolveScene("whiteboard_erase");
   const SensorProfile profile = LoadSensorProfile(DefaultSensorProfilePath());
   Twin first(cfg, Twin::Options::WithSeed(1)), second(cfg, Twin::Options::WithSeed(2));

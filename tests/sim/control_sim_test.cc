@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/mujoco_test.h"
 #include "control/bilateral_gripper.h"
 #include "control/execution.h"
 #include "control/hybrid_impedance.h"
@@ -70,7 +71,9 @@ class ArmRig {
   int tcp_ = -1, table_ = -1;
 };
 
-TEST(ControlSim, UrdfTcpMatchesTheMjcfTcpSite) {
+class ControlSim : public testing::MujocoTest {};
+
+TEST_F(ControlSim, UrdfTcpMatchesTheMjcfTcpSite) {
   ArmRig rig;
   control::KinematicsData kin(rig.robot_);
   control::ForwardKinematics(rig.robot_, kin,
@@ -78,7 +81,7 @@ TEST(ControlSim, UrdfTcpMatchesTheMjcfTcpSite) {
   EXPECT_LT((kin.tip_pose.translation() - rig.Tcp()).norm(), 1e-9);
 }
 
-TEST(ControlSim, HybridImpedanceTracksAFigureEightAt0p1MetresPerSecond) {
+TEST_F(ControlSim, HybridImpedanceTracksAFigureEightAt0p1MetresPerSecond) {
   ArmRig rig;
   control::HybridImpedanceController::Spec spec;
   spec.rot_stiffness = Eigen::Vector3d::Constant(150.0);
@@ -128,7 +131,7 @@ TEST(ControlSim, HybridImpedanceTracksAFigureEightAt0p1MetresPerSecond) {
   EXPECT_EQ(DataWarningCount(rig.d_.get()), 0);
 }
 
-TEST(ControlSim, VirtualTargetPushOf8NewtonsGives8NewtonsOnTheTable) {
+TEST_F(ControlSim, VirtualTargetPushOf8NewtonsGives8NewtonsOnTheTable) {
   ArmRig rig;
   control::HybridImpedanceController::Spec spec;
   spec.rot_stiffness = Eigen::Vector3d::Constant(150.0);
@@ -178,7 +181,7 @@ TEST(ControlSim, VirtualTargetPushOf8NewtonsGives8NewtonsOnTheTable) {
 
 // The same 8 N virtual-target push through each execution path: the admittance path uses the
 // F/T wrench (tared before contact, rotated to the base frame) as f_ext.
-class ExecutionPaths : public ::testing::TestWithParam<control::ExecutionPath> {};
+class ExecutionPaths : public testing::MujocoTestWithParam<control::ExecutionPath> {};
 
 TEST_P(ExecutionPaths, VirtualTargetPushThroughEachPath) {
   ArmRig rig;
@@ -244,7 +247,9 @@ INSTANTIATE_TEST_SUITE_P(Paths, ExecutionPaths,
                            return std::string(control::ExecutionPathName(p.param));
                          });
 
-TEST(ExecutionPathNames, ParseAndReject) {
+class ExecutionPathNames : public testing::MujocoTest {};
+
+TEST_F(ExecutionPathNames, ParseAndReject) {
   EXPECT_EQ(control::ParseExecutionPath("admittance"), control::ExecutionPath::kAdmittance);
   EXPECT_THROW(control::ParseExecutionPath("force"), core::UserError);
 }
@@ -253,7 +258,7 @@ control::BilateralGripper::Spec BilateralSpec() {
   return LoadBilateralSpec(std::string(OMNIUMI_SOURCE_DIR) + "/models/gripper/bilateral.yaml");
 }
 
-TEST(ControlSim, BilateralSlaveTracksTheMasterWithin1mmInFreeMotion) {
+TEST_F(ControlSim, BilateralSlaveTracksTheMasterWithin1mmInFreeMotion) {
   BilateralRig rig(
       "handheld_free", BilateralSpec(),
       {0.5, 0.01, [](double t) { return 0.15 + 0.1 * std::sin(2 * std::numbers::pi * 0.25 * t); }});
@@ -269,7 +274,7 @@ TEST(ControlSim, BilateralSlaveTracksTheMasterWithin1mmInFreeMotion) {
   EXPECT_EQ(DataWarningCount(rig.data()), 0);
 }
 
-TEST(ControlSim, BilateralMasterRendersOneOverATimesTheSlaveTorqueOnARigidGrasp) {
+TEST_F(ControlSim, BilateralMasterRendersOneOverATimesTheSlaveTorqueOnARigidGrasp) {
   BilateralRig rig("handheld_block", BilateralSpec(),
                    {0.5, 0.01, [](double t) { return std::min(0.4, 0.1 * t); }});  // squeeze, hold
   double rendered = 0, slave = 0;
@@ -295,7 +300,7 @@ TEST(ControlSim, BilateralMasterRendersOneOverATimesTheSlaveTorqueOnARigidGrasp)
 // A fitted device's twin: section reaches the rig's slave gripper: a motor 1.5x as strong as the
 // driver believes squeezes the block harder for the same commands, and friction written into the
 // finger slides is in the model.
-TEST(ControlSim, BilateralRigRunsOnAFittedDevice) {
+TEST_F(ControlSim, BilateralRigRunsOnAFittedDevice) {
   const auto squeeze = [](const TwinParams* twin) {
     BilateralRig rig("handheld_block", BilateralSpec(),
                      {0.5, 0.01, [](double t) { return std::min(0.4, 0.1 * t); }}, twin);

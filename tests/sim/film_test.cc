@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/mujoco_test.h"
 #include "core/status.h"
 #include "sim/cameras.h"
 #include "sim/film.h"
@@ -118,9 +119,11 @@ void ExpectSamePixels(const std::string& camera) {
   EXPECT_GT(film->bytes(), 0u);
 }
 
-TEST(Film, ThirdPersonFramesEqualTheLiveOnes) { ExpectSamePixels("third"); }
+class FilmTest : public testing::MujocoTest {};
 
-TEST(Film, FisheyeFramesEqualTheLiveOnes) { ExpectSamePixels("fisheye"); }
+TEST_F(FilmTest, ThirdPersonFramesEqualTheLiveOnes) { ExpectSamePixels("third"); }
+
+TEST_F(FilmTest, FisheyeFramesEqualTheLiveOnes) { ExpectSamePixels("fisheye"); }
 
 }  // namespace
 }  // namespace omniumi::sim

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/mujoco_test.h"
 #include "core/status.h"
 #include "sim/film.h"
 #include "sim/scene.h"
@@ -20,7 +21,9 @@
 namespace omniumi::sim {
 namespace {
 
-TEST(Film, WritesAWebmVideoAtomically) {
+class FilmTest : public testing::MujocoTest {};
+
+TEST_F(FilmTest, WritesAWebmVideoAtomically) {
   Twin twin(ResolveScene("whiteboard_erase"), Twin::Options::WithSeed(3));
   mjData* d = twin.data();
   for (int i = 0; i < twin.model()->nv; ++i) d->qvel[i] = 0.3 * ((i % 3) - 1.0);

@@ -4,12 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include "common/mujoco_test.h"
 #include "core/status.h"
 
 namespace omniumi::sim {
 namespace {
 
-TEST(Gains, ParsesEverySectionAndRoundTrips) {
+class GainsTest : public testing::MujocoTest {};
+
+TEST_F(GainsTest, ParsesEverySectionAndRoundTrips) {
   const Gains g = ParseGains(
       "virtual_target: {k_min: 350, k_max: 2500, f_scale: 8, shape: linear}\n"
       "hybrid: {damping_ratio: 0.8, joint_stiffness: [1, 2, 3, 4, 5, 6, 7]}\n"
@@ -39,7 +42,7 @@ TEST(Gains, ParsesEverySectionAndRoundTrips) {
   EXPECT_EQ(b.kd, kd);
 }
 
-TEST(Gains, RejectsBadFilesNamingTheField) {
+TEST_F(GainsTest, RejectsBadFilesNamingTheField) {
   const auto expect = [](const std::string& text, const std::string& needle) {
     try {
       (void)ParseGains(text, "bad.yaml");

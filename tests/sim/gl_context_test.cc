@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
+#include "common/mujoco_test.h"
 #include "core/status.h"
 #include "hal/types.h"
 #include "sim/cameras.h"
@@ -41,7 +42,9 @@ std::pair<double, double> GrabStats(mjData* d, Renderer* renderer) {
   return {mean[0] + mean[1] + mean[2], sd[0]};
 }
 
-TEST(GlContext, EglRendersAndSurvivesTheLastContextGoing) {
+class GlContextTest : public testing::MujocoTest {};
+
+TEST_F(GlContextTest, EglRendersAndSurvivesTheLastContextGoing) {
   InstallMujocoHandlers();
   const auto m = LoadModelFromString(kScene, "scene.xml");
   auto d = MakeData(m.get());

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "common/mujoco_test.h"
 #include "core/status.h"
 #include "sim/model.h"
 
@@ -19,7 +20,9 @@ ModelPtr Pendulum() {
       "<actuator><motor joint='j' name='m'/></actuator></mujoco>");
 }
 
-TEST(Loop, TasksFireAtTheirRatesInStageOrder) {
+class LoopTest : public testing::MujocoTest {};
+
+TEST_F(LoopTest, TasksFireAtTheirRatesInStageOrder) {
   auto m = Pendulum();
   auto d = MakeData(m.get());
   Loop loop(m.get(), d.get());
@@ -53,7 +56,7 @@ TEST(Loop, TasksFireAtTheirRatesInStageOrder) {
   EXPECT_NEAR(d->time, 1.0, 1e-9);
 }
 
-TEST(Loop, RatesThatDoNotDivideThePhysicsRateKeepTheirLongRunRate) {
+TEST_F(LoopTest, RatesThatDoNotDivideThePhysicsRateKeepTheirLongRunRate) {
   auto m = Pendulum();
   auto d = MakeData(m.get());
   Loop loop(m.get(), d.get());
@@ -70,7 +73,7 @@ TEST(Loop, RatesThatDoNotDivideThePhysicsRateKeepTheirLongRunRate) {
   }
 }
 
-TEST(Loop, RatesOutsideTheRangeAreRejected) {
+TEST_F(LoopTest, RatesOutsideTheRangeAreRejected) {
   auto m = Pendulum();
   auto d = MakeData(m.get());
   Loop loop(m.get(), d.get());
@@ -79,7 +82,7 @@ TEST(Loop, RatesOutsideTheRangeAreRejected) {
   EXPECT_THROW(loop.Add("zero", Stage::kUpdate, 0.0, noop), core::UserError);
 }
 
-TEST(Loop, FaultsAreCountedWithTheFirstMessage) {
+TEST_F(LoopTest, FaultsAreCountedWithTheFirstMessage) {
   auto m = Pendulum();
   auto d = MakeData(m.get());
   Loop loop(m.get(), d.get());
@@ -91,7 +94,7 @@ TEST(Loop, FaultsAreCountedWithTheFirstMessage) {
   EXPECT_EQ(loop.first_fault(), "ctrl: non-finite state");
 }
 
-TEST(Loop, ControlWrittenBeforeTheStepActsInIt) {
+TEST_F(LoopTest, ControlWrittenBeforeTheStepActsInIt) {
   auto m = Pendulum();
   auto d = MakeData(m.get());
   Loop loop(m.get(), d.get());

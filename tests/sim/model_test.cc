@@ -4,12 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include "common/mujoco_test.h"
 #include "core/status.h"
 
 namespace omniumi::sim {
 namespace {
 
-TEST(Model, LoadsInlineMjcf) {
+class Model : public testing::MujocoTest {};
+
+TEST_F(Model, LoadsInlineMjcf) {
   const auto m = LoadModelFromString(
       "<mujoco><worldbody><body name='b'><freejoint/><geom "
       "size='0.1'/></body></worldbody></mujoco>");
@@ -22,7 +25,7 @@ TEST(Model, LoadsInlineMjcf) {
   EXPECT_THROW(RequireId(m.get(), mjOBJ_BODY, "nope", "inline"), core::UserError);
 }
 
-TEST(Model, MalformedMjcfIsAOneLineUserError) {
+TEST_F(Model, MalformedMjcfIsAOneLineUserError) {
   try {
     (void)LoadModelFromString("<mujoco><worldbody><body></worldbody></mujoco>", "broken.xml");
     FAIL();
@@ -33,7 +36,8 @@ TEST(Model, MalformedMjcfIsAOneLineUserError) {
   }
 }
 
-TEST(Model, ValuesMujocoCannotSimulateAreRefusedNamingThem) {
+TEST_F(Model, ValuesMujocoCannotSimulateAreRefusedNamingThem) {
+  AllowMujocoWarnings();  // MuJoCo warns about the NaN it is given
   for (const std::string ts : {"0", "-0.001", "nan", "inf"}) {
     try {
       (void)LoadModelFromString("<mujoco><option timestep='" + ts +
@@ -60,11 +64,12 @@ TEST(Model, ValuesMujocoCannotSimulateAreRefusedNamingThem) {
   }
 }
 
-TEST(Model, MissingFileIsAUserError) {
+TEST_F(Model, MissingFileIsAUserError) {
   EXPECT_THROW((void)LoadModel("/nonexistent/scene.xml"), core::UserError);
 }
 
-TEST(Model, InstabilityShowsInTheWarningCounters) {
+TEST_F(Model, InstabilityShowsInTheWarningCounters) {
+  AllowMujocoWarnings();  // the subject
   const auto m = LoadModelFromString(
       "<mujoco><option timestep='0.01'/><worldbody><body><joint type='slide' stiffness='1e12'/>"
       "<geom size='0.1' mass='0.001'/></body></worldbody></mujoco>");

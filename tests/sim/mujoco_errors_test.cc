@@ -4,10 +4,14 @@
 
 #include <mujoco/mujoco.h>
 
+#include "common/mujoco_test.h"
+
 namespace omniumi::sim {
 namespace {
 
-TEST(MujocoErrors, ErrorBecomesExceptionNamingTheModelFile) {
+class MujocoErrors : public testing::MujocoTest {};
+
+TEST_F(MujocoErrors, ErrorBecomesExceptionNamingTheModelFile) {
   InstallMujocoHandlers();
   ScopedMujocoContext ctx("scenes/some_scene.xml");
   try {
@@ -18,8 +22,10 @@ TEST(MujocoErrors, ErrorBecomesExceptionNamingTheModelFile) {
   }
 }
 
-TEST(MujocoErrors, WarningsAreCountedNotPrinted) {
+TEST_F(MujocoErrors, WarningsAreCountedNotPrinted) {
+  AllowMujocoWarnings();  // the subject
   InstallMujocoHandlers();
+  const long before = MujocoWarningTally().total;
   (void)TakeMujocoWarnings();
   {
     ScopedMujocoContext ctx("a.xml");
@@ -30,9 +36,12 @@ TEST(MujocoErrors, WarningsAreCountedNotPrinted) {
   EXPECT_EQ(r.count, 2);
   EXPECT_EQ(r.last, "a.xml: second");
   EXPECT_EQ(TakeMujocoWarnings().count, 0);
+  // The fixtures' tally is not reset by Take.
+  EXPECT_EQ(MujocoWarningTally().total, before + 2);
+  EXPECT_EQ(MujocoWarningTally().last, "a.xml: second");
 }
 
-TEST(MujocoErrors, ContextsNest) {
+TEST_F(MujocoErrors, ContextsNest) {
   InstallMujocoHandlers();
   ScopedMujocoContext outer("outer.xml");
   {

@@ -8,6 +8,7 @@
 
 #include <unistd.h>
 
+#include "common/mujoco_test.h"
 #include "core/status.h"
 #include "sim/scene.h"
 #include "sim/twin.h"
@@ -20,9 +21,10 @@ const std::string kScenes = std::string(OMNIUMI_SOURCE_DIR) + "/scenes/";
 
 // Writes a variant of scenes/arm_home.yaml into the scenes folder's temp copy (relative paths
 // keep resolving) and returns the error message of loading it.
-class BadSceneConfig : public ::testing::Test {
+class BadSceneConfig : public testing::MujocoTest {
  protected:
   void SetUp() override {
+    MujocoTest::SetUp();
     dir_ = fs::path(::testing::TempDir()) / ("scene_cfg_" + std::to_string(::getpid()));
     fs::create_directories(dir_ / "scenes");
     fs::create_directories(dir_ / "models");
@@ -33,7 +35,10 @@ class BadSceneConfig : public ::testing::Test {
     std::ifstream in(kScenes + "arm_home.yaml");
     base_.assign(std::istreambuf_iterator<char>(in), {});
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override {
+    fs::remove_all(dir_);
+    MujocoTest::TearDown();
+  }
   std::string ErrorOf(const std::string& yaml) {
     const std::string path = (dir_ / "scenes" / "variant.yaml").string();
     std::ofstream(path) << yaml;
@@ -121,7 +126,9 @@ TEST_F(BadSceneConfig, GripperTransmissionMustMatchTheMjcf) {
   EXPECT_NE(msg.find("does not match the MJCF motor gear"), std::string::npos) << msg;
 }
 
-TEST(SceneLookup, UnknownNameListsTheAvailableScenes) {
+class SceneLookup : public testing::MujocoTest {};
+
+TEST_F(SceneLookup, UnknownNameListsTheAvailableScenes) {
   try {
     (void)ResolveScene("arm_hmoe");
     FAIL();
@@ -139,7 +146,9 @@ TEST(SceneLookup, UnknownNameListsTheAvailableScenes) {
 namespace omniumi::sim {
 namespace {
 
-TEST(BilateralConfig, LoadsTheShippedFileAndRejectsTypos) {
+class BilateralConfig : public testing::MujocoTest {};
+
+TEST_F(BilateralConfig, LoadsTheShippedFileAndRejectsTypos) {
   const std::string path = std::string(OMNIUMI_SOURCE_DIR) + "/models/gripper/bilateral.yaml";
   const auto spec = LoadBilateralSpec(path);
   EXPECT_DOUBLE_EQ(spec.a, 5.0);

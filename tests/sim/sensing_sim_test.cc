@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include "common/mujoco_test.h"
 #include "core/status.h"
 #include "sensors/grasp_force.h"
 #include "sim/ft_calibration.h"
@@ -18,7 +19,9 @@
 namespace omniumi::sim {
 namespace {
 
-TEST(FtCalibration, ReproducesThePapersGravityCompensationResult) {
+class FtCalibration : public testing::MujocoTest {};
+
+TEST_F(FtCalibration, ReproducesThePapersGravityCompensationResult) {
   const FtCalibrationResult r = RunFtCalibration({});
   std::printf(
       "raw spread [%.2f %.2f %.2f] N, compensated [%.3f %.3f %.3f] N, mass %.4f / %.4f kg\n",
@@ -34,7 +37,7 @@ TEST(FtCalibration, ReproducesThePapersGravityCompensationResult) {
   EXPECT_NEAR(r.truth.mass, 0.646, 1e-9);
 }
 
-TEST(FtCalibration, SameSeedSameResultOtherSeedOtherBias) {
+TEST_F(FtCalibration, SameSeedSameResultOtherSeedOtherBias) {
   FtCalibrationOptions o;
   o.poses = 6;
   o.seconds_per_pose = 0.2;
@@ -47,7 +50,9 @@ TEST(FtCalibration, SameSeedSameResultOtherSeedOtherBias) {
   EXPECT_THROW(RunFtCalibration(o), core::UserError);
 }
 
-TEST(SensorProfile, ValidationNamesTheField) {
+class SensorProfileTest : public testing::MujocoTest {};
+
+TEST_F(SensorProfileTest, ValidationNamesTheField) {
   const std::string src = DefaultSensorProfilePath();
   std::ifstream in(src);
   const std::string text((std::istreambuf_iterator<char>(in)), {});
@@ -126,7 +131,9 @@ struct BlockRig {
   MujocoGripper gripper;
 };
 
-TEST(GraspForce, MotorCurrentEstimateWithin10PercentOfTheTrueNormalForce) {
+class GraspForce : public testing::MujocoTest {};
+
+TEST_F(GraspForce, MotorCurrentEstimateWithin10PercentOfTheTrueNormalForce) {
   BlockRig rig;
   ModelPtr& m = rig.m;
   DataPtr& d = rig.d;
@@ -170,7 +177,9 @@ TEST(GraspForce, MotorCurrentEstimateWithin10PercentOfTheTrueNormalForce) {
 namespace omniumi::sim {
 namespace {
 
-TEST(Tactile, MarkerNormRisesMonotonicallyWithTheSqueezeOnARigidBlock) {
+class Tactile : public testing::MujocoTest {};
+
+TEST_F(Tactile, MarkerNormRisesMonotonicallyWithTheSqueezeOnARigidBlock) {
   BlockRig rig;
   ModelPtr& m = rig.m;
   DataPtr& d = rig.d;
@@ -241,7 +250,9 @@ FrameRun RunFrames(double drop, std::uint64_t seed, const TwinParams& device = {
   return run;
 }
 
-TEST(ObservationFrames, LatestSampleOfEachModalityWithItsAgeAtThePolicyRate) {
+class ObservationFrames : public testing::MujocoTest {};
+
+TEST_F(ObservationFrames, LatestSampleOfEachModalityWithItsAgeAtThePolicyRate) {
   const FrameRun run = RunFrames(0.0, 2);
   ASSERT_EQ(run.frames.size(), 30u);  // 10 Hz for 3 s
   const auto& last = run.frames.back();
@@ -272,7 +283,7 @@ TEST(ObservationFrames, LatestSampleOfEachModalityWithItsAgeAtThePolicyRate) {
   EXPECT_LT(last.tcp_relative.translation().norm(), 0.01);
 }
 
-TEST(ObservationFrames, DropsAreToleratedAndReported) {
+TEST_F(ObservationFrames, DropsAreToleratedAndReported) {
   const FrameRun run = RunFrames(0.2, 2);
   const auto& last = run.frames.back();
   const auto& w = last.status[sensors::kWrench];
@@ -287,7 +298,7 @@ TEST(ObservationFrames, DropsAreToleratedAndReported) {
 
 // A fitted device's gel and marker noise (twin: tactile) reach the frames: a gel twice as stiff
 // halves every marker offset, and noisy markers read their noise before the pads touch.
-TEST(ObservationFrames, TheDevicesGelAndMarkerNoiseReachTheTactileFrames) {
+TEST_F(ObservationFrames, TheDevicesGelAndMarkerNoiseReachTheTactileFrames) {
   const FrameRun nominal = RunFrames(0.0, 2);
   TwinParams stiff;
   stiff.values["tactile.youngs_modulus_Pa"] = 6e5;  // the profile's 3e5 doubled
@@ -311,7 +322,7 @@ TEST(ObservationFrames, TheDevicesGelAndMarkerNoiseReachTheTactileFrames) {
   EXPECT_EQ(nominal.frames.back().wrench, n.frames.back().wrench);  // other streams untouched
 }
 
-TEST(ObservationFrames, SameSeedSameFrames) {
+TEST_F(ObservationFrames, SameSeedSameFrames) {
   const FrameRun a = RunFrames(0.1, 5), b = RunFrames(0.1, 5);
   ASSERT_EQ(a.frames.size(), b.frames.size());
   for (size_t i = 0; i < a.frames.size(); ++i) {
@@ -330,7 +341,9 @@ TEST(ObservationFrames, SameSeedSameFrames) {
 namespace omniumi::sim {
 namespace {
 
-TEST(TactileEmbedding, ShippedEncoderLoadsAndEncodesRecordedFields) {
+class TactileEmbedding : public testing::MujocoTest {};
+
+TEST_F(TactileEmbedding, ShippedEncoderLoadsAndEncodesRecordedFields) {
   const auto pca = sensors::TactilePca::Load(DataDir() + "/models/sensors/tactile_pca.txt");
   EXPECT_EQ(pca.dims(), 16);
   // A fresh recording (other seed) is encoded and decoded with most of its variance kept.

@@ -6,6 +6,7 @@
 
 #include <fstream>
 
+#include "common/mujoco_test.h"
 #include "core/status.h"
 #include "sim/gains.h"
 #include "sim/model.h"
@@ -24,7 +25,9 @@ std::string Error(const std::string& yaml) {
   return "";
 }
 
-TEST(TwinParams, ParsesTheSectionAndRoundTrips) {
+class TwinParamsTest : public testing::MujocoTest {};
+
+TEST_F(TwinParamsTest, ParsesTheSectionAndRoundTrips) {
   const Gains g = ParseGains(
       "twin:\n  gripper: {k_tau: 0.25, coulomb_N: 0.12}\n  pad: {friction: 0.6}\n"
       "  ft: {bias_fz_N: -1.5, noise_force_N: 0.04}\n  motor_current: {noise_A: 0.02}\n",
@@ -38,7 +41,7 @@ TEST(TwinParams, ParsesTheSectionAndRoundTrips) {
   EXPECT_EQ(GainsToYaml(back), GainsToYaml(g));
 }
 
-TEST(TwinParams, RejectsBadSectionsNamingTheField) {
+TEST_F(TwinParamsTest, RejectsBadSectionsNamingTheField) {
   EXPECT_NE(Error("twin: {gripper: {k_tau: 0.2, ktau: 1}}").find("twin.gripper.ktau: unknown key"),
             std::string::npos);
   EXPECT_NE(Error("twin: {gripper: {coulomb_N: -0.1}}").find("twin.gripper.coulomb_N: value"),
@@ -49,7 +52,7 @@ TEST(TwinParams, RejectsBadSectionsNamingTheField) {
   EXPECT_THROW((void)TwinParam("gripper.mass", "x"), core::UserError);
 }
 
-TEST(TwinParams, WritesTheModelAndTheProfile) {
+TEST_F(TwinParamsTest, WritesTheModelAndTheProfile) {
   const SceneConfig cfg = ResolveScene("calib_bench");
   ModelPtr m = LoadModel(cfg.mjcf_path);
   const SensorProfile profile = LoadSensorProfile(DefaultSensorProfilePath());
@@ -105,7 +108,7 @@ TEST(TwinParams, WritesTheModelAndTheProfile) {
 
 // The motor's own constant moves the fingers; the driver keeps the file's (the twin's position
 // loop converts torque to current with it), so a stronger motor closes faster.
-TEST(TwinParams, MotorConstantActsOnThePlantOnly) {
+TEST_F(TwinParamsTest, MotorConstantActsOnThePlantOnly) {
   const SceneConfig cfg = ResolveScene("calib_bench");
   const auto width_after = [&](const Gains* g) {
     Twin::Options o = Twin::Options::WithSeed(0);

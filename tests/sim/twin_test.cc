@@ -6,22 +6,24 @@
 #include <cmath>
 #include <vector>
 
+#include "common/mujoco_test.h"
 #include "sim/scene.h"
 
 namespace omniumi::sim {
 namespace {
 
-TEST(Twin, ArmHomeHoldsTheFlangeWithin2mmFor5s) {
+class TwinTest : public testing::MujocoTest {};
+
+TEST_F(TwinTest, ArmHomeHoldsTheFlangeWithin2mmFor5s) {
   Twin twin(ResolveScene("arm_home"), Twin::Options::WithSeed(0));
   const Eigen::Vector3d p0 = twin.FlangePose()->translation();
   double worst = 0.0;
   twin.Run(5.0, [&] { worst = std::max(worst, (twin.FlangePose()->translation() - p0).norm()); });
   EXPECT_LT(worst, 2e-3);
-  EXPECT_EQ(twin.warning_count(), 0) << twin.warning_summary();
   EXPECT_EQ(twin.loop().faults(), 0) << twin.loop().first_fault();
 }
 
-TEST(Twin, SoftGainsStillHoldBecauseGravityComesFromTheUrdfModel) {
+TEST_F(TwinTest, SoftGainsStillHoldBecauseGravityComesFromTheUrdfModel) {
   // With 10x softer gains an uncompensated 1 kg-class error would sag by centimetres: the hold
   // comes from the URDF gravity model (arm + lumped tool payload), not from stiff gains.
   SceneConfig cfg = ResolveScene("arm_home");
@@ -33,7 +35,7 @@ TEST(Twin, SoftGainsStillHoldBecauseGravityComesFromTheUrdfModel) {
   EXPECT_LT((twin.FlangePose()->translation() - p0).norm(), 2e-3);
 }
 
-TEST(Twin, HandheldFreeMovesWithoutWarningsAndCyclesTheGripper) {
+TEST_F(TwinTest, HandheldFreeMovesWithoutWarningsAndCyclesTheGripper) {
   Twin twin(ResolveScene("handheld_free"), Twin::Options::WithSeed(3));
   const int handle = RequireId(twin.model(), mjOBJ_BODY, "handle", "test");
   const int tendon = RequireId(twin.model(), mjOBJ_TENDON, "gripper_travel", "test");
@@ -46,7 +48,6 @@ TEST(Twin, HandheldFreeMovesWithoutWarningsAndCyclesTheGripper) {
       max_travel = std::max(max_travel, twin.data()->ten_length[tendon]);
     }
   });
-  EXPECT_EQ(twin.warning_count(), 0) << twin.warning_summary();
   EXPECT_GT(moved, 0.005);
   EXPECT_LT(moved, 0.2);
   // width cycles 0.07 <-> 0.03 m: travel (0.076 - width) reaches ~0.006 and ~0.046.
@@ -57,7 +58,7 @@ TEST(Twin, HandheldFreeMovesWithoutWarningsAndCyclesTheGripper) {
 // An encoder glitch (1 rad of false counts) never reaches the position loop: the twin's
 // gripper reading stays near the truth, and the current it commands stays finite and within the
 // driver's limit. Without the monitor the reading would be off by the whole glitch.
-TEST(Twin, GripperEncoderGlitchesNeverReachThePositionLoop) {
+TEST_F(TwinTest, GripperEncoderGlitchesNeverReachThePositionLoop) {
   const SceneConfig cfg = ResolveScene("handheld_free");
   Twin twin(cfg, Twin::Options::WithSeed(3));
   GripperFaultProfile p;
@@ -84,7 +85,6 @@ TEST(Twin, GripperEncoderGlitchesNeverReachThePositionLoop) {
   // Carried forward by the velocity readings, a flagged reading stays near the truth.
   EXPECT_LT(worst, 0.1);
   EXPECT_LE(worst_ctrl, cfg.gripper->params.k_tau * cfg.gripper->params.max_current + 1e-9);
-  EXPECT_EQ(twin.warning_count(), 0) << twin.warning_summary();
 }
 
 std::vector<std::uint64_t> Trajectory(const std::string& scene, std::uint64_t seed) {
@@ -94,7 +94,7 @@ std::vector<std::uint64_t> Trajectory(const std::string& scene, std::uint64_t se
   return hashes;
 }
 
-TEST(Twin, SameSceneAndSeedGiveBitwiseIdenticalTrajectories) {
+TEST_F(TwinTest, SameSceneAndSeedGiveBitwiseIdenticalTrajectories) {
   for (const std::string scene : {"handheld_free", "arm_home"}) {
     const auto a = Trajectory(scene, 17);
     const auto b = Trajectory(scene, 17);
@@ -103,11 +103,11 @@ TEST(Twin, SameSceneAndSeedGiveBitwiseIdenticalTrajectories) {
   }
 }
 
-TEST(Twin, TheSeedMatters) {
+TEST_F(TwinTest, TheSeedMatters) {
   EXPECT_NE(Trajectory("handheld_free", 17).back(), Trajectory("handheld_free", 18).back());
 }
 
-class EveryScene : public ::testing::TestWithParam<std::string> {};
+class EveryScene : public testing::MujocoTestWithParam<std::string> {};
 
 TEST_P(EveryScene, LoadsAndStaysStableFor10sWithoutWarnings) {
   Twin twin(ResolveScene(GetParam()), Twin::Options::WithSeed(1));
@@ -141,7 +141,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, EveryScene, ::testing::ValuesIn(SceneNames()));
 namespace omniumi::sim {
 namespace {
 
-TEST(Twin, ForceTorqueSensorCarriesTheGripperWeightInBothScenes) {
+TEST_F(TwinTest, ForceTorqueSensorCarriesTheGripperWeightInBothScenes) {
   for (const std::string scene : {"arm_home", "handheld_free"}) {
     SceneConfig cfg = ResolveScene(scene);
     cfg.hand.reset();  // hold still
@@ -161,7 +161,7 @@ TEST(Twin, ForceTorqueSensorCarriesTheGripperWeightInBothScenes) {
 namespace omniumi::sim {
 namespace {
 
-class ArmControllers : public ::testing::TestWithParam<std::string> {};
+class ArmControllers : public testing::MujocoTestWithParam<std::string> {};
 
 TEST_P(ArmControllers, EveryExecutionPathHoldsArmHomeWithin2mm) {
   Twin::Options opt;
@@ -172,13 +172,14 @@ TEST_P(ArmControllers, EveryExecutionPathHoldsArmHomeWithin2mm) {
   twin.Run(5.0, [&] { worst = std::max(worst, (twin.FlangePose()->translation() - p0).norm()); });
   EXPECT_LT(worst, 2e-3) << GetParam();
   EXPECT_EQ(twin.loop().faults(), 0) << twin.loop().first_fault();
-  EXPECT_EQ(twin.warning_count(), 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Paths, ArmControllers,
                          ::testing::Values("joint", "hybrid", "cartesian", "admittance"));
 
-TEST(ArmControllersErrors, UnknownControllerIsAUserError) {
+class ArmControllersErrors : public testing::MujocoTest {};
+
+TEST_F(ArmControllersErrors, UnknownControllerIsAUserError) {
   Twin::Options opt;
   opt.controller = "force";
   EXPECT_THROW(Twin(ResolveScene("arm_home"), opt), core::UserError);
