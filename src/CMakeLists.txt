@@ -27,7 +27,7 @@ omniumi_library(omniumi_sim
   SOURCES sim/mujoco_errors.cc sim/model.cc sim/loop.cc sim/mujoco_hal.cc sim/scene.cc
           sim/scene_config.cc sim/twin.cc sim/sensor_models.cc
           sim/ft_calibration.cc sim/sensing.cc sim/tactile_fit.cc sim/gl_context.cc
-          sim/renderer.cc sim/cameras.cc sim/camera_rig.cc sim/video.cc sim/render_state.cc sim/physics_state.cc sim/film.cc sim/gains.cc sim/twin_params.cc sim/contacts.cc
+          sim/renderer.cc sim/cameras.cc sim/camera_rig.cc sim/video.cc sim/render_state.cc sim/physics_state.cc sim/film.cc sim/gains.cc sim/twin_params.cc sim/contacts.cc sim/pose.cc
           sim/bilateral_rig.cc
   DEPS omniumi_core omniumi_hal omniumi_sensors omniumi_control mujoco::mujoco
   PRIVATE_DEPS yaml-cpp omniumi::opencv_videoio ${CMAKE_DL_LIBS})

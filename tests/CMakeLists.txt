@@ -5,6 +5,7 @@
 set(OMNIUMI_FIXTURES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
 
 omniumi_test(core_test SOURCES core/rotation_test.cc core/rng_test.cc core/status_test.cc
+                       core/parallel_test.cc
              DEPS omniumi_core LABEL unit)
 omniumi_test(sensors_test SOURCES sensors/low_pass_filter_test.cc sensors/wrench_test.cc
                           sensors/wrench_monitor_test.cc sensors/gripper_monitor_test.cc
@@ -27,7 +28,7 @@ omniumi_test(sim_test
              SOURCES sim/mujoco_errors_test.cc sim/model_test.cc sim/loop_test.cc
                      sim/arm_model_test.cc sim/twin_test.cc sim/scene_config_test.cc
                      sim/control_sim_test.cc sim/sensing_sim_test.cc sim/camera_test.cc
-                     sim/gains_test.cc sim/twin_params_test.cc sim/film_test.cc
+                     sim/gains_test.cc sim/twin_params_test.cc sim/film_test.cc sim/contacts_test.cc
              DEPS omniumi_sim omniumi_urdfdom omniumi::opencv_imgcodecs LABEL integration)
 target_compile_definitions(sim_test PRIVATE OMNIUMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(sim_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -24,6 +24,7 @@
 #include "bench/runner.h"
 #include "bench/suite.h"
 #include "bench/sweep.h"
+#include "core/parallel.h"
 #include "core/status.h"
 #include "sim/model.h"
 #include "sim/physics_state.h"
@@ -337,9 +338,7 @@ int CmdBench(const BenchArgs& a) {
   video_spec.cameras = a.video_cameras;
   std::tie(video_spec.width, video_spec.height) = ParseSize("--video-size", a.video_size);
   video_spec.fps = a.video_fps;
-  const int threads = a.threads > 0
-                          ? a.threads
-                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int threads = core::DefaultThreads(a.threads);
   std::vector<bench::EpisodeJob> jobs;
   for (const auto& j : bench::AllJobs(suite))
     if (j.ordinal % shard_n == shard_i) jobs.push_back(j);

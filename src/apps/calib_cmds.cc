@@ -13,6 +13,7 @@
 #include "apps/files.h"
 #include "calib/calibrate.h"
 #include "calib/protocol.h"
+#include "core/parallel.h"
 #include "core/rng.h"
 #include "core/status.h"
 #include "sim/gains.h"
@@ -185,8 +186,7 @@ int CmdCalibrate(const CalibrateArgs& a) {
   if (ec || !fs::is_directory(a.out)) throw UserError("--out: cannot create directory " + a.out);
 
   calib::CalibOptions opt;
-  opt.threads = a.threads > 0 ? a.threads
-                              : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  opt.threads = core::DefaultThreads(a.threads);
   opt.budget = a.budget;
   const int budget = a.budget > 0 ? a.budget : spec.budget;
   const auto wall0 = std::chrono::steady_clock::now();

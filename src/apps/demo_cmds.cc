@@ -17,6 +17,7 @@
 
 #include "apps/files.h"
 #include "bench/suite.h"
+#include "core/parallel.h"
 #include "core/status.h"
 #include "demo/study.h"
 #include "sim/scene.h"
@@ -131,9 +132,7 @@ int CmdDemoStats(const DemoStatsArgs& a) {
   const std::uint64_t seed = committed ? committed->seed : a.seed;
   const int episodes = committed ? committed->episodes : a.episodes;
   RequireTrainingSeeds(seed, episodes);
-  const int threads = a.threads > 0
-                          ? a.threads
-                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int threads = core::DefaultThreads(a.threads);
   const auto wall0 = std::chrono::steady_clock::now();
   const tasks::DemoStats stats =
       tasks::ComputeDemoStats(seed, episodes, threads, TenthsProgress("demo-stats", wall0));
@@ -216,8 +215,7 @@ int CmdDemoQuality(const DemoQualityArgs& a) {
   o.first_seed = a.seed;
   o.ablations = !a.no_ablations;
   o.ablation_seeds = a.ablation_seeds;
-  o.threads = a.threads > 0 ? a.threads
-                            : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  o.threads = core::DefaultThreads(a.threads);
   const auto wall0 = std::chrono::steady_clock::now();
   const demo::StudyResult r = demo::RunStudy(o, TenthsProgress("demo-quality", wall0));
   json j = r.summary;

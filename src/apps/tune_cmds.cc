@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/files.h"
+#include "core/parallel.h"
 #include "core/status.h"
 #include "sim/gains.h"
 #include "sim/scene.h"
@@ -96,8 +97,7 @@ int CmdTune(const TuneArgs& a) {
   opt.algorithm = a.algorithm;
   opt.budget = a.budget;
   opt.seed = a.seed;
-  opt.threads = a.threads > 0 ? a.threads
-                              : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  opt.threads = core::DefaultThreads(a.threads);
   const int budget = a.budget > 0 ? a.budget : spec.budget;
   std::error_code ec;
   fs::create_directories(a.out, ec);

@@ -11,4 +11,7 @@ namespace omniumi::core {
 // when one throws, and the first exception is rethrown after all have joined.
 void ParallelFor(int n, int threads, const std::function<void(int)>& fn);
 
+// The worker count every tool uses: `requested` when > 0, else one per hardware thread.
+int DefaultThreads(int requested);
+
 }  // namespace omniumi::core

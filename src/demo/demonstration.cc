@@ -7,8 +7,10 @@
 #include <Eigen/Geometry>
 
 #include "control/bilateral_gripper.h"
+#include "core/interpolation.h"
 #include "core/rng.h"
 #include "sim/bilateral_rig.h"
+#include "sim/contacts.h"
 #include "sim/loop.h"
 #include "sim/model.h"
 #include "sim/mujoco_errors.h"
@@ -63,10 +65,7 @@ class DelayLine {
   std::size_t head_ = 0;
 };
 
-double MinJerk(double s) {
-  s = std::clamp(s, 0.0, 1.0);
-  return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
-}
+using core::MinJerk;
 
 Eigen::Vector3d Lerp(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double t0, double t1,
                      double t) {
@@ -193,16 +192,7 @@ DemoTrace RunDemonstration(const OperatorModel& op, std::uint64_t seed,
   loop.Add("demo.operator", sim::Stage::kUpdate, 1000.0, [&](double t, double) {
     // What there is to perceive.
     const double grasp_f = sim::PadGraspForce(m, d, pad_l, pad_r);
-    double press_f = 0.0;
-    for (int i = 0; i < d->ncon; ++i) {
-      const mjContact& c = d->contact[i];
-      if (!((c.geom1 == felt_geom && c.geom2 == board_geom) ||
-            (c.geom2 == felt_geom && c.geom1 == board_geom)))
-        continue;
-      mjtNum f6[6];
-      mj_contactForce(m, d, i, f6);
-      press_f += f6[0];
-    }
+    const double press_f = sim::ContactBetween(m, d, felt_geom, board_geom, false).force;
     if (press_f > 0.5) on_board = true;
     const Eigen::Vector3d ft_world =
         Eigen::Map<const Eigen::Matrix3d>(d->site_xmat + 9 * ft_site).transpose() * w.w.head<3>();

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <thread>
 
+#include "core/parallel.h"
 #include "demo/signal_distance.h"
 
 namespace omniumi::demo {
@@ -110,29 +111,17 @@ StudyResult RunStudy(const StudyOptions& o, const std::function<void(int, int)>&
     }
   }
   std::vector<DemoTrace> traces(jobs.size());
-  std::atomic<std::size_t> next{0};
-  std::atomic<int> done{0};
+  // Progress from whichever worker finishes a demonstration, one at a time; a demonstration
+  // that throws stops the study once all have joined (core::ParallelFor rethrows it).
   std::mutex mu;
-  const auto work = [&] {
-    for (std::size_t i = next++; i < jobs.size(); i = next++) {
-      traces[i] = RunDemonstration(jobs[i].op, jobs[i].seed, jobs[i].options);
-      ++done;
-    }
-  };
-  std::vector<std::thread> pool;
-  const int n = std::max(1, std::min<int>(o.threads, static_cast<int>(jobs.size())));
-  for (int t = 0; t < n; ++t) pool.emplace_back(work);
-  int reported = 0;
-  while (reported < static_cast<int>(jobs.size())) {
-    const int now = done.load();
-    if (now > reported) {
-      reported = now;
-      if (progress) progress(reported, static_cast<int>(jobs.size()));
-    } else {
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-  }
-  for (auto& t : pool) t.join();
+  int done = 0;
+  core::ParallelFor(static_cast<int>(jobs.size()), o.threads, [&](int j) {
+    const auto i = static_cast<std::size_t>(j);
+    traces[i] = RunDemonstration(jobs[i].op, jobs[i].seed, jobs[i].options);
+    const std::lock_guard<std::mutex> lock(mu);
+    ++done;
+    if (progress) progress(done, static_cast<int>(jobs.size()));
+  });
 
   // The human reference of each seed.
   std::map<std::uint64_t, const DemoTrace*> human;

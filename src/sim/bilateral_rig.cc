@@ -1,5 +1,6 @@
 #include "sim/bilateral_rig.h"
 
+#include "sim/contacts.h"
 #include "sim/mujoco_errors.h"
 #include "sim/scene.h"
 
@@ -85,17 +86,7 @@ double BilateralRig::grasp_force() const {
 }
 
 double PadGraspForce(const mjModel* m, const mjData* d, int pad_left, int pad_right) {
-  double f = 0.0;
-  for (int i = 0; i < d->ncon; ++i) {
-    const mjContact& c = d->contact[i];
-    const bool left = c.geom1 == pad_left || c.geom2 == pad_left;
-    const bool right = c.geom1 == pad_right || c.geom2 == pad_right;
-    if (!left && !right) continue;
-    mjtNum w[6];
-    mj_contactForce(m, d, i, w);
-    f += w[0];
-  }
-  return 0.5 * f;
+  return 0.5 * NormalForceOnGeoms(m, d, pad_left, pad_right);
 }
 
 }  // namespace omniumi::sim

@@ -20,4 +20,32 @@ Eigen::Vector3d ContactForceOnBody(const mjModel* m, const mjData* d, int body) 
   return total;
 }
 
+double NormalForceOnGeoms(const mjModel* m, const mjData* d, int a, int b) {
+  double f = 0.0;
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    const bool on_a = c.geom1 == a || c.geom2 == a;
+    const bool on_b = b >= 0 && (c.geom1 == b || c.geom2 == b);
+    if (!on_a && !on_b) continue;
+    mjtNum w[6];
+    mj_contactForce(m, d, i, w);
+    f += w[0];
+  }
+  return f;
+}
+
+PairContact ContactBetween(const mjModel* m, const mjData* d, int a, int b, bool pressing_only) {
+  PairContact p;
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    if (!((c.geom1 == a && c.geom2 == b) || (c.geom2 == a && c.geom1 == b))) continue;
+    mjtNum w[6];
+    mj_contactForce(m, d, i, w);
+    if (pressing_only && w[0] <= 0.0) continue;
+    p.force += w[0];
+    p.moment += w[0] * Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]);
+  }
+  return p;
+}
+
 }  // namespace omniumi::sim

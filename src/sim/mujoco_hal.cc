@@ -128,19 +128,4 @@ Status MujocoSiteTracker::Read(double t, hal::PoseSample* sample) {
   return Status::Ok();
 }
 
-Eigen::Isometry3d SitePose(const mjData* d, int site) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * site);
-  T.linear() =
-      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * site);
-  return T;
-}
-
-Eigen::Isometry3d BodyPose(const mjData* d, int body) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * body);
-  T.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * body);
-  return T;
-}
-
 }  // namespace omniumi::sim

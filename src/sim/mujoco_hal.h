@@ -10,6 +10,7 @@
 #include <mujoco/mujoco.h>
 
 #include "hal/devices.h"
+#include "sim/pose.h"
 
 namespace omniumi::sim {
 
@@ -78,9 +79,5 @@ class MujocoSiteTracker final : public hal::PoseTracker {
   const mjData* d_;
   int site_ = -1;
 };
-
-// World pose of a site as an Eigen isometry.
-Eigen::Isometry3d SitePose(const mjData* d, int site);
-Eigen::Isometry3d BodyPose(const mjData* d, int body);
 
 }  // namespace omniumi::sim

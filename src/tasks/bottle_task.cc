@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "sim/model.h"
+#include "sim/pose.h"
 
 namespace omniumi::tasks {
 
@@ -69,8 +70,7 @@ void BottleTask::Monitor(double t, const mjModel* m, const mjData* d) {
   const bool pad_contact = left || right;
   const Eigen::Vector3d p = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * bottle_);
   const Eigen::Vector3d tcp = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * tcp_site_);
-  Eigen::Matrix3d R;
-  for (int i = 0; i < 9; ++i) R(i / 3, i % 3) = d->site_xmat[9 * tcp_site_ + i];
+  const Eigen::Matrix3d R = sim::SitePose(d, tcp_site_).linear();
   const Eigen::Vector3d rel = R.transpose() * (p - tcp);
   const double lift = p.z() - half_height_ - 0.001;
   s_.max_lift = std::max(s_.max_lift, lift);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "sim/contacts.h"
 #include "sim/model.h"
 #include "tasks/metrics.h"
 
@@ -77,16 +78,7 @@ std::pair<double, double> CupTask::Drops(const mjData* d) const {
 
 void CupTask::Monitor(double t, const mjModel* m, const mjData* d) {
   if (!started_) return;
-  double f = 0.0;
-  for (int i = 0; i < d->ncon; ++i) {
-    const mjContact& c = d->contact[i];
-    if (c.geom1 == pad_left_ || c.geom2 == pad_left_) {
-      mjtNum w[6];
-      mj_contactForce(m, d, i, w);
-      f += w[0];
-    }
-  }
-  pad_force_ = f;
+  pad_force_ = sim::NormalForceOnGeoms(m, d, pad_left_);
   const double drop = params_.Get("drop_distance_m");
   const auto [dz_in, dz_out] = Drops(d);
   const double width =

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "sim/contacts.h"
 #include "sim/model.h"
+#include "sim/pose.h"
 #include "sim/renderer.h"
 
 namespace omniumi::tasks {
@@ -14,11 +16,6 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 // Drawing area in board coordinates (origin at the surface's corner, m): 0.24 x 0.16 m.
 constexpr double kDrawX0 = 0.08, kDrawX1 = 0.32, kDrawY0 = 0.07, kDrawY1 = 0.23;
 
-Eigen::Matrix3d Mat(const mjtNum* m9) {
-  Eigen::Matrix3d R;
-  for (int i = 0; i < 9; ++i) R(i / 3, i % 3) = m9[i];
-  return R;
-}
 }  // namespace
 
 WhiteboardTask::WhiteboardTask()
@@ -101,8 +98,6 @@ void WhiteboardTask::Begin(const mjModel*, mjData*) {
 
 void WhiteboardTask::Monitor(double t, const mjModel* m, const mjData* d) {
   // Felt-board contacts: total normal force and its centre of pressure.
-  double force = 0.0;
-  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
   bool pad_touch = false, table_touch = false;
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& c = d->contact[i];
@@ -112,16 +107,13 @@ void WhiteboardTask::Monitor(double t, const mjModel* m, const mjData* d) {
     const int other = eraser1 ? g2 : g1;
     if (other == pad_left_ || other == pad_right_) pad_touch = true;
     if (m->geom_bodyid[other] == 0) table_touch = true;  // world geoms: the table
-    if (!((g1 == felt_ && g2 == board_geom_) || (g2 == felt_ && g1 == board_geom_))) continue;
-    mjtNum f[6];
-    mj_contactForce(m, d, i, f);
-    if (f[0] <= 0.0) continue;
-    force += f[0];
-    moment += f[0] * Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]);
   }
-  const Eigen::Matrix3d Rb = Mat(d->xmat + 9 * board_);
+  const sim::PairContact press = sim::ContactBetween(m, d, felt_, board_geom_, true);
+  const double force = press.force;
+  const Eigen::Vector3d moment = press.moment;
+  const Eigen::Matrix3d Rb = sim::BodyPose(d, board_).linear();
   const Eigen::Vector3d pb = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * board_);
-  const Eigen::Matrix3d Rf = Mat(d->geom_xmat + 9 * felt_);
+  const Eigen::Matrix3d Rf = sim::GeomPose(d, felt_).linear();
   const Eigen::Vector3d pf = Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * felt_);
   const Eigen::Vector3d local = Rb.transpose() * (pf - pb);
   const Eigen::Vector2d pad(local.x() + kBoardHx, local.y() + kBoardHy);

@@ -6,9 +6,11 @@
 #include <initializer_list>
 #include <numbers>
 
+#include "core/interpolation.h"
 #include "core/rng.h"
 #include "core/status.h"
 #include "sim/bilateral_rig.h"
+#include "sim/contacts.h"
 #include "sim/model.h"
 #include "sim/scene.h"
 #include "sim/scene_config.h"
@@ -41,10 +43,7 @@ void FailOn(Score* s, std::initializer_list<std::pair<bool, std::string>> checks
   }
 }
 
-double MinJerk(double s) {
-  s = std::clamp(s, 0.0, 1.0);
-  return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
-}
+using core::MinJerk;
 
 // (1) Whiteboard erasing: the virtual target's (exponential) stiffness schedule and the hybrid
 // law's damping ratio, scored on full episodes of the task with the reference policy ref-wrench.
@@ -277,14 +276,7 @@ class JointImpedanceProblem final : public Evaluator {
       ref.translation().z() = std::max(z_touch, z0 - speed * t);
       ref.translation().z() -= force / kz;  // virtual target: dp = K^-1 f
       (void)twin.SetArmTarget(ref, Eigen::Vector3d(k.x(), k.y(), kz));
-      double f = 0.0;
-      for (int i = 0; i < d->ncon; ++i) {
-        const mjContact& c = d->contact[i];
-        if (c.geom1 != table && c.geom2 != table) continue;
-        mjtNum w[6];
-        mj_contactForce(m, d, i, w);
-        f += w[0];
-      }
+      const double f = sim::NormalForceOnGeoms(m, d, table);
       if (!std::isfinite(f)) diverged = true;
       // Peak of 10 ms means (an F/T sensor's bandwidth), not of single 1 ms contact impulses.
       window += f;

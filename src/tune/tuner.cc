@@ -9,6 +9,7 @@
 
 #include <nlopt.hpp>
 
+#include "core/parallel.h"
 #include "core/status.h"
 
 namespace omniumi::tune {
@@ -19,25 +20,16 @@ Evaluation EvaluateOnSeeds(const ProblemSpec& spec, const Evaluator& ev,
                            const std::vector<double>& x, const std::vector<std::uint64_t>& seeds,
                            int threads) {
   std::vector<Score> scores(seeds.size());
-  std::atomic<std::size_t> next{0};
-  const auto work = [&] {
-    for (std::size_t i = next++; i < seeds.size(); i = next++) {
-      try {
-        scores[i] = ev.Evaluate(spec, x, seeds[i]);
-      } catch (const std::exception& e) {
-        scores[i].failed = true;
-        scores[i].reason = e.what();
-      }
+  // A seed whose evaluation throws scores as failed; the others still run.
+  core::ParallelFor(static_cast<int>(seeds.size()), threads, [&](int j) {
+    const auto i = static_cast<std::size_t>(j);
+    try {
+      scores[i] = ev.Evaluate(spec, x, seeds[i]);
+    } catch (const std::exception& e) {
+      scores[i].failed = true;
+      scores[i].reason = e.what();
     }
-  };
-  const int n = std::max(1, std::min<int>(threads, static_cast<int>(seeds.size())));
-  if (n == 1) {
-    work();
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < n; ++t) pool.emplace_back(work);
-    for (auto& t : pool) t.join();
-  }
+  });
   Evaluation e;
   e.x = x;
   for (const Score& s : scores) {
