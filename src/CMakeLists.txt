@@ -1,7 +1,7 @@
 # One target per module. core/hal/sensors/control are the hardware-shared libraries: they must
 # never link or include MuJoCo or GL (tests/arch checks the built archives and link graph).
 omniumi_library(omniumi_core
-  SOURCES core/rotation.cc core/rng.cc core/status.cc core/parallel.cc
+  SOURCES core/rotation.cc core/rng.cc core/status.cc core/parallel.cc core/atomic_file.cc
   DEPS Eigen3::Eigen)
 
 omniumi_library(omniumi_hal

@@ -5,7 +5,7 @@
 set(OMNIUMI_FIXTURES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
 
 omniumi_test(core_test SOURCES core/rotation_test.cc core/rng_test.cc core/status_test.cc
-                       core/parallel_test.cc
+                       core/parallel_test.cc core/atomic_file_test.cc
              DEPS omniumi_core LABEL unit)
 omniumi_test(sensors_test SOURCES sensors/low_pass_filter_test.cc sensors/wrench_test.cc
                           sensors/wrench_monitor_test.cc sensors/gripper_monitor_test.cc

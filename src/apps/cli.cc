@@ -31,6 +31,7 @@
 #include "apps/task_cmds.h"
 #include "apps/tune_cmds.h"
 #include "bench/suite.h"
+#include "core/atomic_file.h"
 #include "core/status.h"
 #include "sim/cameras.h"
 #include "sim/ft_calibration.h"
@@ -95,7 +96,7 @@ class AtomicFile {
  public:
   explicit AtomicFile(const std::string& path) : path_(path) {
     RequireParentDirectory("--log", path);
-    tmp_ = path + ".tmp." + std::to_string(::getpid());
+    tmp_ = core::TemporaryBeside(path);
     out_.open(tmp_);
     if (!out_) throw core::UserError("--log: cannot write " + path);
   }
@@ -110,8 +111,10 @@ class AtomicFile {
   void Commit() {
     out_.close();
     if (!out_) throw std::runtime_error("writing " + tmp_ + " failed");
-    fs::rename(tmp_, path_);
-    committed_ = true;
+    std::string why;
+    committed_ = true;  // a failed commit has removed the temporary
+    if (!core::CommitTemporary(tmp_, path_, &why))
+      throw core::UserError("--log: cannot write " + path_ + ": " + why);
   }
 
  private:

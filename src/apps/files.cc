@@ -8,6 +8,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include "core/atomic_file.h"
 #include "core/status.h"
 #include "sim/scene.h"
 
@@ -29,19 +30,12 @@ void RequireParentDirectory(const std::string& flag, const std::string& path) {
 }
 
 void WriteFileAtomically(const std::string& flag, const fs::path& path, std::string_view bytes) {
-  const fs::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
-  bool ok = false;
-  {
+  core::WriteAtomically(path.string(), flag, [&](const std::string& tmp) {
     std::ofstream os(tmp, std::ios::binary);
     os.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    ok = static_cast<bool>(os);
-  }
-  std::error_code ec;
-  if (ok) fs::rename(tmp, path, ec);
-  if (!ok || ec) {
-    fs::remove(tmp, ec);
-    throw core::UserError(flag + ": cannot write " + path.string());
-  }
+    os.close();
+    if (!os) throw core::UserError(flag + ": cannot write " + path.string());
+  });
 }
 
 int RunPlotScript(const std::string& script_name, const std::string& dir) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "core/atomic_file.h"
 #include "core/status.h"
 
 namespace omniumi::data {
@@ -264,17 +265,11 @@ void H5File::Close() {
 }
 
 void WriteHdf5Atomically(const std::string& path, const std::function<void(H5File&)>& write) {
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-  try {
+  core::WriteAtomically(path, path, [&](const std::string& tmp) {
     H5File file = H5File::Create(tmp);
     write(file);
     file.Close();
-    std::filesystem::rename(tmp, path);
-  } catch (...) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw;
-  }
+  });
 }
 
 }  // namespace omniumi::data

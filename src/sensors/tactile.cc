@@ -8,6 +8,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "core/atomic_file.h"
+
 namespace omniumi::sensors {
 
 ElasticMarkerModel::ElasticMarkerModel(const Spec& spec) : spec_(spec) {
@@ -117,9 +119,8 @@ TactilePca TactilePca::Fit(const Eigen::MatrixXd& samples, int dims) {
 }
 
 void TactilePca::Save(const std::string& path) const {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  bool ok = false;
-  {
+  // A failed write or rename (`path` a directory, say) leaves neither a temporary nor a part.
+  core::WriteAtomically(path, path, [&](const std::string& tmp) {
     std::ofstream os(tmp);
     os.precision(17);
     os << "omniumi-tactile-pca 1 " << kMarkerDims << ' ' << dims() << '\n';
@@ -129,15 +130,9 @@ void TactilePca::Save(const std::string& path) const {
         os << components_(i, c) << (i + 1 < kMarkerDims ? ' ' : '\n');
     }
     for (int c = 0; c < dims(); ++c) os << variance_[c] << (c + 1 < dims() ? ' ' : '\n');
-    ok = static_cast<bool>(os);
-  }
-  // A failed write or rename (`path` a directory, say) leaves neither a temporary nor a part.
-  std::error_code ec;
-  if (ok) std::filesystem::rename(tmp, path, ec);
-  if (!ok || ec) {
-    std::filesystem::remove(tmp, ec);
-    throw core::UserError(path + ": cannot write the tactile PCA file");
-  }
+    os.close();
+    if (!os) throw core::UserError(path + ": cannot write the tactile PCA file");
+  });
 }
 
 TactilePca TactilePca::Load(const std::string& path) {

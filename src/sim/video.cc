@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "core/atomic_file.h"
 #include "core/status.h"
 
 namespace omniumi::sim {
@@ -68,10 +69,10 @@ void VideoRecorder::Commit() {
     std::filesystem::remove(tmp_, ec);
     throw UserError("--video " + path_ + ": no frames were recorded");
   }
-  std::filesystem::rename(tmp_, path_, ec);
-  if (ec)
-    throw UserError("--video " + path_ + ": cannot move the video into place: " + ec.message());
-  committed_ = true;
+  std::string why;
+  committed_ = true;  // a failed commit has removed the temporary
+  if (!core::CommitTemporary(tmp_, path_, &why))
+    throw UserError("--video " + path_ + ": cannot move the video into place: " + why);
 }
 
 }  // namespace omniumi::sim
