@@ -23,13 +23,21 @@ omniumi_library(omniumi_control
   DEPS omniumi_core omniumi_hal omniumi_sensors Eigen3::Eigen
   PRIVATE_DEPS omniumi_urdfdom)
 
+# The robot's runtime: the composition of hal devices, the sensing pipeline, the arm and gripper
+# stacks and the policy executor, MuJoCo- and GL-free like the libraries it composes.
+omniumi_library(omniumi_runtime
+  SOURCES runtime/scheduler.cc runtime/sensing.cc runtime/arm_stack.cc runtime/gripper_stack.cc
+          runtime/executor.cc runtime/control_log.cc
+  DEPS omniumi_core omniumi_hal omniumi_sensors omniumi_control
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+
 omniumi_library(omniumi_sim
   SOURCES sim/mujoco_errors.cc sim/model.cc sim/loop.cc sim/mujoco_hal.cc sim/scene.cc
           sim/scene_config.cc sim/twin.cc sim/sensor_models.cc
           sim/ft_calibration.cc sim/sensing.cc sim/tactile_fit.cc sim/gl_context.cc
           sim/renderer.cc sim/cameras.cc sim/camera_rig.cc sim/video.cc sim/render_state.cc sim/physics_state.cc sim/film.cc sim/gains.cc sim/twin_params.cc sim/contacts.cc sim/pose.cc
           sim/bilateral_rig.cc
-  DEPS omniumi_core omniumi_hal omniumi_sensors omniumi_control mujoco::mujoco
+  DEPS omniumi_core omniumi_hal omniumi_sensors omniumi_control omniumi_runtime mujoco::mujoco
   PRIVATE_DEPS yaml-cpp omniumi::opencv_videoio ${CMAKE_DL_LIBS})
 target_compile_definitions(omniumi_sim PUBLIC OMNIUMI_SOURCE_DIR="${OMNIUMI_ROOT}")
 

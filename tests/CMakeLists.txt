@@ -24,6 +24,12 @@ target_include_directories(control_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(control_test PRIVATE
   OMNIUMI_FIXTURES_DIR="${OMNIUMI_FIXTURES_DIR}" OMNIUMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 omniumi_test(hal_test SOURCES hal/clock_test.cc hal/replay_test.cc DEPS omniumi_hal LABEL unit)
+omniumi_test(runtime_test
+             SOURCES runtime/scheduler_test.cc runtime/sensing_test.cc runtime/arm_stack_test.cc
+                     runtime/gripper_stack_test.cc runtime/executor_test.cc
+             DEPS omniumi_runtime omniumi_urdfdom LABEL unit)
+target_include_directories(runtime_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(runtime_test PRIVATE OMNIUMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 omniumi_test(sim_test
              SOURCES sim/mujoco_errors_test.cc sim/model_test.cc sim/loop_test.cc
                      sim/arm_model_test.cc sim/twin_test.cc sim/scene_config_test.cc
@@ -74,7 +80,7 @@ target_compile_definitions(cli_test PRIVATE OMNIUMI_SOURCE_DIR="${PROJECT_SOURCE
 # The hardware-shared libraries must not use MuJoCo or GL: no such undefined symbols in the
 # archives, no such headers in the compilers' dependency files, no such link dependencies.
 set(nm_tool ${CMAKE_NM})
-foreach(mod core hal sensors control)
+foreach(mod core hal sensors control runtime)
   add_test(NAME arch.mujoco_free.${mod}
     COMMAND ${CMAKE_COMMAND} -DNM=${nm_tool} -DLIB=$<TARGET_FILE:omniumi_${mod}>
             -DOBJDIR=${PROJECT_BINARY_DIR}/src/CMakeFiles/omniumi_${mod}.dir

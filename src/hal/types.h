@@ -29,11 +29,12 @@ struct ArmCommand {
 // A motorised gripper (or the master trigger of the bilateral pair) seen from its motor:
 // theta is the motor angle after the gearbox, positive closing; width is the finger opening.
 struct GripperState {
-  double stamp = 0.0;           // s
-  double motor_angle = 0.0;     // rad, 0 = fully open
-  double motor_velocity = 0.0;  // rad/s
-  double motor_current = 0.0;   // A, as the current sensor reports it
-  double width = 0.0;           // m, distance between the finger pads (master: 0)
+  double stamp = 0.0;            // s
+  double motor_angle = 0.0;      // rad, 0 = fully open
+  double motor_velocity = 0.0;   // rad/s
+  double motor_current = 0.0;    // A, as the current sensor reports it
+  double current_command = 0.0;  // A, the current the driver applies (after its limit)
+  double width = 0.0;            // m, distance between the finger pads (master: 0)
 };
 
 // Current command to the motor driver (current-controlled motor: torque = k_tau * current).

@@ -1,9 +1,7 @@
 #pragma once
-// The one loop for both worlds, simulated side: every physics tick runs
-//   read (hardware -> state) -> update (sensors, controllers, at their own rates) -> write
-// and then mj_step. A task fires on the first physics tick at or after each multiple of its
-// period, so a 30 Hz camera and a 1 kHz controller fire at exact, reproducible ticks. On
-// hardware the same read/update/write objects run against drivers and a real-time clock.
+// The one loop for both worlds, simulated side: every physics tick runs the robot's own
+// scheduler (runtime::Scheduler: read -> update -> write at each task's rate) and then mj_step.
+// On hardware the same scheduler runs against drivers and a real-time clock.
 
 #include <functional>
 #include <string>
@@ -13,10 +11,11 @@
 
 #include "core/status.h"
 #include "hal/clock.h"
+#include "runtime/scheduler.h"
 
 namespace omniumi::sim {
 
-enum class Stage { kRead = 0, kUpdate = 1, kWrite = 2 };
+using Stage = runtime::Stage;
 
 // Simulated time read from mjData.
 class SimClock final : public hal::Clock {
@@ -31,33 +30,33 @@ class SimClock final : public hal::Clock {
 class Loop {
  public:
   // fn(t, dt): t = simulated time of this tick, dt = the task's own period (s).
-  using TaskFn = std::function<core::Status(double t, double dt)>;
+  using TaskFn = runtime::Scheduler::TaskFn;
 
   Loop(const mjModel* m, mjData* d);
 
   // Adds a task running at rate_hz, in (0, physics rate] (else core::UserError naming the task).
-  void Add(const std::string& name, Stage stage, double rate_hz, TaskFn fn);
+  void Add(const std::string& name, Stage stage, double rate_hz, TaskFn fn) {
+    scheduler_.Add(name, stage, rate_hz, std::move(fn));
+  }
 
   // One physics tick: due tasks in stage order (and insertion order within a stage), then mj_step.
   void Tick();
   // Ticks until `seconds` of simulated time have passed (rounded to whole ticks).
   void Run(double seconds, const std::function<void()>& after_tick = {});
 
-  [[nodiscard]] long ticks() const { return ticks_; }
-  [[nodiscard]] double dt() const { return dt_; }
+  [[nodiscard]] long ticks() const { return scheduler_.ticks(); }
+  [[nodiscard]] double dt() const { return scheduler_.dt(); }
+  // The robot-side scheduler the tasks run in (the runtime's stacks register here).
+  [[nodiscard]] runtime::Scheduler& scheduler() { return scheduler_; }
   [[nodiscard]] const SimClock& clock() const { return clock_; }
   // Non-OK statuses returned by tasks: count and the first one ("task: message").
-  [[nodiscard]] long faults() const { return faults_; }
-  [[nodiscard]] const std::string& first_fault() const { return first_fault_; }
+  [[nodiscard]] long faults() const { return scheduler_.faults(); }
+  [[nodiscard]] const std::string& first_fault() const { return scheduler_.first_fault(); }
 
   // Wall time per task and in mj_step, from the loop's own timers (two steady_clock reads per
   // call: ~1 % of a tick), for the stage breakdown of `omniumi perf episode`.
-  struct TaskTime {
-    std::string name;
-    double seconds = 0.0;
-    long calls = 0;
-  };
-  [[nodiscard]] std::vector<TaskTime> task_times() const;
+  using TaskTime = runtime::Scheduler::TaskTime;
+  [[nodiscard]] std::vector<TaskTime> task_times() const { return scheduler_.task_times(); }
   [[nodiscard]] double physics_seconds() const { return physics_s_; }
   // Called on every tick just before mj_step, after the tasks wrote their controls (e.g. to
   // record the states and controls the physics steps from). Empty = none.
@@ -66,23 +65,10 @@ class Loop {
   }
 
  private:
-  struct Task {
-    std::string name;
-    Stage stage;
-    double ticks_per_tick;  // task periods per physics tick (rate * dt), <= 1
-    double period_s;
-    TaskFn fn;
-    double seconds = 0.0;
-    long calls = 0;
-  };
   const mjModel* m_;
   mjData* d_;
   SimClock clock_;
-  double dt_;
-  std::vector<Task> tasks_;
-  long ticks_ = 0;
-  long faults_ = 0;
-  std::string first_fault_;
+  runtime::Scheduler scheduler_;
   double physics_s_ = 0.0;
   std::function<void(const mjModel*, const mjData*)> before_step_;
 };

@@ -73,6 +73,7 @@ class MujocoSiteTracker final : public hal::PoseTracker {
  public:
   MujocoSiteTracker(const mjModel* m, const mjData* d, const std::string& site,
                     const std::string& model_name);
+  MujocoSiteTracker(const mjData* d, int site) : d_(d), site_(site) {}
   hal::Status Read(double t, hal::PoseSample* sample) override;
 
  private:

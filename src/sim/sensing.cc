@@ -54,152 +54,112 @@ sensors::ObservationAssembler::Spec HubSpecFromProfile(const SensorProfile& p) {
   return s;
 }
 
+SimGripperSensing::SimGripperSensing(const mjModel* m, mjData* d, const GripperParams& gripper,
+                                     double k_tau, const CurrentProfile& current,
+                                     std::uint64_t seed, std::uint64_t episode,
+                                     GripperFaults* faults, const std::string& model_name)
+    : d_(d),
+      encoder_(m, d,
+               MujocoGripper::Spec{"gripper_travel", true, "gripper_motor", gripper.k_tau,
+                                   gripper.r_g, gripper.width_open, gripper.r_g},
+               model_name),
+      current_(current, seed, episode, "gripper_current"),
+      faults_(faults),
+      k_tau_(k_tau),
+      r_g_(gripper.r_g),
+      actuator_(RequireId(m, mjOBJ_ACTUATOR, "gripper_motor", model_name)) {}
+
+hal::Status SimGripperSensing::Read(double t, hal::GripperState* state) {
+  (void)encoder_.Read(t, state);
+  // The current sensor reads what the driver applies (the last ctrl written).
+  const double commanded = d_->ctrl[actuator_] / k_tau_;
+  double measured = current_.Measure(commanded);
+  if (faults_ != nullptr) {
+    faults_->Encoder(t, r_g_, state);
+    faults_->Current(t, &measured);
+  }
+  state->motor_current = measured;
+  state->current_command = commanded;
+  return hal::Status::Ok();
+}
+
+SimTracker::SimTracker(const mjModel* m, const mjData* d, const std::string& site,
+                       const TrackerProfile& profile, std::uint64_t seed, std::uint64_t episode,
+                       const std::string& model_name)
+    : d_(d),
+      site_(RequireId(m, mjOBJ_SITE, site, model_name)),
+      p_(profile),
+      noise_(seed, episode, "tracker_noise"),
+      losses_(profile.faults.rate_hz, profile.faults.duration_s,
+              core::Rng(seed, episode, "tracker_faults")) {}
+
+hal::Status SimTracker::Read(double t, hal::PoseSample* sample) {
+  sample->stamp = t;
+  sample->valid = false;
+  if (losses_.Active(t)) return hal::Status::Ok();  // lost: no pose is reported
+  Eigen::Isometry3d T = SitePose(d_, site_);
+  for (int i = 0; i < 3; ++i) T.translation()[i] += noise_.Normal(0.0, p_.noise_position);
+  const Eigen::Vector3d w(noise_.Normal(0.0, p_.noise_rotation),
+                          noise_.Normal(0.0, p_.noise_rotation),
+                          noise_.Normal(0.0, p_.noise_rotation));
+  T.linear() = core::ExpSO3(w) * T.linear();
+  sample->pose = T;
+  sample->valid = true;
+  return hal::Status::Ok();
+}
+
 SensingStack::SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& spec,
                            const std::string& model_name)
-    : spec_(spec),
-      d_(d),
-      gel_(
+    : gel_(
           sensors::ElasticMarkerModel::Spec{.youngs_modulus = spec.profile.tactile.youngs_modulus}),
-      grasp_({.k_tau = spec.gripper.k_tau,
-              .r_g = spec.gripper.r_g,
-              .rate_hz = spec.profile.motor_current.rate_hz}),
-      assembler_(HubSpecFromProfile(spec.profile), spec.seed, spec.episode),
-      tracker_noise_(spec.seed, spec.episode, "tracker_noise"),
-      marker_noise_(spec.seed, spec.episode, "tactile_marker_noise"),
-      tracker_losses_(spec.profile.tracker.faults.rate_hz, spec.profile.tracker.faults.duration_s,
-                      core::Rng(spec.seed, spec.episode, "tracker_faults")),
-      monitor_(MonitorSpec(spec.profile.ft)),
-      gripper_monitor_(GripperMonitorSpec(spec.profile.gripper.monitor, spec.gripper.r_g)) {
+      marker_noise_(spec.seed, spec.episode, "tactile_marker_noise") {
   const SensorProfile& p = spec.profile;
   ft_ = std::make_unique<SimForceTorqueSensor>(m, d, p.ft, spec.seed, spec.episode, model_name);
-  gripper_ = std::make_unique<MujocoGripper>(
-      m, d,
-      MujocoGripper::Spec{"gripper_travel", true, "gripper_motor", spec.gripper.k_tau,
-                          spec.gripper.r_g, spec.gripper.width_open, spec.gripper.r_g},
-      model_name);
-  current_ = std::make_unique<CurrentSensorModel>(p.motor_current, spec.seed, spec.episode,
-                                                  "gripper_current");
+  ft_pose_ = std::make_unique<MujocoSiteTracker>(d, ft_->site());
+  const double k_tau = spec.motor_k_tau > 0.0 ? spec.motor_k_tau : spec.gripper.k_tau;
+  gripper_ =
+      std::make_unique<SimGripperSensing>(m, d, spec.gripper, k_tau, p.motor_current, spec.seed,
+                                          spec.episode, spec.gripper_faults, model_name);
   tac_l_ = std::make_unique<SimTactileSensor>(m, d, "pad_left_geom", "pad_left", gel_, model_name);
   tac_r_ =
       std::make_unique<SimTactileSensor>(m, d, "pad_right_geom", "pad_right", gel_, model_name);
   tac_l_->SetMarkerNoise(p.tactile.marker_noise, &marker_noise_);
   tac_r_->SetMarkerNoise(p.tactile.marker_noise, &marker_noise_);
-  tcp_site_ = RequireId(m, mjOBJ_SITE, spec.tcp_site, model_name);
+  tracker_ = std::make_unique<SimTracker>(m, d, spec.tcp_site, p.tracker, spec.seed, spec.episode,
+                                          model_name);
+  const int tcp_site = RequireId(m, mjOBJ_SITE, spec.tcp_site, model_name);
   // The TCP in the sensor frame, from the model's mount (constant: both are on the tool side).
   mj_kinematics(m, d);
-  T_sensor_tcp_ = SitePose(d, ft_->site()).inverse() * SitePose(d, tcp_site_);
-  sensors::WrenchCompensator::Spec cs;
-  cs.payload = spec.payload;
-  cs.T_sensor_ee = T_sensor_tcp_;
-  cs.rate_hz = p.ft.rate_hz;
-  compensator_ = std::make_unique<sensors::WrenchCompensator>(cs);
+  T_sensor_tcp_ = SitePose(d, ft_->site()).inverse() * SitePose(d, tcp_site);
 
-  tare_done_ = spec.tare_seconds <= 0.0;
-  if (spec_.log != nullptr) {
-    spec_.log->compensator = compensator_->spec();
-    spec_.log->grasp = grasp_.spec();
-  }
-  loop->Add("sensing.ft", Stage::kRead, p.ft.rate_hz, [this](double t, double) {
-    (void)ft_->Read(t, &w_);
-    // Health first: a reading that is stale, non-finite or stuck is not used (the wrench holds
-    // its last value and its age grows); a saturated one or a jump is used and flagged. These
-    // are device faults, counted apart from the controllers' (the status stays OK).
-    (void)monitor_.Check(t, w_.stamp, w_.w, &ft_faults_);
-    for (std::size_t b = 0; b < ft_fault_counts_.size(); ++b)
-      if (ft_faults_ & (1u << b)) ++ft_fault_counts_[b];
-    constexpr std::uint32_t kUnusable =
-        sensors::kFaultStale | sensors::kFaultNonFinite | sensors::kFaultStuck;
-    ft_streak_.Update(t, ft_faults_ & kUnusable, spec_.profile.ft.monitor.stop_after_s);
-    if (ft_faults_ & kUnusable) return core::Status::Ok();
-    // The sensor's orientation: on hardware from the tracker or the robot's FK; here the site.
-    const Eigen::Matrix3d R = SitePose(d_, ft_->site()).linear();
-    if (!tare_done_) {
-      sensors::PayloadParams unbiased = compensator_->spec().payload;
-      unbiased.force_bias.setZero();
-      unbiased.torque_bias.setZero();
-      tare_sum_ += w_.w - sensors::PayloadWrench(unbiased, R, compensator_->spec().g_world);
-      ++tare_n_;
-      if (t + 1e-9 >= spec_.tare_seconds) {
-        const core::Vector6d bias = tare_sum_ / static_cast<double>(tare_n_);
-        unbiased.force_bias = bias.head<3>();
-        unbiased.torque_bias = bias.tail<3>();
-        compensator_->SetPayload(unbiased);
-        if (spec_.log != nullptr) spec_.log->compensator = compensator_->spec();
-        tare_done_ = true;
-      }
-      assembler_.PushWrench(t, core::Vector6d::Zero());
-      return core::Status::Ok();
-    }
-    core::Vector6d w_ee;
-    const core::Status s = compensator_->Update(R, w_.w, &w_ee);
-    assembler_.PushWrench(t, w_ee);
-    if (spec_.log != nullptr) {
-      hal::WrenchSample raw = w_;
-      raw.stamp = t;
-      hal::PoseSample pose;
-      pose.stamp = t;
-      pose.pose = SitePose(d_, ft_->site());
-      pose.valid = true;
-      spec_.log->raw.ft.push_back(raw);
-      spec_.log->raw.ft_pose.push_back(pose);
-      spec_.log->wrench_ee.push_back(w_ee);
-    }
-    return s;
-  });
-  // The gripper's current sensor reads what the driver applies (the last ctrl written).
-  const int act = RequireId(m, mjOBJ_ACTUATOR, "gripper_motor", model_name);
-  loop->Add(
-      "sensing.gripper", Stage::kRead, p.motor_current.rate_hz, [this, act](double t, double) {
-        (void)gripper_->Read(t, &g_raw_);
-        const double k = spec_.motor_k_tau > 0.0 ? spec_.motor_k_tau : spec_.gripper.k_tau;
-        const double commanded = d_->ctrl[act] / k;
-        double measured = current_->Measure(commanded);
-        if (GripperFaults* f = spec_.gripper_faults; f != nullptr) {
-          f->Encoder(t, spec_.gripper.r_g, &g_raw_);
-          f->Current(t, &measured);
-        }
-        // Health first: an encoder reading or a current the monitor does not pass is not
-        // used (the last good one holds); these are device faults, counted apart from
-        // the controllers' (the status stays OK).
-        double i = 0.0;
-        gripper_faults_ = gripper_monitor_.CheckEncoder(g_raw_, &g_) |
-                          gripper_monitor_.CheckCurrent(measured, commanded, &i);
-        for (std::size_t b = 0; b < gripper_fault_counts_.size(); ++b)
-          if (gripper_faults_ & (1u << b)) ++gripper_fault_counts_[b];
-        gripper_streak_.Update(t, gripper_faults_, spec_.profile.gripper.monitor.stop_after_s);
-        sensors::GripperSample gs;
-        gs.current = i;
-        gs.width = g_.width;
-        const core::Status s = grasp_.Update(i, g_.motor_velocity, &gs.grasp_force);
-        assembler_.PushGripper(t, gs);
-        if (spec_.log != nullptr) {  // the device's readings, as it sent them
-          hal::GripperState rec = g_raw_;
-          rec.stamp = t;
-          rec.motor_current = measured;
-          spec_.log->raw.gripper.push_back(rec);
-          spec_.log->grasp_force.push_back(gs.grasp_force);
-        }
-        return s;
-      });
-  loop->Add("sensing.tactile", Stage::kRead, p.tactile.rate_hz, [this](double t, double) {
-    (void)tac_l_->Read(t, dm_.data());
-    assembler_.PushTactile(0, t, dm_);
-    (void)tac_r_->Read(t, dm_.data());
-    assembler_.PushTactile(1, t, dm_);
-    return core::Status::Ok();
-  });
-  loop->Add("sensing.tracker", Stage::kRead, p.tracker.rate_hz, [this](double t, double) {
-    if (tracker_losses_.Active(t)) return core::Status::Ok();  // lost: no pose is reported
-    Eigen::Isometry3d T = SitePose(d_, tcp_site_);
-    const TrackerProfile& tp = spec_.profile.tracker;
-    for (int i = 0; i < 3; ++i) T.translation()[i] += tracker_noise_.Normal(0.0, tp.noise_position);
-    const Eigen::Vector3d w(tracker_noise_.Normal(0.0, tp.noise_rotation),
-                            tracker_noise_.Normal(0.0, tp.noise_rotation),
-                            tracker_noise_.Normal(0.0, tp.noise_rotation));
-    T.linear() = core::ExpSO3(w) * T.linear();
-    assembler_.PushPose(t, T);
-    return core::Status::Ok();
-  });
+  runtime::SensingPipeline::Spec ps;
+  ps.compensator.payload = spec.payload;
+  ps.compensator.T_sensor_ee = T_sensor_tcp_;
+  ps.compensator.rate_hz = p.ft.rate_hz;
+  ps.grasp = {.k_tau = spec.gripper.k_tau,
+              .r_g = spec.gripper.r_g,
+              .rate_hz = spec.profile.motor_current.rate_hz};
+  ps.hub = HubSpecFromProfile(p);
+  ps.ft_monitor = MonitorSpec(p.ft);
+  ps.gripper_monitor = GripperMonitorSpec(p.gripper.monitor, spec.gripper.r_g);
+  ps.ft_stop_after_s = p.ft.monitor.stop_after_s;
+  ps.gripper_stop_after_s = p.gripper.monitor.stop_after_s;
+  ps.tare_seconds = spec.tare_seconds;
+  ps.seed = spec.seed;
+  ps.episode = spec.episode;
+  ps.log = spec.log;
+  runtime::SensingDevices dev;
+  dev.ft = ft_.get();
+  dev.ft_pose = ft_pose_.get();
+  dev.gripper = gripper_.get();
+  dev.tactile_left = tac_l_.get();
+  dev.tactile_right = tac_r_.get();
+  dev.tracker = tracker_.get();
+  pipeline_ = std::make_unique<runtime::SensingPipeline>(dev, ps);
+  pipeline_->Register(&loop->scheduler(), {.ft_hz = p.ft.rate_hz,
+                                           .gripper_hz = p.motor_current.rate_hz,
+                                           .tactile_hz = p.tactile.rate_hz,
+                                           .tracker_hz = p.tracker.rate_hz});
 }
 
 }  // namespace omniumi::sim

@@ -1,8 +1,8 @@
 #pragma once
-// The twin's sensing stack: MuJoCo -> simulated transducers (sensor_models.h) -> the
-// hardware-shared processing (wrench compensation, grasp force from current, tactile marker
-// fields) -> the hub -> synchronised observation frames. Each modality runs as a loop task at
-// its profile rate; the policy side calls Assemble() at its own rate.
+// The twin's sensing stack: MuJoCo -> simulated transducers (sensor_models.h), as hal devices ->
+// the robot's own sensing pipeline (runtime::SensingPipeline: wrench compensation, grasp force
+// from current, tactile marker fields, the hub, synchronised observation frames). Each modality
+// runs as a loop task at its profile rate; the policy side calls Assemble() at its own rate.
 
 #include <array>
 #include <cstdint>
@@ -12,6 +12,7 @@
 #include <mujoco/mujoco.h>
 
 #include "hal/replay.h"
+#include "runtime/sensing.h"
 #include "sensors/grasp_force.h"
 #include "sensors/gripper_monitor.h"
 #include "sensors/observation.h"
@@ -25,35 +26,45 @@
 
 namespace omniumi::sim {
 
-// Everything the devices reported, at their rates (datasets' raw/ group, hal/replay.h), and
-// what the shared models made of it.
-struct SensingLog {
-  hal::DeviceLog raw;                     // F/T from the end of the tare on; gripper from t = 0
-  std::vector<core::Vector6d> wrench_ee;  // compensated wrench per F/T reading (TCP frame)
-  std::vector<double> grasp_force;        // F_int per gripper reading
-  // The models' settings (the compensator's payload as tared): enough to replay the raw log.
-  sensors::WrenchCompensator::Spec compensator;
-  sensors::GraspForceEstimator::Spec grasp;
+using SensingLog = runtime::SensingLog;
+using UnusableStreak = runtime::UnusableStreak;
+
+// The gripper motor as the sensing side sees it: the encoder, the current sensor's model of the
+// current the driver applied (the last ctrl written), and the motor's injected faults.
+class SimGripperSensing final : public hal::Gripper {
+ public:
+  // k_tau: the motor's true torque constant (ctrl / k_tau is the applied current).
+  SimGripperSensing(const mjModel* m, mjData* d, const GripperParams& gripper, double k_tau,
+                    const CurrentProfile& current, std::uint64_t seed, std::uint64_t episode,
+                    GripperFaults* faults, const std::string& model_name);
+  hal::Status Read(double t, hal::GripperState* state) override;
+  hal::Status Write(double, const hal::GripperCommand&) override { return hal::Status::Ok(); }
+
+ private:
+  const mjData* d_;
+  MujocoGripper encoder_;
+  CurrentSensorModel current_;
+  GripperFaults* faults_;
+  double k_tau_ = 0.0, r_g_ = 0.0;
+  int actuator_ = -1;
 };
 
-// A device's unusable streak: when it began, its first fault, and whether it has lasted
-// stop_after_s (the episode then stops safely; a stop is final, the streak no longer moves).
-struct UnusableStreak {
-  double since = -1.0;
-  bool stop = false;
-  const char* fault = "";
-  // One reading at t with its unusable fault bits (0: usable).
-  void Update(double t, std::uint32_t unusable, double stop_after_s) {
-    if (unusable == 0) {
-      if (!stop) since = -1.0;
-      return;
-    }
-    if (since < 0.0) {
-      since = t;
-      fault = sensors::DeviceFaultName(unusable);
-    }
-    if (t - since + 1e-9 >= stop_after_s) stop = true;
-  }
+// The tracker: a site's pose with the profile's white noise and its tracking losses (a lost
+// tracker reports no valid pose).
+class SimTracker final : public hal::PoseTracker {
+ public:
+  SimTracker(const mjModel* m, const mjData* d, const std::string& site,
+             const TrackerProfile& profile, std::uint64_t seed, std::uint64_t episode,
+             const std::string& model_name);
+  hal::Status Read(double t, hal::PoseSample* sample) override;
+  [[nodiscard]] long losses() const { return losses_.events(); }
+
+ private:
+  const mjData* d_;
+  int site_ = -1;
+  TrackerProfile p_;
+  core::Rng noise_;
+  core::PoissonEvents losses_;
 };
 
 class SensingStack {
@@ -81,76 +92,54 @@ class SensingStack {
 
   // The frame at t: each status carries the hub's freshness flag (stale), the wrench's and the
   // gripper's also their monitor's faults of the last reading.
-  void Assemble(double t, sensors::ObservationFrame* frame) const {
-    assembler_.Assemble(t, frame);
-    frame->status[sensors::kWrench].faults |= ft_faults_;
-    frame->status[sensors::kGripper].faults |= gripper_faults_;
-  }
+  void Assemble(double t, sensors::ObservationFrame* frame) const { pipeline_->Assemble(t, frame); }
   // F/T health (sensors::WrenchMonitor): readings flagged per fault bit, and whether the F/T has
   // been unusable (stale, non-finite or stuck) for the profile's ft.monitor.stop_after_s, with
   // the fault and when that began: the episode then stops safely.
-  [[nodiscard]] const sensors::WrenchMonitor& ft_monitor() const { return monitor_; }
-  [[nodiscard]] const std::array<long, 5>& ft_fault_counts() const { return ft_fault_counts_; }
-  [[nodiscard]] const UnusableStreak& ft_streak() const { return ft_streak_; }
-  [[nodiscard]] bool ft_unusable() const { return ft_streak_.stop; }
+  [[nodiscard]] const sensors::WrenchMonitor& ft_monitor() const { return pipeline_->ft_monitor(); }
+  [[nodiscard]] const std::array<long, 5>& ft_fault_counts() const {
+    return pipeline_->ft_fault_counts();
+  }
+  [[nodiscard]] const UnusableStreak& ft_streak() const { return pipeline_->ft_streak(); }
+  [[nodiscard]] bool ft_unusable() const { return ft_streak().stop; }
   // Gripper health (sensors::GripperMonitor on the encoder and the current): readings flagged
   // per fault bit, and whether encoder or current has been unusable for the profile's
   // gripper.monitor.stop_after_s, with the fault and when that began.
   [[nodiscard]] const std::array<long, sensors::kDeviceFaultBits>& gripper_fault_counts() const {
-    return gripper_fault_counts_;
+    return pipeline_->gripper_fault_counts();
   }
-  [[nodiscard]] const UnusableStreak& gripper_streak() const { return gripper_streak_; }
-  [[nodiscard]] bool gripper_unusable() const { return gripper_streak_.stop; }
+  [[nodiscard]] const UnusableStreak& gripper_streak() const { return pipeline_->gripper_streak(); }
+  [[nodiscard]] bool gripper_unusable() const { return gripper_streak().stop; }
   // For reports and tests.
   [[nodiscard]] const SimForceTorqueSensor& ft() const { return *ft_; }
   [[nodiscard]] const SimTactileSensor& tactile(int pad) const {
     return pad == 0 ? *tac_l_ : *tac_r_;
   }
-  [[nodiscard]] bool tared() const { return tare_done_; }
+  [[nodiscard]] bool tared() const { return pipeline_->tared(); }
   // Injected tracking losses and hub latency bursts so far.
-  [[nodiscard]] long tracker_losses() const { return tracker_losses_.events(); }
-  [[nodiscard]] long hub_bursts() const { return assembler_.bursts(); }
+  [[nodiscard]] long tracker_losses() const { return tracker_->losses(); }
+  [[nodiscard]] long hub_bursts() const { return pipeline_->hub_bursts(); }
   [[nodiscard]] const Eigen::Isometry3d& T_sensor_tcp() const { return T_sensor_tcp_; }
   [[nodiscard]] const sensors::WrenchCompensator::Spec& compensator_spec() const {
-    return compensator_->spec();
+    return pipeline_->compensator_spec();
   }
   [[nodiscard]] const sensors::GraspForceEstimator::Spec& grasp_spec() const {
-    return grasp_.spec();
+    return pipeline_->grasp_spec();
   }
   [[nodiscard]] const sensors::PayloadParams& payload() const {
-    return compensator_->spec().payload;
+    return pipeline_->compensator_spec().payload;
   }
 
  private:
-  Spec spec_;
-  const mjData* d_;
   std::unique_ptr<SimForceTorqueSensor> ft_;
-  std::unique_ptr<MujocoGripper> gripper_;
-  std::unique_ptr<CurrentSensorModel> current_;
+  std::unique_ptr<MujocoSiteTracker> ft_pose_;
+  std::unique_ptr<SimGripperSensing> gripper_;
   sensors::ElasticMarkerModel gel_;
-  std::unique_ptr<SimTactileSensor> tac_l_, tac_r_;
-  std::unique_ptr<sensors::WrenchCompensator> compensator_;
-  sensors::GraspForceEstimator grasp_;
-  sensors::ObservationAssembler assembler_;
-  core::Rng tracker_noise_;
   core::Rng marker_noise_;  // profile tactile.marker_noise_m (drawn only when > 0)
-  core::PoissonEvents tracker_losses_;
-  int tcp_site_ = -1;
+  std::unique_ptr<SimTactileSensor> tac_l_, tac_r_;
+  std::unique_ptr<SimTracker> tracker_;
   Eigen::Isometry3d T_sensor_tcp_ = Eigen::Isometry3d::Identity();
-  hal::WrenchSample w_;
-  sensors::WrenchMonitor monitor_;
-  std::uint32_t ft_faults_ = 0;
-  std::array<long, 5> ft_fault_counts_{};  // per bit of sensors::DeviceFault
-  UnusableStreak ft_streak_;
-  core::Vector6d tare_sum_ = core::Vector6d::Zero();
-  long tare_n_ = 0;
-  bool tare_done_ = true;
-  hal::GripperState g_, g_raw_;
-  sensors::GripperMonitor gripper_monitor_;
-  std::uint32_t gripper_faults_ = 0;
-  std::array<long, sensors::kDeviceFaultBits> gripper_fault_counts_{};
-  UnusableStreak gripper_streak_;
-  sensors::MarkerField dm_ = sensors::MarkerField::Zero();
+  std::unique_ptr<runtime::SensingPipeline> pipeline_;
 };
 
 sensors::ObservationAssembler::Spec HubSpecFromProfile(const SensorProfile& p);

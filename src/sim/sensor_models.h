@@ -238,6 +238,27 @@ class GripperFaults {
   std::array<long, 2> injected_{};
 };
 
+// A gripper whose encoder readings carry the motor's injected faults (GripperFaults, when set):
+// the position loop's view of the motor.
+class FaultyGripper final : public hal::Gripper {
+ public:
+  FaultyGripper(hal::Gripper* inner, double r_g) : inner_(inner), r_g_(r_g) {}
+  void SetFaults(GripperFaults* faults) { faults_ = faults; }
+  hal::Status Read(double t, hal::GripperState* state) override {
+    const hal::Status s = inner_->Read(t, state);
+    if (faults_ != nullptr) faults_->Encoder(t, r_g_, state);
+    return s;
+  }
+  hal::Status Write(double t, const hal::GripperCommand& command) override {
+    return inner_->Write(t, command);
+  }
+
+ private:
+  hal::Gripper* inner_;
+  double r_g_;
+  GripperFaults* faults_ = nullptr;
+};
+
 class CurrentSensorModel {
  public:
   CurrentSensorModel(const CurrentProfile& p, std::uint64_t seed, std::uint64_t episode,

@@ -56,65 +56,46 @@ void Twin::WireArm(const ArmConfig& arm, const std::string& controller, const Ga
   }
   arm_ = std::make_unique<MujocoArm>(model_.get(), data_.get(), arm.joints, arm.actuators,
                                      config_.mjcf_path);
-  arm_state_.Resize(robot_->nq());
-  arm_cmd_.Resize(robot_->nq());
   flange_site_ = RequireId(model_.get(), mjOBJ_SITE, arm.flange_site, config_.mjcf_path);
   for (const auto& name : arm.actuators)
     arm_actuators_.push_back(RequireId(model_.get(), mjOBJ_ACTUATOR, name, config_.mjcf_path));
-  const Eigen::VectorXd home = Eigen::Map<const Eigen::VectorXd>(arm.home.data(), robot_->nq());
-  loop_->Add("arm.read", Stage::kRead, arm.rate_hz,
-             [this](double t, double) { return arm_->Read(t, &arm_state_); });
-
+  const auto n = static_cast<Eigen::Index>(robot_->nq());
+  runtime::ArmStack::Spec spec;
+  spec.controller = controller;
+  spec.home = Eigen::Map<const Eigen::VectorXd>(arm.home.data(), n);
+  spec.rate_hz = arm.rate_hz;
   if (controller == "joint") {
-    control::JointImpedanceController::Spec spec;
-    spec.stiffness = Eigen::Map<const Eigen::VectorXd>(arm.stiffness.data(), robot_->nq());
-    spec.damping = Eigen::Map<const Eigen::VectorXd>(arm.damping.data(), robot_->nq());
-    spec.tau_rate_limit = arm.tau_rate_limit;
-    arm_ctrl_ = std::make_unique<control::JointImpedanceController>(*robot_, spec);
-    (void)arm_ctrl_->SetTarget(home, Eigen::VectorXd::Zero(robot_->nq()));
-    loop_->Add("arm.joint_impedance", Stage::kUpdate, arm.rate_hz,
-               [this](double t, double) { return arm_ctrl_->Update(t, arm_state_, &arm_cmd_); });
+    spec.joint.stiffness = Eigen::Map<const Eigen::VectorXd>(arm.stiffness.data(), n);
+    spec.joint.damping = Eigen::Map<const Eigen::VectorXd>(arm.damping.data(), n);
+    spec.joint.tau_rate_limit = arm.tau_rate_limit;
   } else {
-    const control::ExecutionPath path = control::ParseExecutionPath(controller);
-    Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
-    tool.translation() = Eigen::Map<const Eigen::Vector3d>(arm.tool_offset.data());
-    robot_->AppendToolFrame(tool);
-    control::ExecutionSpecs specs;
+    spec.tool.translation() = Eigen::Map<const Eigen::Vector3d>(arm.tool_offset.data());
     const Eigen::Vector3d k_rot =
         Eigen::Map<const Eigen::Vector3d>(arm.rotational_stiffness.data());
-    specs.hybrid.rot_stiffness = k_rot;
-    specs.hybrid.joint_damping = Eigen::VectorXd::Constant(robot_->nq(), 2.0);
-    specs.hybrid.tau_rate_limit = arm.tau_rate_limit;
-    if (gains != nullptr) ApplyGains(*gains, &specs.hybrid);
-    specs.cartesian.rot_stiffness = k_rot;
-    specs.cartesian.tau_rate_limit = arm.tau_rate_limit;
-    arm_exec_ = control::MakeExecution(path, *robot_, specs);
-    control::KinematicsData kin(*robot_);
-    control::ForwardKinematics(*robot_, kin, home);
-    const Eigen::Vector3d k = Eigen::Map<const Eigen::Vector3d>(arm.cartesian_stiffness.data());
-    (void)arm_exec_->SetTarget(kin.tip_pose, k);
-    // External force for the admittance path: the F/T reading in the base frame, tared on the
-    // first tick (payload identification and gravity compensation replace the tare later).
+    spec.execution.hybrid.rot_stiffness = k_rot;
+    spec.execution.hybrid.joint_damping = Eigen::VectorXd::Constant(n, 2.0);
+    spec.execution.hybrid.tau_rate_limit = arm.tau_rate_limit;
+    if (gains != nullptr) ApplyGains(*gains, &spec.execution.hybrid);
+    spec.execution.cartesian.rot_stiffness = k_rot;
+    spec.execution.cartesian.tau_rate_limit = arm.tau_rate_limit;
+    spec.cartesian_stiffness = Eigen::Map<const Eigen::Vector3d>(arm.cartesian_stiffness.data());
+    // The F/T for the admittance path's external force, its orientation from the site.
     const mjModel* m = model_.get();
     if (mj_name2id(m, mjOBJ_SENSOR, "ft_force") >= 0 &&
         mj_name2id(m, mjOBJ_SENSOR, "ft_torque") >= 0) {
       ft_ = std::make_unique<MujocoForceTorque>(m, data_.get(), "ft_force", "ft_torque",
                                                 config_.mjcf_path);
-      ft_site_ = m->sensor_objid[mj_name2id(m, mjOBJ_SENSOR, "ft_force")];
+      ft_pose_ = std::make_unique<MujocoSiteTracker>(
+          data_.get(), m->sensor_objid[mj_name2id(m, mjOBJ_SENSOR, "ft_force")]);
     }
-    loop_->Add("arm." + controller, Stage::kUpdate, arm.rate_hz, [this](double t, double) {
-      if (ft_) {
-        (void)ft_->Read(t, &ft_sample_);
-        const Eigen::Vector3d f =
-            -(SitePose(data_.get(), ft_site_).linear() * ft_sample_.w.head<3>());
-        if (loop_->ticks() <= 1) ft_tare_ = f;  // tick 0 still has zero torques applied
-        f_ext_ = f - ft_tare_;
-      }
-      return arm_exec_->Update(t, arm_state_, f_ext_, &arm_cmd_);
-    });
   }
-  loop_->Add("arm.write", Stage::kWrite, arm.rate_hz,
-             [this](double t, double) { return arm_->Write(t, arm_cmd_); });
+  control_spec_.urdf = arm.urdf;
+  control_spec_.base_link = arm.base_link;
+  control_spec_.tip_link = arm.tip_link;
+  control_spec_.arm = spec;
+  arm_stack_ = std::make_unique<runtime::ArmStack>(arm_.get(), robot_.get(), spec, ft_.get(),
+                                                   ft_pose_.get());
+  arm_stack_->Register(&loop_->scheduler());
 }
 
 void Twin::WireGripper(const GripperConfig& g) {
@@ -139,41 +120,27 @@ void Twin::WireGripper(const GripperConfig& g) {
   spec.width_open = g.params.width_open;
   spec.width_per_rad = g.params.r_g;
   gripper_ = std::make_unique<MujocoGripper>(model_.get(), data_.get(), spec, config_.mjcf_path);
-  control::GripperPositionController::Spec cs;
-  cs.kp = g.kp;
-  cs.kd = g.kd;
-  cs.k_tau = g.params.k_tau;
-  cs.max_current = g.params.max_current;
-  gripper_ctrl_ = std::make_unique<control::GripperPositionController>(cs);
-
-  const std::vector<double> cycle = g.width_cycle_m;
-  const double period = g.cycle_period_s;
-  const GripperParams params = g.params;
-  gripper_r_g_ = g.params.r_g;
-  sensors::GripperMonitor::Spec monitor;
-  monitor.width_per_rad = g.params.r_g;
-  gripper_monitor_ = sensors::GripperMonitor(monitor);
-  loop_->Add("gripper.read", Stage::kRead, g.rate_hz, [this](double t, double) {
-    const hal::Status s = gripper_->Read(t, &gripper_raw_);
-    if (gripper_faults_ != nullptr) gripper_faults_->Encoder(t, gripper_r_g_, &gripper_raw_);
-    // A reading the monitor does not pass is not used: the loop keeps the last good one.
-    (void)gripper_monitor_.CheckEncoder(gripper_raw_, &gripper_state_);
-    return s;
-  });
-  loop_->Add("gripper.position", Stage::kUpdate, g.rate_hz,
-             [this, cycle, period, params](double t, double) {
-               const auto k = static_cast<size_t>(std::floor(t / period)) % cycle.size();
-               const double w = gripper_width_ ? *gripper_width_ : cycle[k];
-               gripper_ctrl_->SetTarget((params.width_open - w) / params.r_g);
-               return gripper_ctrl_->Update(t, gripper_state_, &gripper_cmd_);
-             });
-  loop_->Add("gripper.write", Stage::kWrite, g.rate_hz,
-             [this](double t, double) { return gripper_->Write(t, gripper_cmd_); });
+  faulty_gripper_ = std::make_unique<FaultyGripper>(gripper_.get(), g.params.r_g);
+  runtime::GripperStack::Spec gs;
+  gs.controller.kp = g.kp;
+  gs.controller.kd = g.kd;
+  gs.controller.k_tau = g.params.k_tau;
+  gs.controller.max_current = g.params.max_current;
+  gs.rate_hz = g.rate_hz;
+  gs.width_open = g.params.width_open;
+  gs.r_g = g.params.r_g;
+  gs.width_cycle_m = g.width_cycle_m;
+  gs.cycle_period_s = g.cycle_period_s;
+  gs.monitor.width_per_rad = g.params.r_g;
+  control_spec_.gripper = gs;
+  gripper_stack_ = std::make_unique<runtime::GripperStack>(faulty_gripper_.get(), gs);
+  gripper_stack_->Register(&loop_->scheduler());
 }
 
 void Twin::SetGripperFaults(GripperFaults* faults, const sensors::GripperMonitor::Spec& monitor) {
-  gripper_faults_ = faults;
-  gripper_monitor_ = sensors::GripperMonitor(monitor);
+  if (!gripper_stack_) return;
+  faulty_gripper_->SetFaults(faults);
+  gripper_stack_->SetMonitor(monitor);
 }
 
 void Twin::WireHand(const HandConfig& h, std::uint64_t seed) {
@@ -243,19 +210,17 @@ std::optional<Eigen::Isometry3d> Twin::FlangePose() const {
 }
 
 std::optional<Eigen::Isometry3d> Twin::TcpPose() {
-  if (!arm_exec_) return std::nullopt;
-  if (!tcp_kin_) tcp_kin_ = std::make_unique<control::KinematicsData>(*robot_);
-  control::ForwardKinematics(*robot_, *tcp_kin_, arm_state_.q);
-  return tcp_kin_->tip_pose;
+  if (!arm_stack_) return std::nullopt;
+  return arm_stack_->TcpPose();
 }
 
 core::Status Twin::SetArmTarget(const Eigen::Isometry3d& T_base_tcp,
                                 const Eigen::Vector3d& stiffness) {
-  if (!arm_exec_)
+  if (!arm_stack_ || !arm_stack_->cartesian())
     throw UserError(config_.yaml_path +
                     ": the arm runs joint impedance; a Cartesian target needs "
                     "arm.controller hybrid, cartesian or admittance");
-  return arm_exec_->SetTarget(T_base_tcp, stiffness);
+  return arm_stack_->SetTarget(T_base_tcp, stiffness);
 }
 
 std::uint64_t Twin::StateHash() const {

@@ -1,6 +1,7 @@
 #pragma once
-// The twin of one scene: the MuJoCo model and data, the hal devices over them, the controllers of
-// the scene config, all run through one Loop at their own rates.
+// The twin of one scene: the MuJoCo model and data, the hal devices over them (MujocoArm,
+// MujocoGripper, the F/T), and the robot's own arm and gripper stacks (runtime/) with the
+// controllers of the scene config, all run through one Loop at their own rates.
 
 #include <cstdint>
 #include <functional>
@@ -11,12 +12,11 @@
 
 #include <Eigen/Geometry>
 
-#include "control/execution.h"
-#include "control/gripper_position.h"
-#include "control/joint_impedance.h"
-#include "control/kinematics.h"
 #include "control/robot_model.h"
 #include "hal/types.h"
+#include "runtime/arm_stack.h"
+#include "runtime/control_log.h"
+#include "runtime/gripper_stack.h"
 #include "sensors/gripper_monitor.h"
 #include "sim/gains.h"
 #include "sim/loop.h"
@@ -66,10 +66,12 @@ class Twin {
   // execution path (core::UserError if the scene's arm runs joint impedance). SetGripperWidth:
   // replaces the scene's width cycle from now on.
   core::Status SetArmTarget(const Eigen::Isometry3d& T_base_tcp, const Eigen::Vector3d& stiffness);
-  void SetGripperWidth(double width) { gripper_width_ = width; }
+  void SetGripperWidth(double width) {
+    if (gripper_stack_) gripper_stack_->SetWidth(width);
+  }
   // The encoder reading the position loop and the tasks use: the last one the hardware-shared
   // monitor passed (sensors::GripperMonitor, always on).
-  [[nodiscard]] const hal::GripperState& gripper_state() const { return gripper_state_; }
+  [[nodiscard]] const hal::GripperState& gripper_state() const { return gripper_stack_->state(); }
   // Injected gripper-motor faults (the schedule the sensing stack shares, not owned) and the
   // monitor's thresholds; set before the first Run.
   void SetGripperFaults(GripperFaults* faults, const sensors::GripperMonitor::Spec& monitor);
@@ -78,6 +80,11 @@ class Twin {
   [[nodiscard]] double motor_k_tau() const {
     return plant_k_tau_ ? *plant_k_tau_ : (config_.gripper ? config_.gripper->params.k_tau : 0.0);
   }
+  // The robot's arm and gripper stacks (null when the scene has none), and the settings they
+  // were built with (schedule and period left at their defaults: the episode's).
+  [[nodiscard]] runtime::ArmStack* arm_stack() { return arm_stack_.get(); }
+  [[nodiscard]] runtime::GripperStack* gripper_stack() { return gripper_stack_.get(); }
+  [[nodiscard]] const runtime::ControlSpec& control_spec() const { return control_spec_; }
   // FNV-1a hash of qpos, qvel and time, for determinism checks.
   [[nodiscard]] std::uint64_t StateHash() const;
 
@@ -100,32 +107,22 @@ class Twin {
   int handler_warnings_ = 0;
   std::string last_handler_warning_;
 
-  // Arm
+  // Arm: the MuJoCo devices and the robot's arm stack over them.
   std::unique_ptr<control::RobotModel> robot_;
   std::unique_ptr<MujocoArm> arm_;
-  std::unique_ptr<control::JointImpedanceController> arm_ctrl_;
-  std::unique_ptr<control::CartesianExecution> arm_exec_;
   std::unique_ptr<MujocoForceTorque> ft_;
-  hal::WrenchSample ft_sample_;
-  Eigen::Vector3d ft_tare_ = Eigen::Vector3d::Zero(), f_ext_ = Eigen::Vector3d::Zero();
-  int ft_site_ = -1;
-  hal::ArmState arm_state_;
-  hal::ArmCommand arm_cmd_;
+  std::unique_ptr<MujocoSiteTracker> ft_pose_;
+  std::unique_ptr<runtime::ArmStack> arm_stack_;
   int flange_site_ = -1;
   std::vector<int> arm_actuators_;
   double saturated_s_ = 0.0, longest_saturation_s_ = 0.0;
 
-  // Gripper
+  // Gripper: the motor (its encoder carrying the injected faults) and the gripper stack.
   std::unique_ptr<MujocoGripper> gripper_;
-  std::unique_ptr<control::GripperPositionController> gripper_ctrl_;
-  hal::GripperState gripper_state_, gripper_raw_;
-  hal::GripperCommand gripper_cmd_;
-  GripperFaults* gripper_faults_ = nullptr;
-  sensors::GripperMonitor gripper_monitor_{sensors::GripperMonitor::Spec{}};
-  double gripper_r_g_ = 0.0;
-  std::optional<double> gripper_width_;
+  std::unique_ptr<FaultyGripper> faulty_gripper_;
+  std::unique_ptr<runtime::GripperStack> gripper_stack_;
   std::optional<double> plant_k_tau_;  // gains file twin.gripper.k_tau
-  std::unique_ptr<control::KinematicsData> tcp_kin_;
+  runtime::ControlSpec control_spec_;
 };
 
 }  // namespace omniumi::sim

@@ -131,16 +131,6 @@ sensors::PayloadParams CalibratedArmPayload() {
   return p;
 }
 
-Eigen::Isometry3d Interpolate(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double s) {
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.translation() = a.translation() + s * (b.translation() - a.translation());
-  out.linear() = Eigen::Quaterniond(a.linear())
-                     .slerp(s, Eigen::Quaterniond(b.linear()))
-                     .normalized()
-                     .toRotationMatrix();
-  return out;
-}
-
 }  // namespace
 
 Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const RunOptions& options)
@@ -278,15 +268,27 @@ Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const Run
   // Targets: the policy's pose for the end of each control period, interpolated at 1 kHz.
   control::StiffnessSchedule::Spec schedule = task.schedule_;
   if (options.gains != nullptr) sim::ApplyGains(*options.gains, &schedule);
-  schedule_ = std::make_unique<control::StiffnessSchedule>(schedule);
-  k_from_ = k_to_ = Eigen::Vector3d::Constant(schedule.k_max);
   const double hz = policy.control_hz() > 0.0 ? policy.control_hz() : task.policy_hz_;
   period_ = 1.0 / hz;
-  twin_->loop().Add("task.target", sim::Stage::kRead, 1000.0, [this](double t, double) {
-    if (!active_) return core::Status::Ok();
-    const double s = std::clamp((t - seg_t0_) / period_, 0.0, 1.0);
-    return twin_->SetArmTarget(Interpolate(from_, to_, s), k_from_ + s * (k_to_ - k_from_));
-  });
+  executor_ = std::make_unique<runtime::TargetExecutor>(schedule, period_);
+  runtime::ArmStack* arm = twin_->arm_stack();
+  if (!arm->cartesian())
+    throw UserError(cfg.yaml_path +
+                    ": the arm runs joint impedance; a Cartesian target needs "
+                    "arm.controller hybrid, cartesian or admittance");
+  constexpr double kTargetHz = 1000.0;
+  executor_->Register(&twin_->loop().scheduler(), arm, kTargetHz);
+  if (options.control_log != nullptr) {
+    arm->SetLog(options.control_log);
+    twin_->gripper_stack()->SetLog(options.control_log);
+    executor_->SetLog(options.control_log);
+  }
+  if (options.control_spec != nullptr) {
+    *options.control_spec = twin_->control_spec();
+    options.control_spec->schedule = schedule;
+    options.control_spec->period_s = period_;
+    options.control_spec->target_rate_hz = kTargetHz;
+  }
 
   gripper_command_ = task.hold_width() >= 0.0 ? task.hold_width() : cfg.gripper->params.width_open;
   twin_->SetGripperWidth(gripper_command_);
@@ -295,8 +297,7 @@ Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const Run
   twin_->Run(task.settle_seconds_);
   task.Start(m, d);
   T_start_ = *twin_->TcpPose();
-  from_ = to_ = T_start_;
-  active_ = true;
+  executor_->Start(T_start_);
   t0_ = d->time;
 
   // Depth camera mount in the TCP frame (a fixed calibration on the real device).
@@ -393,13 +394,7 @@ std::string Episode::Step(const Action& a) {
   Eigen::Isometry3d rel = Eigen::Isometry3d::Identity();
   rel.linear() = core::FromRot6d(a.r6d);
   rel.translation() = a.d;
-  const control::VirtualTarget vt =
-      control::ComputeVirtualTarget(*schedule_, T_start_ * rel, T_start_.linear() * a.f);
-  from_ = Interpolate(from_, to_, std::clamp((d->time - seg_t0_) / period_, 0.0, 1.0));
-  k_from_ = k_to_;
-  to_ = vt.pose;
-  k_to_ = vt.stiffness;
-  seg_t0_ = d->time;
+  executor_->Command(d->time, rel, a.f);
   twin_->SetGripperWidth(a.w_g);
   gripper_command_ = a.w_g;
   const mjModel* m = twin_->model();

@@ -22,6 +22,8 @@
 
 #include "control/virtual_target.h"
 #include "core/rng.h"
+#include "runtime/control_log.h"
+#include "runtime/executor.h"
 #include "sensors/depth_camera.h"
 #include "sensors/observation.h"
 #include "sim/camera_rig.h"
@@ -146,6 +148,10 @@ struct RunOptions {
   const sim::Gains* gains = nullptr;       // controller gains overriding the defaults (--gains)
   bool fisheye = false, depth = false;     // render these even when the policy does not want them
   sim::SensingLog* sensing_log = nullptr;  // every device reading, from the start (recording)
+  // Every control-stack read, command and write from the start, and the settings of the stacks
+  // (recording: a runtime replay reproduces the commands from them).
+  runtime::ControlLog* control_log = nullptr;
+  runtime::ControlSpec* control_spec = nullptr;
   // Before each executed action: the observation it follows (the latest control period's) and
   // the action (recording). Costs an observation per control period.
   std::function<void(const TaskObservation&, const Action&)> on_step;
@@ -285,16 +291,15 @@ class Episode {
   RunOptions options_;
   sim::FisheyeProfile fisheye_profile_;
   std::string model_name_;
-  std::unique_ptr<control::StiffnessSchedule> schedule_;
-  bool active_ = false, ft_faults_enabled_ = false, link_faults_enabled_ = false;
+  std::unique_ptr<runtime::TargetExecutor> executor_;  // actions -> the arm's virtual targets
+  bool ft_faults_enabled_ = false, link_faults_enabled_ = false;
   std::array<long, sensors::kModalities> stale_observations_{};
   long stale_fisheye_ = 0, stale_depth_ = 0;
   double fisheye_max_age_ = 0.0, depth_max_age_ = 0.0;
   bool camera_faults_enabled_ = false;
   double setup_s_ = 0.0, monitor_s_ = 0.0, policy_s_ = 0.0, observe_s_ = 0.0, paint_s_ = 0.0;
-  Eigen::Isometry3d from_ = Eigen::Isometry3d::Identity(), to_ = from_, T_start_ = from_;
-  Eigen::Vector3d k_from_ = Eigen::Vector3d::Zero(), k_to_ = k_from_;
-  double seg_t0_ = 0.0, period_ = 0.1, t0_ = 0.0, gripper_command_ = 0.0;
+  Eigen::Isometry3d T_start_ = Eigen::Isometry3d::Identity();
+  double period_ = 0.1, t0_ = 0.0, gripper_command_ = 0.0;
   TaskObservation obs_;
 };
 
