@@ -22,6 +22,17 @@ function(omniumi_library name)
   omniumi_warnings(${name})
 endfunction()
 
+# omniumi_test_executable(<name> SOURCES ... DEPS ...): a GoogleTest executable the caller adds
+# to ctest itself (e.g. as one test with fixtures).
+function(omniumi_test_executable name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  omniumi_warnings(${name})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+endfunction()
+
 # omniumi_test(<name> SOURCES ... DEPS ... LABEL unit|integration): a GoogleTest executable whose
 # cases are registered with ctest one by one.
 function(omniumi_test name)

@@ -27,7 +27,7 @@ omniumi_library(omniumi_control
 # stacks and the policy executor, MuJoCo- and GL-free like the libraries it composes.
 omniumi_library(omniumi_runtime
   SOURCES runtime/scheduler.cc runtime/sensing.cc runtime/arm_stack.cc runtime/gripper_stack.cc
-          runtime/executor.cc runtime/control_log.cc
+          runtime/executor.cc runtime/control_log.cc runtime/replay.cc
   DEPS omniumi_core omniumi_hal omniumi_sensors omniumi_control
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
@@ -56,10 +56,16 @@ omniumi_library(omniumi_policy
   PRIVATE_DEPS cppzmq msgpackc-cxx)
 target_compile_definitions(omniumi_policy PRIVATE MSGPACK_NO_BOOST)
 
+# The HDF5 layer and the control stacks' log in it: MuJoCo-free, so a robot program (and the
+# runtime's replay test) reads recorded episodes with no simulator linked.
+omniumi_library(omniumi_datalog
+  SOURCES data/hdf5.cc data/control_log_io.cc
+  DEPS omniumi_runtime HDF5::HDF5)
+
 # Datasets: robomimic HDF5 recording and the replay of raw device logs (libhdf5).
 omniumi_library(omniumi_data
-  SOURCES data/hdf5.cc data/dataset.cc
-  DEPS omniumi_policy omniumi_tasks HDF5::HDF5
+  SOURCES data/dataset.cc
+  DEPS omniumi_datalog omniumi_policy omniumi_tasks HDF5::HDF5
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 # The benchmark runner: suites, the worker pool, summaries and the gate; MPI when built with it.

@@ -80,7 +80,7 @@ target_compile_definitions(cli_test PRIVATE OMNIUMI_SOURCE_DIR="${PROJECT_SOURCE
 # The hardware-shared libraries must not use MuJoCo or GL: no such undefined symbols in the
 # archives, no such headers in the compilers' dependency files, no such link dependencies.
 set(nm_tool ${CMAKE_NM})
-foreach(mod core hal sensors control runtime)
+foreach(mod core hal sensors control runtime datalog)
   add_test(NAME arch.mujoco_free.${mod}
     COMMAND ${CMAKE_COMMAND} -DNM=${nm_tool} -DLIB=$<TARGET_FILE:omniumi_${mod}>
             -DOBJDIR=${PROJECT_BINARY_DIR}/src/CMakeFiles/omniumi_${mod}.dir
@@ -220,6 +220,27 @@ if(NOT OMNIUMI_SANITIZE)
     ENVIRONMENT "OMNIUMI_DATA_DIR=${PROJECT_SOURCE_DIR}" SKIP_RETURN_CODE 77
     PASS_REGULAR_EXPRESSION "report browser test: [0-9]+ rows checked, 0 problems")
 endif()
+
+# The runtime is the robot's code: an episode recorded in the twin (omniumi record) replays from
+# its raw/ log through the runtime's stacks in an executable that links no MuJoCo, and every
+# torque and current command comes out bit for bit.
+omniumi_test_executable(runtime_replay_test SOURCES runtime/replay_test.cc
+                        DEPS omniumi_datalog omniumi_runtime omniumi_urdfdom)
+add_test(NAME runtime.record_control_log
+  COMMAND omniumi record --task bottle_pick_place --policy ref-grasp-force --seed 800100
+          --episodes 1 --no-rgb --no-depth --out ${CMAKE_CURRENT_BINARY_DIR}/control_log.hdf5)
+set_tests_properties(runtime.record_control_log PROPERTIES LABELS integration
+  ENVIRONMENT "OMNIUMI_DATA_DIR=${PROJECT_SOURCE_DIR}" FIXTURES_SETUP control_log)
+add_test(NAME runtime.replay_reproduces_the_commands COMMAND runtime_replay_test)
+set_tests_properties(runtime.replay_reproduces_the_commands PROPERTIES LABELS integration
+  ENVIRONMENT "OMNIUMI_CONTROL_LOG=${CMAKE_CURRENT_BINARY_DIR}/control_log.hdf5"
+  FIXTURES_REQUIRED control_log FAIL_REGULAR_EXPRESSION "SKIPPED")
+add_test(NAME arch.mujoco_free.runtime_replay_test
+  COMMAND ${CMAKE_COMMAND} -DNM=${nm_tool} -DLIB=$<TARGET_FILE:runtime_replay_test>
+          -DOBJDIR=${PROJECT_BINARY_DIR}/tests/CMakeFiles/runtime_replay_test.dir
+          "-DLINKS=$<TARGET_PROPERTY:runtime_replay_test,LINK_LIBRARIES>"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/arch/check_mujoco_free.cmake)
+set_tests_properties(arch.mujoco_free.runtime_replay_test PROPERTIES LABELS integration)
 
 # The CLI binary itself: help, version, and exit code 2 on a bad flag.
 add_test(NAME cli.binary.version COMMAND omniumi --version)

@@ -754,8 +754,9 @@ int RunCli(int argc, const char* const* argv) {
   ReplayArgs rep;
   auto* replay = app.add_subcommand(
       "replay",
-      "Play a recorded raw device log through the shared sensor models (no MuJoCo): "
-      "compensated wrench and grasp force from the raw readings");
+      "Play a recorded raw device log through the shared sensor models and the robot's control "
+      "stacks (no MuJoCo): compensated wrench and grasp force from the raw readings, and every "
+      "joint-torque and gripper-current command, compared bit for bit (exit 1 if any differs)");
   replay->add_option("--log", rep.log, "Dataset .hdf5 (omniumi record, or a hardware log)")
       ->required();
   replay->add_option("--demo", rep.demo, "Demo index")

@@ -7,7 +7,9 @@
 
 #include "apps/files.h"
 #include "core/status.h"
+#include "data/control_log_io.h"
 #include "data/dataset.h"
+#include "runtime/replay.h"
 #include "sim/gains.h"
 
 namespace omniumi::app {
@@ -69,6 +71,24 @@ int CmdReplay(const ReplayArgs& a) {
     }
     WriteFileAtomically("--csv", a.csv, os.str());
     std::printf("wrote %s\n", a.csv.c_str());
+  }
+  // The control stacks, replayed with no plant: the recorded commands must come out bit for bit.
+  if (!data::HasControlLog(a.log, a.demo)) {
+    std::printf("no control log in demo %d (recorded before omniumi kept one)\n", a.demo);
+    return 0;
+  }
+  const data::ControlRecording rec = data::LoadControlLog(a.log, a.demo);
+  const runtime::ControlReplayResult c = runtime::ReplayControl(rec.log, rec.spec);
+  std::printf(
+      "control replay: %ld ticks, %zu actions -> joint torques %ld/%ld bit-identical (max |diff| "
+      "%.3g N m), gripper currents %ld/%ld (max |diff| %.3g A)\n",
+      c.ticks, rec.log.commands.size(), c.arm_commands - c.arm_mismatches, c.arm_commands,
+      c.max_arm_diff, c.gripper_commands - c.gripper_mismatches, c.gripper_commands,
+      c.max_gripper_diff);
+  if (c.arm_mismatches + c.gripper_mismatches > 0) {
+    std::fprintf(stderr, "replay: the commands differ from the recording from tick %ld on\n",
+                 c.first_mismatch_tick);
+    return 1;
   }
   return 0;
 }

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/status.h"
+#include "data/control_log_io.h"
 #include "data/hdf5.h"
 #include "policy/observation.h"
 #include "policy/remote_policy.h"
@@ -206,6 +207,10 @@ RecordSummary Record(
       opt.fisheye = r.rgb;
       opt.depth = r.depth;
       opt.sensing_log = &log;
+      runtime::ControlLog control_log;
+      runtime::ControlSpec control_spec;
+      opt.control_log = &control_log;
+      opt.control_spec = &control_spec;
       opt.action_noise = r.noise;
       opt.gains = r.gains;
       opt.on_step = [&](const tasks::TaskObservation& o, const tasks::Action& a) {
@@ -246,7 +251,9 @@ RecordSummary Record(
       demo.Write("rewards", H5Type::kF64, {steps}, rewards.data());
       demo.Write("dones", H5Type::kI64, {steps}, dones.data());
       WriteArrays(demo.Create("context"), context);
-      WriteRaw(demo.Create("raw"), log);
+      const H5Group raw = demo.Create("raw");
+      WriteRaw(raw, log);
+      WriteControlLog(raw, control_log, control_spec);
       demo.Attr("num_samples", steps);
       demo.Attr("seed", static_cast<std::int64_t>(seed));
       demo.Attr("success", static_cast<std::int64_t>(res.success ? 1 : 0));

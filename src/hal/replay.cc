@@ -22,6 +22,10 @@ Status ReplayPoseTracker::Read(double t, PoseSample* sample) {
   return ReadLatest(log_.ft_pose, t, &cursor_, sample);
 }
 
+Status ReplayArm::Read(double t, ArmState* state) {
+  return ReadLatest(states_, t, &cursor_, state);
+}
+
 Status ReplayGripper::Read(double t, GripperState* state) {
   return ReadLatest(log_.gripper, t, &cursor_, state);
 }

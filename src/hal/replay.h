@@ -58,6 +58,22 @@ class ReplayPoseTracker final : public PoseTracker {
   std::size_t cursor_ = 0;
 };
 
+// An arm's recorded joint states; commands are not replayed: Write accepts them and does
+// nothing (the caller compares them with the recording).
+class ReplayArm final : public Arm {
+ public:
+  explicit ReplayArm(const std::vector<ArmState>& states) : states_(states) {}
+  [[nodiscard]] int dof() const override {
+    return states_.empty() ? 0 : static_cast<int>(states_.front().q.size());
+  }
+  Status Read(double t, ArmState* state) override;
+  Status Write(double, const ArmCommand&) override { return Status::Ok(); }
+
+ private:
+  const std::vector<ArmState>& states_;
+  std::size_t cursor_ = 0;
+};
+
 // Commands are not replayed: Write accepts them and does nothing.
 class ReplayGripper final : public Gripper {
  public:

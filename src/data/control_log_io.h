@@ -1,0 +1,26 @@
+#pragma once
+// The control stacks' log in a dataset's raw/ group (runtime/control_log.h): every arm reading
+// and torque command, every gripper reading (the position loop's) and current command, the
+// executor's actions and the width commands, with the stacks' settings as a JSON attribute.
+// MuJoCo-free: a robot program or the replay test reads it with no simulator linked.
+
+#include <string>
+
+#include "data/hdf5.h"
+#include "runtime/control_log.h"
+
+namespace omniumi::data {
+
+void WriteControlLog(const H5Group& raw, const runtime::ControlLog& log,
+                     const runtime::ControlSpec& spec);
+
+struct ControlRecording {
+  runtime::ControlLog log;
+  runtime::ControlSpec spec;
+};
+// Whether demo `demo` of the file has a control log (datasets recorded before it had none).
+bool HasControlLog(const std::string& path, int demo);
+// core::UserError naming the file and what is missing or malformed.
+ControlRecording LoadControlLog(const std::string& path, int demo);
+
+}  // namespace omniumi::data
