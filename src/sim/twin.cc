@@ -141,6 +141,7 @@ void Twin::SetGripperFaults(GripperFaults* faults, const sensors::GripperMonitor
   if (!gripper_stack_) return;
   faulty_gripper_->SetFaults(faults);
   gripper_stack_->SetMonitor(monitor);
+  control_spec_.gripper.monitor = monitor;  // what a replay of the control log must run
 }
 
 void Twin::WireHand(const HandConfig& h, std::uint64_t seed) {

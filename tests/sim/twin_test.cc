@@ -87,6 +87,24 @@ TEST_F(TwinTest, GripperEncoderGlitchesNeverReachThePositionLoop) {
   EXPECT_LE(worst_ctrl, cfg.gripper->params.k_tau * cfg.gripper->params.max_current + 1e-9);
 }
 
+// The control spec a recording keeps is the one the stacks run: the monitor's thresholds set
+// after wiring (the sensor profile's) reach it, or a replay would judge readings differently.
+TEST_F(TwinTest, TheControlSpecCarriesTheGripperMonitorInForce) {
+  const SceneConfig cfg = ResolveScene("handheld_free");
+  Twin twin(cfg, Twin::Options::WithSeed(3));
+  sensors::GripperMonitor::Spec spec;
+  spec.jump_margin_rad = 0.37;
+  spec.drift_rad_per_s = 2.5;
+  spec.spike_current_A = 0.9;
+  spec.width_per_rad = cfg.gripper->params.r_g;
+  twin.SetGripperFaults(nullptr, spec);
+  const sensors::GripperMonitor::Spec& kept = twin.control_spec().gripper.monitor;
+  EXPECT_EQ(kept.jump_margin_rad, 0.37);
+  EXPECT_EQ(kept.drift_rad_per_s, 2.5);
+  EXPECT_EQ(kept.spike_current_A, 0.9);
+  EXPECT_EQ(kept.width_per_rad, cfg.gripper->params.r_g);
+}
+
 std::vector<std::uint64_t> Trajectory(const std::string& scene, std::uint64_t seed) {
   Twin twin(ResolveScene(scene), Twin::Options::WithSeed(seed));
   std::vector<std::uint64_t> hashes;
