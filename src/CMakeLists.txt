@@ -36,6 +36,7 @@ omniumi_library(omniumi_sim
           sim/scene_config.cc sim/twin.cc sim/sensor_models.cc
           sim/ft_calibration.cc sim/sensing.cc sim/tactile_fit.cc sim/gl_context.cc
           sim/renderer.cc sim/cameras.cc sim/camera_rig.cc sim/video.cc sim/render_state.cc sim/physics_state.cc sim/film.cc sim/gains.cc sim/twin_params.cc sim/contacts.cc sim/pose.cc
+          sim/step_rate.cc sim/scene_run.cc
           sim/bilateral_rig.cc
   DEPS omniumi_core omniumi_hal omniumi_sensors omniumi_control omniumi_runtime mujoco::mujoco
   PRIVATE_DEPS yaml-cpp omniumi::opencv_videoio ${CMAKE_DL_LIBS})

@@ -35,6 +35,7 @@ omniumi_test(sim_test
                      sim/arm_model_test.cc sim/twin_test.cc sim/scene_config_test.cc
                      sim/control_sim_test.cc sim/sensing_sim_test.cc sim/camera_test.cc
                      sim/gains_test.cc sim/twin_params_test.cc sim/film_test.cc sim/contacts_test.cc
+                     sim/step_rate_test.cc sim/scene_run_test.cc
              DEPS omniumi_sim omniumi_urdfdom omniumi::opencv_imgcodecs LABEL integration)
 target_compile_definitions(sim_test PRIVATE OMNIUMI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(sim_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -248,6 +249,15 @@ add_test(NAME runtime.replay_under_gripper_faults
 set_tests_properties(runtime.replay_under_gripper_faults PROPERTIES LABELS integration
   ENVIRONMENT "OMNIUMI_DATA_DIR=${PROJECT_SOURCE_DIR}" FIXTURES_REQUIRED control_log_faults
   FAIL_REGULAR_EXPRESSION "no control log;commands differ")
+# The CLI calls no MuJoCo function itself (and the check does find them where they are).
+add_test(NAME arch.apps_call_no_mujoco
+  COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/src/apps
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/arch/check_no_mj_calls.cmake)
+add_test(NAME arch.apps_call_no_mujoco.detects_sim
+  COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/src/sim
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/arch/check_no_mj_calls.cmake)
+set_tests_properties(arch.apps_call_no_mujoco PROPERTIES LABELS unit)
+set_tests_properties(arch.apps_call_no_mujoco.detects_sim PROPERTIES LABELS unit WILL_FAIL TRUE)
 add_test(NAME arch.mujoco_free.runtime_replay_test
   COMMAND ${CMAKE_COMMAND} -DNM=${nm_tool} -DLIB=$<TARGET_FILE:runtime_replay_test>
           -DOBJDIR=${PROJECT_BINARY_DIR}/tests/CMakeFiles/runtime_replay_test.dir

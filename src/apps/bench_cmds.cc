@@ -26,12 +26,9 @@
 #include "bench/sweep.h"
 #include "core/parallel.h"
 #include "core/status.h"
-#include "sim/model.h"
-#include "sim/physics_state.h"
+#include "sim/gl_context.h"
 #include "sim/scene.h"
-#include "sim/sensing.h"
-#include "sim/sensor_models.h"
-#include "sim/twin.h"
+#include "sim/step_rate.h"
 #include "tasks/registry.h"
 
 namespace omniumi::app {
@@ -640,69 +637,6 @@ int CmdMerge(const MergeArgs& a) {
   return Report(dir, o, a.baseline, false);
 }
 
-namespace {
-
-// The twin of the scene with its controllers and the sensing stack (as a task runs it, without
-// cameras), holding the start pose.
-struct TwinUnderTest {
-  explicit TwinUnderTest(const sim::SceneConfig& cfg)
-      : twin(cfg, sim::Twin::Options::WithSeed(0)),
-        sensing(twin.model(), twin.data(), &twin.loop(), Spec(cfg), cfg.mjcf_path) {
-    if (cfg.gripper) twin.SetGripperWidth(cfg.gripper->params.width_open);
-  }
-  static sim::SensingStack::Spec Spec(const sim::SceneConfig& cfg) {
-    sim::SensingStack::Spec ss;
-    ss.profile = sim::LoadSensorProfile(sim::DefaultSensorProfilePath());
-    if (cfg.gripper) ss.gripper = cfg.gripper->params;
-    return ss;
-  }
-  sim::Twin twin;
-  sim::SensingStack sensing;
-};
-
-struct StepRates {
-  double raw = 0.0, twin = 0.0;
-};
-
-// Twin ticks/s over `seconds`, and raw mj_step steps/s of the bare model through the same
-// states: from a snapshot of the twin's run every 0.1 s, 0.1 s of steps with its controls held.
-StepRates MeasureSteps(const sim::SceneConfig& cfg, double seconds) {
-  StepRates r;
-  std::vector<sim::PhysicsState> snaps;
-  {
-    TwinUnderTest t(cfg);
-    const long every = std::max(1L, std::lround(0.1 / t.twin.model()->opt.timestep));
-    long tick = 0;
-    t.twin.Run(seconds, [&] {
-      if (tick++ % every == 0)
-        snaps.push_back(sim::PhysicsState::Take(t.twin.model(), t.twin.data()));
-    });
-  }
-  {
-    TwinUnderTest t(cfg);
-    t.twin.Run(0.05);  // the first ticks (warm-up) untimed
-    const long ticks0 = t.twin.loop().ticks();
-    const auto t0 = Clock::now();
-    t.twin.Run(seconds);
-    r.twin = static_cast<double>(t.twin.loop().ticks() - ticks0) /
-             std::chrono::duration<double>(Clock::now() - t0).count();
-  }
-  const sim::ModelPtr m = sim::LoadModel(cfg.mjcf_path);
-  const sim::DataPtr d = sim::MakeData(m.get());
-  const long per = std::max(1L, std::lround(0.1 / m->opt.timestep));
-  long steps = 0;
-  const auto t0 = Clock::now();
-  for (const sim::PhysicsState& s : snaps) {
-    s.Restore(m.get(), d.get());
-    for (long i = 0; i < per; ++i) mj_step(m.get(), d.get());
-    steps += per;
-  }
-  r.raw = static_cast<double>(steps) / std::chrono::duration<double>(Clock::now() - t0).count();
-  return r;
-}
-
-}  // namespace
-
 int CmdPerfStep(const PerfStepArgs& a) {
   if (!a.json.empty()) RequireParentDirectory("--json", a.json);
   json scenes = json::array();
@@ -714,7 +648,7 @@ int CmdPerfStep(const PerfStepArgs& a) {
     // Interleaved, best of three each: the machine's load shifts between measurements.
     double raw = 0.0, tw = 0.0;
     for (int rep = 0; rep < 3; ++rep) {
-      const StepRates sr = MeasureSteps(cfg, a.seconds);
+      const sim::StepRates sr = sim::MeasureStepRates(cfg, a.seconds);
       raw = std::max(raw, sr.raw);
       tw = std::max(tw, sr.twin);
     }

@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <charconv>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -15,7 +14,6 @@
 #include <string>
 #include <system_error>
 
-#include <mujoco/mujoco.h>
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -33,14 +31,12 @@
 #include "bench/suite.h"
 #include "core/atomic_file.h"
 #include "core/status.h"
-#include "sim/cameras.h"
 #include "sim/ft_calibration.h"
+#include "sim/gains.h"
 #include "sim/mujoco_errors.h"
-#include "sim/renderer.h"
 #include "sim/scene.h"
+#include "sim/scene_run.h"
 #include "sim/tactile_fit.h"
-#include "sim/twin.h"
-#include "sim/video.h"
 
 namespace omniumi::app {
 namespace {
@@ -301,111 +297,46 @@ int CmdRun(const RunArgs& a) {
   const sim::SceneConfig cfg = sim::ResolveScene(a.scene);
   std::unique_ptr<AtomicFile> log;
   if (!a.log.empty()) log = std::make_unique<AtomicFile>(a.log);
-  if (!a.controller.empty() && !cfg.arm) {
-    throw core::UserError("--controller: scene '" + cfg.name + "' has no arm");
-  }
   std::optional<sim::Gains> gains;
   if (!a.gains.empty()) gains = sim::LoadGains(a.gains);
-  sim::Twin::Options twin_options = sim::Twin::Options::WithSeed(a.seed);
-  twin_options.controller = a.controller;
-  twin_options.gains = gains ? &*gains : nullptr;
-  sim::Twin twin(cfg, twin_options);
-  const mjModel* m = twin.model();
-  mjData* d = twin.data();
-
-  // Video: one camera rendered at the video's rate as a loop task, never per physics step.
-  std::unique_ptr<sim::Renderer> renderer;
-  std::unique_ptr<hal::Camera> camera;
-  std::unique_ptr<sim::VideoRecorder> video;
-  std::vector<unsigned char> frame;
-  if (!a.video.empty()) {
-    renderer = std::make_unique<sim::Renderer>(m, sim::ParseGlBackend(a.gl),
-                                               sim::RenderSettings::Preset(a.quality));
-    if (a.video_camera == "fisheye") {
-      camera = std::make_unique<sim::SimFisheyeCamera>(
-          renderer.get(), d, "fisheye_mount",
-          sim::LoadSensorProfile(sim::DefaultSensorProfilePath()).fisheye, cfg.mjcf_path);
-    } else {
-      camera = std::make_unique<sim::ThirdPersonCamera>(renderer.get(), d, 640, 480);
-    }
-    video = std::make_unique<sim::VideoRecorder>(a.video, a.video_fps, camera->width(),
-                                                 camera->height());
-    frame.resize(static_cast<size_t>(camera->width() * camera->height() * 3));
-    twin.loop().Add("camera.video", sim::Stage::kRead, a.video_fps, [&](double t, double) {
-      hal::ImageView v{camera->width(), camera->height(), 3, frame.data(), nullptr};
-      const core::Status st = camera->Grab(t, &v);
-      if (st.ok()) video->Write(frame.data());
-      return st;
-    });
+  sim::SceneRunOptions o;
+  o.seconds = a.seconds;
+  o.seed = a.seed;
+  o.controller = a.controller;
+  o.gains = gains ? &*gains : nullptr;
+  o.log = log ? &log->stream() : nullptr;
+  o.video = a.video;
+  o.video_camera = a.video_camera;
+  o.gl = a.gl;
+  o.quality = a.quality;
+  o.video_fps = a.video_fps;
+  bool reported = false;
+  if (::isatty(STDERR_FILENO) != 0 && a.seconds >= 10.0) {
+    o.progress = [&](double done, double t) {
+      std::fprintf(stderr, "\r  %5.1f%% (%.2f s simulated)", 100.0 * done, t);
+      reported = true;
+    };
   }
-
-  if (log) {
-    auto& os = log->stream();
-    os << "time";
-    for (int i = 0; i < m->nq; ++i) os << ",qpos" << i;
-    if (twin.FlangePose()) os << ",flange_x,flange_y,flange_z";
-    os << "\n";
-    os.precision(9);
-  }
-  const auto write_row = [&] {
-    auto& os = log->stream();
-    os << d->time;
-    for (int i = 0; i < m->nq; ++i) os << ',' << d->qpos[i];
-    if (const auto f = twin.FlangePose()) {
-      os << ',' << f->translation().x() << ',' << f->translation().y() << ','
-         << f->translation().z();
-    }
-    os << '\n';
-  };
-  if (log) write_row();
-
-  const auto flange0 = twin.FlangePose();
-  double max_drift = 0.0;
-  const bool tty = ::isatty(STDERR_FILENO) != 0;
-  const long total = std::lround(a.seconds / m->opt.timestep);
-  long next_report = total / 10;
-  const auto wall0 = std::chrono::steady_clock::now();
-  twin.Run(a.seconds, [&] {
-    if (log) write_row();
-    if (flange0) {
-      max_drift =
-          std::max(max_drift, (twin.FlangePose()->translation() - flange0->translation()).norm());
-    }
-    if (tty && twin.loop().ticks() >= next_report && total >= 10000) {
-      std::fprintf(stderr, "\r  %5.1f%% (%.2f s simulated)",
-                   100.0 * static_cast<double>(twin.loop().ticks()) / static_cast<double>(total),
-                   d->time);
-      next_report += total / 10;
-    }
-  });
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  if (tty && total >= 10000) std::fprintf(stderr, "\r%40s\r", "");
+  const sim::SceneRunResult r = sim::RunScene(cfg, o);
+  if (reported) std::fprintf(stderr, "\r%40s\r", "");
   if (log) log->Commit();
-  if (video) video->Commit();
 
-  if (cfg.arm) {
-    std::printf("arm controller: %s\n",
-                (a.controller.empty() ? cfg.arm->controller : a.controller).c_str());
-  }
+  if (cfg.arm) std::printf("arm controller: %s\n", r.controller.c_str());
   std::printf(
       "scene %s: simulated %.3f s in %.3f s wall, real-time factor %.1fx (%ld steps of %g s)\n",
-      cfg.name.c_str(), d->time, wall, wall > 0 ? d->time / wall : 0.0, twin.loop().ticks(),
-      m->opt.timestep);
-  if (flange0) {
-    const double final_drift = (twin.FlangePose()->translation() - flange0->translation()).norm();
-    std::printf("flange drift from start pose: max %.3f mm, final %.3f mm\n", 1e3 * max_drift,
-                1e3 * final_drift);
+      cfg.name.c_str(), r.simulated_s, r.wall_s, r.wall_s > 0 ? r.simulated_s / r.wall_s : 0.0,
+      r.ticks, r.timestep);
+  if (r.max_drift_m) {
+    std::printf("flange drift from start pose: max %.3f mm, final %.3f mm\n", 1e3 * *r.max_drift_m,
+                1e3 * *r.final_drift_m);
   }
-  std::printf("MuJoCo warnings: %d%s%s\n", twin.warning_count(), twin.warning_count() ? " — " : "",
-              twin.warning_summary().c_str());
-  if (twin.loop().faults() > 0) {
-    std::printf("controller faults: %ld (first: %s)\n", twin.loop().faults(),
-                twin.loop().first_fault().c_str());
-  }
+  std::printf("MuJoCo warnings: %d%s%s\n", r.warnings, r.warnings ? " — " : "",
+              r.warning_summary.c_str());
+  if (r.faults > 0)
+    std::printf("controller faults: %ld (first: %s)\n", r.faults, r.first_fault.c_str());
   if (log) std::printf("log: %s\n", a.log.c_str());
-  if (video)
-    std::printf("video: %s (%ld frames at %g fps, %s camera)\n", a.video.c_str(), video->frames(),
+  if (!a.video.empty())
+    std::printf("video: %s (%ld frames at %g fps, %s camera)\n", a.video.c_str(), r.video_frames,
                 a.video_fps, a.video_camera.c_str());
   return 0;
 }

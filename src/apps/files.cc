@@ -6,10 +6,9 @@
 #include <cstdlib>
 #include <fstream>
 
-#include <mujoco/mujoco.h>
-
 #include "core/atomic_file.h"
 #include "core/status.h"
+#include "sim/model.h"
 #include "sim/scene.h"
 
 namespace omniumi::app {
@@ -17,7 +16,7 @@ namespace omniumi::app {
 namespace fs = std::filesystem;
 
 std::string VersionString() {
-  return std::string("omniumi ") + OMNIUMI_VERSION + " (MuJoCo " + mj_versionString() + ")";
+  return std::string("omniumi ") + OMNIUMI_VERSION + " (MuJoCo " + sim::MujocoVersion() + ")";
 }
 
 void RequireParentDirectory(const std::string& flag, const std::string& path) {

@@ -114,6 +114,8 @@ ModelPtr CopyModel(const mjModel& m) {
   return ModelPtr(copy);
 }
 
+std::string MujocoVersion() { return mj_versionString(); }
+
 DataPtr MakeData(const mjModel* m) {
   mjData* d = mj_makeData(m);
   if (!d) throw MujocoError("mj_makeData failed (out of memory?)");

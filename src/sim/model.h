@@ -29,6 +29,9 @@ ModelPtr LoadModelFromString(const std::string& xml, const std::string& name = "
 
 DataPtr MakeData(const mjModel* m);
 
+// The linked MuJoCo library's version ("2.2.2").
+std::string MujocoVersion();
+
 // Compiled models shared by the threads of a process (the benchmark runner): each file is
 // compiled once, on first use; a user copies it (CopyModel) before changing it.
 class ModelCache {

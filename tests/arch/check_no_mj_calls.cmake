@@ -1,0 +1,21 @@
+# cmake -DDIR=<source dir> -P check_no_mj_calls.cmake: fails, naming each file and call, when a
+# C++ source under DIR calls MuJoCo's API (mj_*, mjr_*, mjv_*) itself. The CLI (src/apps) is the
+# wiring only: what it runs lives in the libraries, where other front ends and tests reach it.
+get_filename_component(DIR "${DIR}" ABSOLUTE)
+file(GLOB_RECURSE sources "${DIR}/*.cc" "${DIR}/*.h")
+set(found "")
+foreach(f IN LISTS sources)
+  file(READ "${f}" text)
+  string(REGEX MATCHALL "mj[rv]?_[A-Za-z]+\\(" calls "${text}")
+  if(calls)
+    list(REMOVE_DUPLICATES calls)
+    file(RELATIVE_PATH rel "${DIR}" "${f}")
+    string(REPLACE ";" " " calls "${calls}")
+    string(APPEND found " ${rel}: ${calls};")
+  endif()
+endforeach()
+if(found)
+  message(FATAL_ERROR "MuJoCo calls in ${DIR}:${found} move them into src/sim")
+endif()
+list(LENGTH sources n)
+message(STATUS "no MuJoCo calls in ${n} files under ${DIR}")
