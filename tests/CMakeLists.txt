@@ -236,8 +236,9 @@ add_test(NAME runtime.replay_reproduces_the_commands COMMAND runtime_replay_test
 set_tests_properties(runtime.replay_reproduces_the_commands PROPERTIES LABELS integration
   ENVIRONMENT "OMNIUMI_CONTROL_LOG=${CMAKE_CURRENT_BINARY_DIR}/control_log.hdf5"
   FIXTURES_REQUIRED control_log FAIL_REGULAR_EXPRESSION "SKIPPED")
-# The same episode with encoder glitches and current spikes (20 events/s): the stacks' monitor
-# rejects readings, and the replay must judge every one as the recording did.
+# The same episode with encoder glitches and current spikes (20 events/s): the monitors reject
+# readings, and the replay must judge every one as the recording did, in the control stacks and
+# in the grasp-force estimate (a difference prints as a non-zero max |diff|).
 add_test(NAME runtime.record_control_log_gripper_faults
   COMMAND omniumi record --task bottle_pick_place --policy ref-grasp-force --seed 800100
           --episodes 1 --no-rgb --no-depth --param gripper_fault_rate_hz=20
@@ -248,7 +249,7 @@ add_test(NAME runtime.replay_under_gripper_faults
   COMMAND omniumi replay --log ${CMAKE_CURRENT_BINARY_DIR}/control_log_faults.hdf5 --demo 0)
 set_tests_properties(runtime.replay_under_gripper_faults PROPERTIES LABELS integration
   ENVIRONMENT "OMNIUMI_DATA_DIR=${PROJECT_SOURCE_DIR}" FIXTURES_REQUIRED control_log_faults
-  FAIL_REGULAR_EXPRESSION "no control log;commands differ")
+  FAIL_REGULAR_EXPRESSION "no control log;commands differ;max [|]diff[|] to the recording [1-9];grasp force [(]max [|]diff[|] [1-9]")
 # The CLI calls no MuJoCo function itself (and the check does find them where they are).
 add_test(NAME arch.apps_call_no_mujoco
   COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/src/apps

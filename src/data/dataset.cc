@@ -13,6 +13,7 @@
 #include "data/hdf5.h"
 #include "policy/observation.h"
 #include "policy/remote_policy.h"
+#include "runtime/sensing.h"
 #include "sim/sensing.h"
 #include "sim/sensor_models.h"
 #include "tasks/registry.h"
@@ -76,17 +77,21 @@ void WriteRaw(const H5Group& g, const sim::SensingLog& log) {
   g.Write("ft", H5Type::kF64, {n, 6}, ft.data());
   g.Write("ft_pose", H5Type::kF64, {n, 4, 4}, pose.data());
   g.Write("ft_wrench_ee", H5Type::kF64, {n, 6}, wee.data());
-  std::vector<double> gs, cur, vel, width;
+  std::vector<double> gs, cur, vel, width, angle, applied;
   for (const auto& s : log.raw.gripper) {
     gs.push_back(s.stamp);
     cur.push_back(s.motor_current);
     vel.push_back(s.motor_velocity);
     width.push_back(s.width);
+    angle.push_back(s.motor_angle);
+    applied.push_back(s.current_command);
   }
   g.Write("gripper_stamp", H5Type::kF64, {m}, gs.data());
   g.Write("motor_current", H5Type::kF64, {m}, cur.data());
   g.Write("motor_velocity", H5Type::kF64, {m}, vel.data());
   g.Write("gripper_width", H5Type::kF64, {m}, width.data());
+  g.Write("motor_angle", H5Type::kF64, {m}, angle.data());
+  g.Write("motor_current_applied", H5Type::kF64, {m}, applied.data());
   g.Write("grasp_force", H5Type::kF64, {m}, log.grasp_force.data());
   const auto& c = log.compensator;
   g.Attr("payload_mass_kg", c.payload.mass);
@@ -108,6 +113,11 @@ void WriteRaw(const H5Group& g, const sim::SensingLog& log) {
   g.Attr("coulomb_Nm", log.grasp.coulomb_Nm);
   g.Attr("viscous_Nms", log.grasp.viscous_Nms);
   g.Attr("velocity_deadband", log.grasp.velocity_deadband);
+  const auto& mo = log.gripper_monitor;
+  g.Attr("gripper_monitor_jump_margin_rad", mo.jump_margin_rad);
+  g.Attr("gripper_monitor_drift_rad_per_s", mo.drift_rad_per_s);
+  g.Attr("gripper_monitor_spike_current_A", mo.spike_current_A);
+  g.Attr("gripper_monitor_width_per_rad", mo.width_per_rad);
 }
 
 // [T, H, W] depth -> [T, H/f, W/f]: the mean of the valid (> 0) pixels of each f x f block,
@@ -338,13 +348,36 @@ ReplayLog LoadReplayLog(const std::string& path, int demo) {
   const auto cur = need_g("motor_current"), vel = need_g("motor_velocity"),
              width = need_g("gripper_width");
   out.grasp_force = need_g("grasp_force");
+  // The encoder angle, the driver's applied current and the monitor that judged them: logs
+  // recorded before omniumi kept them replay every reading as used.
+  const bool monitored = raw.Has("motor_angle");
+  const std::vector<double> angle = monitored ? need_g("motor_angle") : std::vector<double>{},
+                            applied =
+                                monitored ? need_g("motor_current_applied") : std::vector<double>{};
   for (std::size_t i = 0; i < g_t.size(); ++i) {
     hal::GripperState s;
     s.stamp = g_t[i];
     s.motor_current = cur[i];
     s.motor_velocity = vel[i];
     s.width = width[i];
+    if (monitored) {
+      s.motor_angle = angle[i];
+      s.current_command = applied[i];
+    }
     out.log.gripper.push_back(s);
+  }
+  if (monitored) {
+    sensors::GripperMonitor::Spec mo;
+    mo.jump_margin_rad = raw.AttrDouble("gripper_monitor_jump_margin_rad");
+    mo.drift_rad_per_s = raw.AttrDouble("gripper_monitor_drift_rad_per_s");
+    mo.spike_current_A = raw.AttrDouble("gripper_monitor_spike_current_A");
+    mo.width_per_rad = raw.AttrDouble("gripper_monitor_width_per_rad");
+    try {
+      (void)sensors::GripperMonitor(mo);  // the checks' own validation
+    } catch (const UserError& e) {
+      throw UserError(path + ": " + raw.path() + ": gripper_monitor_*: " + e.what());
+    }
+    out.gripper_monitor = mo;
   }
   auto vec3 = [&](const std::string& a) {
     const auto v = raw.AttrVector(a);
@@ -390,6 +423,27 @@ ReplayResult Replay(const ReplayLog& in) {
     out.wrench_ee.push_back(w_ee);
     out.max_wrench_diff =
         std::max(out.max_wrench_diff, (w_ee - in.wrench_ee[i]).cwiseAbs().maxCoeff());
+  }
+  if (in.gripper_monitor) {
+    // The robot's own gripper read (runtime::SensingPipeline): the monitor first, then the
+    // estimate from the readings it passed, as online.
+    runtime::SensingDevices dev;
+    dev.gripper = &gripper;
+    runtime::SensingPipeline::Spec ps;
+    ps.grasp = in.grasp;
+    ps.gripper_monitor = *in.gripper_monitor;
+    runtime::SensingLog replayed;
+    ps.log = &replayed;
+    runtime::SensingPipeline pipeline(dev, ps);
+    for (std::size_t i = 0; i < in.log.gripper.size(); ++i) {
+      const double t = in.log.gripper[i].stamp;
+      (void)pipeline.ReadGripper(t);
+      const double f = replayed.grasp_force.back();
+      out.gripper_stamp.push_back(t);
+      out.grasp_force.push_back(f);
+      out.max_grasp_diff = std::max(out.max_grasp_diff, std::abs(f - in.grasp_force[i]));
+    }
+    return out;
   }
   hal::GripperState g;
   for (std::size_t i = 0; i < in.log.gripper.size(); ++i) {

@@ -13,12 +13,14 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include <vector>
 
 #include "hal/replay.h"
 #include "sensors/grasp_force.h"
+#include "sensors/gripper_monitor.h"
 #include "sensors/wrench.h"
 #include "sim/gl_context.h"
 #include "tasks/task.h"
@@ -59,6 +61,8 @@ struct ReplayLog {
   std::vector<double> grasp_force;
   sensors::WrenchCompensator::Spec compensator;
   sensors::GraspForceEstimator::Spec grasp;
+  // The gripper monitor the online estimate ran (absent in logs recorded before it was kept).
+  std::optional<sensors::GripperMonitor::Spec> gripper_monitor;
 };
 // core::UserError naming the file and what is missing.
 ReplayLog LoadReplayLog(const std::string& path, int demo);
@@ -69,7 +73,8 @@ struct ReplayResult {
   std::vector<double> grasp_force;
   double max_wrench_diff = 0.0, max_grasp_diff = 0.0;  // vs the recorded outputs
 };
-// Plays the log through hal's replay drivers into WrenchCompensator and GraspForceEstimator.
+// Plays the log through hal's replay drivers into WrenchCompensator and, through the robot's
+// gripper read (runtime::SensingPipeline: the monitor, then GraspForceEstimator), the grasp force.
 ReplayResult Replay(const ReplayLog& log);
 
 }  // namespace omniumi::data

@@ -14,6 +14,7 @@ SensingPipeline::SensingPipeline(const SensingDevices& devices, const Spec& spec
   if (spec_.log != nullptr) {
     spec_.log->compensator = compensator_.spec();
     spec_.log->grasp = grasp_.spec();
+    spec_.log->gripper_monitor = spec.gripper_monitor;
   }
 }
 

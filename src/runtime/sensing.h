@@ -32,6 +32,7 @@ struct SensingLog {
   // The models' settings (the compensator's payload as tared): enough to replay the raw log.
   sensors::WrenchCompensator::Spec compensator;
   sensors::GraspForceEstimator::Spec grasp;
+  sensors::GripperMonitor::Spec gripper_monitor;  // which gripper readings the estimate used
 };
 
 // A device's unusable streak: when it began, its first fault, and whether it has lasted
