@@ -99,7 +99,8 @@ omniumi_library(omniumi_calib
 
 omniumi_library(omniumi_app
   SOURCES apps/cli.cc apps/files.cc apps/render_cmds.cc apps/task_cmds.cc apps/bench_cmds.cc
-          apps/data_cmds.cc apps/tune_cmds.cc apps/demo_cmds.cc apps/calib_cmds.cc
+          apps/data_cmds.cc apps/tune_cmds.cc apps/demo_cmds.cc apps/calib_cmds.cc apps/run_cmds.cc
+          apps/tool_cmds.cc
   DEPS omniumi_sim omniumi_tasks omniumi_bench omniumi_data omniumi_tune omniumi_demo omniumi_calib
   PRIVATE_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json omniumi::opencv_imgcodecs)
 target_compile_definitions(omniumi_app PRIVATE OMNIUMI_VERSION="${PROJECT_VERSION}")

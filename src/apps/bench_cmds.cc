@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -694,6 +695,121 @@ int CmdPerfStep(const PerfStepArgs& a) {
   if (!a.json.empty()) WriteFileAtomically("--json", a.json, out.dump(2) + "\n");
   std::printf("twin overhead %s 1.5x raw stepping on every task scene\n", ok ? "within" : "ABOVE");
   return 0;
+}
+
+void RegisterPerfStepCommand(CLI::App* app, Commands* commands) {
+  auto ps = std::make_shared<PerfStepArgs>();
+  auto* perf_step = app->add_subcommand(
+      "step",
+      "Raw mj_step steps/s vs the twin's (sensors + controllers) per task scene, and episodes/s "
+      "of a suite at 1 and 2 threads");
+  perf_step->add_option("--json", ps->json, "Write the results as JSON");
+  perf_step->add_option("--seconds", ps->seconds, "Simulated seconds stepped per measurement")
+      ->default_val(2.0)
+      ->check(CLI::Range(0.01, 1000.0));
+  perf_step->add_option("--suite", ps->suite, "Suite timed at 1 and 2 threads")->default_val("ci");
+  perf_step
+      ->add_option("--episodes", ps->episodes, "Episodes per row of that suite (default: its own)")
+      ->check(CLI::Range(1, 100000));
+  perf_step->add_flag("--no-suite", ps->no_suite, "Only the stepping rates");
+  commands->emplace_back(perf_step, [ps] { return CmdPerfStep(*ps); });
+}
+
+void RegisterBenchCommand(CLI::App* app, Commands* commands) {
+  auto ba = std::make_shared<BenchArgs>();
+  auto* bench = app->add_subcommand(
+      "bench",
+      "Run a benchmark suite (tasks x policies x seeds) on all cores: episodes.jsonl, "
+      "summary.json, tables, JUnit XML, a regression gate; MPI under mpirun");
+  bench
+      ->add_option("--suite", ba->suite,
+                   "Suite name (benchmarks/suites/NAME.yaml: paper, ci, ...) or a .yaml file")
+      ->required();
+  bench->add_option("--episodes", ba->episodes, "Episodes per row (default: the suite's)")
+      ->check(CLI::Range(1, 1000000));
+  bench->add_option("--threads", ba->threads, "Worker threads (default: one per core)")
+      ->check(CLI::Range(1, 1024));
+  bench->add_option("--out", ba->out, "Results directory (default results/bench-SUITE-UTCTIME)");
+  auto* seed_opt = bench->add_option("--seed", ba->seed, "Suite seed (episode k runs seed+k)");
+  bench->add_option("--param", ba->params,
+                    "key=value for every row whose task, policy or gains has the key "
+                    "(repeatable)");
+  bench->add_option("--gains", ba->gains,
+                    "Gains file for every episode (best.yaml of 'omniumi tune', fitted.yaml of "
+                    "'omniumi calibrate')");
+  bench->add_option(
+      "--sweep", ba->sweeps,
+      "KEY=v1,v2,...: run every row that has KEY (a task or policy --param key, or "
+      "gains.SECTION.FIELD; 'omniumi list' shows them) once per value, on the same seeds; "
+      "several make a grid. Writes sweep.md and sweep.png (success versus value, Wilson 95 %)");
+  bench->add_flag("--no-plot", ba->no_plot, "Write no sweep.png (no matplotlib needed)");
+  bench->add_option("--only", ba->only, "Only the rows whose task/policy[label] contains TEXT");
+  bench->add_flag("--resume", ba->resume,
+                  "Finish the run in --out: skip the episodes episodes.jsonl already has");
+  bench->add_option("--baseline", ba->baseline,
+                    "Fail (exit 1) when a success rate is significantly below this baseline's");
+  bench->add_flag("--update-baseline", ba->update_baseline,
+                  "Write this run's success counts to the --baseline file instead");
+  bench->add_option("--alpha", ba->alpha, "Level of the gate's one-sided Fisher exact test")
+      ->default_val(0.05);
+  bench->add_option("--shard", ba->shard,
+                    "Run only shard i of n (i/n: episodes whose suite index is i mod n); "
+                    "combine with 'omniumi merge'");
+  bench->add_option("--gl", ba->gl, "OpenGL backend of the cameras: osmesa or egl")
+      ->default_val("osmesa");
+  bench
+      ->add_option("--videos", ba->videos,
+                   "Episode videos for report.html, filmed while the episodes run (no rerun): "
+                   "none, failures (the first --videos-per-row failed episodes of each row) or "
+                   "all (the first --videos-per-row episodes)")
+      ->check(CLI::IsMember({"none", "failures", "all"}))
+      ->default_val("failures");
+  bench->add_option("--videos-per-row", ba->videos_per_row, "Videos kept per row (0: no cap)")
+      ->check(CLI::Range(0, 1000000))
+      ->default_val(2);
+  bench
+      ->add_option("--video-camera", ba->video_cameras,
+                   "Cameras of the videos: third (third-person) and/or fisheye (the wrist view)")
+      ->check(CLI::IsMember({"third", "fisheye"}))
+      ->default_val(std::vector<std::string>{"third"});
+  bench->add_option("--video-size", ba->video_size, "Third-person video size WxH")
+      ->default_val("320x240");
+  bench->add_option("--video-fps", ba->video_fps, "Video frames per second of simulated time")
+      ->check(CLI::Range(1.0, 120.0))
+      ->default_val(15.0);
+  commands->emplace_back(bench, [ba, seed_opt] {
+    ba->has_seed = seed_opt->count() > 0;
+    return CmdBench(*ba);
+  });
+}
+
+void RegisterMergeCommand(CLI::App* app, Commands* commands) {
+  auto ma = std::make_shared<MergeArgs>();
+  auto* merge = app->add_subcommand(
+      "merge", "Merge the --out directories of 'bench --shard i/n' runs into one run");
+  merge->add_option("dirs", ma->dirs, "Shard result directories")->required();
+  merge->add_option("--out", ma->out, "Directory of the merged run")->required();
+  merge->add_option("--baseline", ma->baseline, "Gate the merged run against this baseline");
+  merge->add_option("--alpha", ma->alpha, "Level of the gate's test")->default_val(0.05);
+  merge
+      ->add_option("--videos-per-row", ma->videos_per_row,
+                   "Failure videos kept per row of the merged run (0: all the shards made)")
+      ->check(CLI::Range(0, 1000000))
+      ->default_val(3);
+  commands->emplace_back(merge, [ma] { return CmdMerge(*ma); });
+}
+
+void RegisterReportCommand(CLI::App* app, Commands* commands) {
+  auto rp = std::make_shared<ReportArgs>();
+  auto* report = app->add_subcommand(
+      "report",
+      "Rebuild report.html of a bench or merge run directory from its episodes.jsonl and "
+      "run.json (tables, gate, episode strips, videos, metric plots, sweeps)");
+  report->add_option("dir", rp->dir, "The run directory")->required();
+  report->add_option("--baseline", rp->baseline,
+                     "Gate against this baseline (default: the run's own gate.json, if any)");
+  report->add_option("--alpha", rp->alpha, "Level of the gate's test")->default_val(0.05);
+  commands->emplace_back(report, [rp] { return CmdReport(*rp); });
 }
 
 }  // namespace omniumi::app

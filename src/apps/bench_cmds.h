@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "apps/command.h"
+
 namespace omniumi::app {
 
 struct BenchArgs {
@@ -47,5 +49,11 @@ struct PerfStepArgs {
   bool no_suite = false;
 };
 int CmdPerfStep(const PerfStepArgs& a);
+
+// Add `bench`, `merge` and `report` to the app, and `step` to `perf`.
+void RegisterBenchCommand(CLI::App* app, Commands* commands);
+void RegisterMergeCommand(CLI::App* app, Commands* commands);
+void RegisterReportCommand(CLI::App* app, Commands* commands);
+void RegisterPerfStepCommand(CLI::App* perf, Commands* commands);
 
 }  // namespace omniumi::app

@@ -340,8 +340,7 @@ int CmdCalibrate(const CalibrateArgs& a) {
 
 }  // namespace
 
-void RegisterCalibCommands(CLI::App* app,
-                           std::vector<std::pair<CLI::App*, std::function<int()>>>* commands) {
+void RegisterCalibCommands(CLI::App* app, Commands* commands) {
   auto pa = std::make_shared<ProtocolArgs>();
   auto* protocol =
       app->add_subcommand("protocol",

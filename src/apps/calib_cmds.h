@@ -7,12 +7,11 @@
 #include <utility>
 #include <vector>
 
-#include <CLI/CLI.hpp>
+#include "apps/command.h"
 
 namespace omniumi::app {
 
 // Adds the subcommands to `app`; each entry of *commands runs one when CLI11 parsed it.
-void RegisterCalibCommands(CLI::App* app,
-                           std::vector<std::pair<CLI::App*, std::function<int()>>>* commands);
+void RegisterCalibCommands(CLI::App* app, Commands* commands);
 
 }  // namespace omniumi::app

@@ -1,5 +1,6 @@
 #include "apps/data_cmds.h"
 
+#include <memory>
 #include <optional>
 
 #include <cstdio>
@@ -91,6 +92,71 @@ int CmdReplay(const ReplayArgs& a) {
     return 1;
   }
   return 0;
+}
+
+void RegisterRecordCommand(CLI::App* app, Commands* commands) {
+  auto rec = std::make_shared<RecordArgs>();
+  auto* record = app->add_subcommand(
+      "record", "Record task episodes as a robomimic-style HDF5 dataset (docs/datasets.md)");
+  record->add_option("--task", rec->task, "Task (see 'omniumi list')")->required();
+  record->add_option("--policy", rec->policy, "Reference policy name or tcp://HOST:PORT server")
+      ->required();
+  record->add_option("--episodes", rec->episodes, "Number of episodes (demos)")
+      ->default_val(1)
+      ->check(CLI::Range(1, 100000));
+  record->add_option("--seed", rec->seed, "Seed of the first episode (then +1 each)")
+      ->default_val(0);
+  record->add_option("--param", rec->params, "Task or policy parameter key=value (repeatable)");
+  record->add_option("--gains", rec->gains,
+                     "Gains file: controller gains and a fitted device's twin: section "
+                     "(omniumi tune / omniumi calibrate)");
+  record->add_option("--out", rec->out, "Output .hdf5 file (written whole at the end)")->required();
+  record->add_flag("--no-rgb", rec->no_rgb, "Leave the fisheye images out");
+  record->add_flag("--no-depth", rec->no_depth, "Leave the depth images out");
+  record->add_option("--gl", rec->gl, "OpenGL backend: osmesa or egl")->default_val("osmesa");
+  record
+      ->add_option("--noise-pos", rec->noise_pos,
+                   "DART noise: std. dev. of the executed TCP target's offset per axis (m); the "
+                   "dataset keeps the policy's command")
+      ->check(CLI::Range(0.0, 0.1));
+  record
+      ->add_option("--noise-rot", rec->noise_rot,
+                   "DART noise: std. dev. of the executed rotation offset per axis (rad)")
+      ->check(CLI::Range(0.0, 0.5));
+  record
+      ->add_option("--noise-width", rec->noise_width,
+                   "DART noise: std. dev. of the executed gripper width offset (m)")
+      ->check(CLI::Range(0.0, 0.05));
+  record
+      ->add_option("--noise-tau", rec->noise_tau,
+                   "DART noise: correlation time of the offsets (s; Ornstein-Uhlenbeck)")
+      ->default_val(0.5)
+      ->check(CLI::Range(0.01, 100.0));
+  record->add_option("--noise-seed", rec->noise_seed, "DART noise: seed of the noise stream")
+      ->default_val(0);
+  record
+      ->add_option("--depth-downsample", rec->depth_downsample,
+                   "Store depth as the mean of the valid pixels of F x F blocks (the resolution "
+                   "a model reads: 5 gives 64 x 48)")
+      ->default_val(1)
+      ->check(CLI::Range(1, 240));
+  commands->emplace_back(record, [rec] { return CmdRecord(*rec); });
+}
+
+void RegisterReplayCommand(CLI::App* app, Commands* commands) {
+  auto rep = std::make_shared<ReplayArgs>();
+  auto* replay = app->add_subcommand(
+      "replay",
+      "Play a recorded raw device log through the shared sensor models and the robot's control "
+      "stacks (no MuJoCo): compensated wrench and grasp force from the raw readings, and every "
+      "joint-torque and gripper-current command, compared bit for bit (exit 1 if any differs)");
+  replay->add_option("--log", rep->log, "Dataset .hdf5 (omniumi record, or a hardware log)")
+      ->required();
+  replay->add_option("--demo", rep->demo, "Demo index")
+      ->default_val(0)
+      ->check(CLI::NonNegativeNumber);
+  replay->add_option("--csv", rep->csv, "Write t, recomputed and recorded wrench per reading");
+  commands->emplace_back(replay, [rep] { return CmdReplay(*rep); });
 }
 
 }  // namespace omniumi::app

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "apps/command.h"
+
 namespace omniumi::app {
 
 struct RecordArgs {
@@ -26,5 +28,9 @@ struct ReplayArgs {
   int demo = 0;
 };
 int CmdReplay(const ReplayArgs& a);
+
+// Add `record` and `replay` to the app.
+void RegisterRecordCommand(CLI::App* app, Commands* commands);
+void RegisterReplayCommand(CLI::App* app, Commands* commands);
 
 }  // namespace omniumi::app

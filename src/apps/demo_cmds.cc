@@ -182,8 +182,7 @@ int CmdDemoStats(const DemoStatsArgs& a) {
 
 }  // namespace
 
-void RegisterDemoStatsCommand(CLI::App* app,
-                              std::vector<std::pair<CLI::App*, std::function<int()>>>* commands) {
+void RegisterDemoStatsCommand(CLI::App* app, Commands* commands) {
   auto da = std::make_shared<DemoStatsArgs>();
   auto* cmd = app->add_subcommand(
       "demo-stats",
@@ -253,6 +252,28 @@ int CmdDemoQuality(const DemoQualityArgs& a) {
               a.no_plot || plot_rc != 0 ? "" : ", signals.png, distances.png, ablations.png",
               j["wall_seconds"].get<double>());
   return plot_rc == 0 ? 0 : 1;
+}
+
+void RegisterDemoQualityCommand(CLI::App* app, Commands* commands) {
+  auto dq = std::make_shared<DemoQualityArgs>();
+  auto* demo = app->add_subcommand(
+      "demo-quality",
+      "Demonstration quality (paper Sec. 4.2): direct human vs teleoperation without force "
+      "feedback vs OmniUMI, DTW/RMSE to the human on grasp force, F_z and tactile, ablations");
+  demo->add_option("--seeds", dq->seeds, "Demonstrations per setting (seeds)")
+      ->default_val(20)
+      ->check(CLI::Range(1, 10000));
+  demo->add_option("--seed", dq->seed, "First seed")->default_val(0);
+  demo->add_option("--threads", dq->threads, "Demonstrations in parallel (default: one per core)")
+      ->check(CLI::Range(1, 1024));
+  demo->add_option("--ablation-seeds", dq->ablation_seeds,
+                   "Seeds of each ablation (a, visual delay, embodiment)")
+      ->default_val(5)
+      ->check(CLI::Range(1, 10000));
+  demo->add_flag("--no-ablations", dq->no_ablations, "Only the three settings");
+  demo->add_flag("--no-plot", dq->no_plot, "Skip the PNG plots");
+  demo->add_option("--out", dq->out, "Results directory")->required();
+  commands->emplace_back(demo, [dq] { return CmdDemoQuality(*dq); });
 }
 
 }  // namespace omniumi::app

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include <CLI/CLI.hpp>
+#include "apps/command.h"
 
 namespace omniumi::app {
 
@@ -22,7 +22,9 @@ struct DemoQualityArgs {
 int CmdDemoQuality(const DemoQualityArgs& a);
 
 // Adds `demo-stats` to `app`; its entry of *commands runs it when CLI11 parsed it.
-void RegisterDemoStatsCommand(CLI::App* app,
-                              std::vector<std::pair<CLI::App*, std::function<int()>>>* commands);
+void RegisterDemoStatsCommand(CLI::App* app, Commands* commands);
+
+// Add `demo-quality` to the app.
+void RegisterDemoQualityCommand(CLI::App* app, Commands* commands);
 
 }  // namespace omniumi::app

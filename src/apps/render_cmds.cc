@@ -231,4 +231,53 @@ int CmdPerfRender(const PerfRenderArgs& a) {
   return 0;
 }
 
+void RegisterRenderCommand(CLI::App* app, Commands* commands) {
+  auto rn = std::make_shared<RenderArgs>();
+  auto* render = app->add_subcommand(
+      "render", "Render one camera image of a scene offscreen (PNG; depth as 16-bit millimetres)");
+  render->add_option("--scene", rn->scene, "Scene name (see 'omniumi list') or .yaml/.xml path")
+      ->required();
+  render->add_option("--camera", rn->camera, "fisheye | depth | tactile | third")
+      ->check(CLI::IsMember({"fisheye", "depth", "tactile", "third"}))
+      ->default_val("fisheye");
+  render->add_option("--out", rn->out, "Output .png (depth also writes NAME.preview.png)")
+      ->required();
+  render->add_option("--width", rn->width, "Image width (default: the sensor profile's)")
+      ->check(CLI::PositiveNumber);
+  render->add_option("--height", rn->height, "Image height (with --width)")
+      ->check(CLI::PositiveNumber);
+  render->add_option("--at", rn->at, "Simulated time before the frame (s)")
+      ->default_val(0.5)
+      ->check(CLI::NonNegativeNumber);
+  render->add_option("--seed", rn->seed, "Random seed (hand motion, depth noise)")->default_val(0);
+  render->add_option("--gl", rn->gl, "OpenGL backend: osmesa (software) or egl")
+      ->default_val("osmesa");
+  render->add_option("--quality", rn->quality, "fast (default) or quality (shadows, 4x MSAA)")
+      ->default_val("fast");
+  render->add_option("--profile", rn->profile,
+                     "Sensor profile YAML (default models/sensors/default.yaml)");
+  commands->emplace_back(render, [rn] { return CmdRender(*rn); });
+}
+
+void RegisterPerfRenderCommand(CLI::App* app, Commands* commands) {
+  auto pr = std::make_shared<PerfRenderArgs>();
+  auto* perf_render = app->add_subcommand(
+      "render",
+      "Frames per second of the fisheye, depth and tactile images vs a raw MuJoCo render");
+  perf_render->add_option("--scene", pr->scene, "Scene with the handheld device's cameras")
+      ->default_val("handheld_block");
+  perf_render->add_option("--json", pr->json, "Write the results as JSON");
+  perf_render->add_option("--frames", pr->frames, "Frames timed per camera (after 5 warm-up)")
+      ->default_val(200)
+      ->check(CLI::Range(1, 100000));
+  perf_render->add_option("--width", pr->width, "Fisheye width (default: the profile's)")
+      ->check(CLI::PositiveNumber);
+  perf_render->add_option("--height", pr->height, "Fisheye height (with --width)")
+      ->check(CLI::PositiveNumber);
+  perf_render->add_option("--gl", pr->gl, "osmesa or egl")->default_val("osmesa");
+  perf_render->add_option("--quality", pr->quality, "fast or quality")->default_val("fast");
+  perf_render->add_option("--profile", pr->profile, "Sensor profile YAML");
+  commands->emplace_back(perf_render, [pr] { return CmdPerfRender(*pr); });
+}
+
 }  // namespace omniumi::app

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <string>
 
+#include "apps/command.h"
+
 namespace omniumi::app {
 
 struct RenderArgs {
@@ -21,5 +23,9 @@ struct PerfRenderArgs {
   int frames = 200;
 };
 int CmdPerfRender(const PerfRenderArgs& a);
+
+// Add `render` to the app and `render` to `perf` (`omniumi perf render`).
+void RegisterRenderCommand(CLI::App* app, Commands* commands);
+void RegisterPerfRenderCommand(CLI::App* perf, Commands* commands);
 
 }  // namespace omniumi::app

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <utility>
@@ -183,6 +184,25 @@ int CmdPerfEpisode(const PerfEpisodeArgs& a) {
     WriteFileAtomically("--json", a.json, out.dump(2) + "\n");
   }
   return 0;
+}
+
+void RegisterPerfEpisodeCommand(CLI::App* app, Commands* commands) {
+  auto pe = std::make_shared<PerfEpisodeArgs>();
+  auto* perf_episode = app->add_subcommand(
+      "episode",
+      "Whole reference-policy episodes against their bare physics (the same states through raw "
+      "mj_step), with where the wall time goes");
+  perf_episode->add_option("--task", pe->task, "One task (default: every task)");
+  perf_episode->add_option("--policy", pe->policy, "One reference policy of --task (default: all)");
+  perf_episode->add_option("--seed", pe->seed, "Episode seed")->default_val(3);
+  perf_episode->add_option("--json", pe->json, "Write the results as JSON");
+  perf_episode->add_option("--gl", pe->gl, "osmesa or egl")->default_val("osmesa");
+  perf_episode->add_flag("--render-every-frame", pe->every_frame,
+                         "Render every camera frame at its tick, read or not (the old way)");
+  perf_episode->add_flag("--read-images", pe->read_images,
+                         "The policy also reads fisheye and depth every control period, as a "
+                         "learned policy with both images does");
+  commands->emplace_back(perf_episode, [pe] { return CmdPerfEpisode(*pe); });
 }
 
 }  // namespace omniumi::app

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "apps/command.h"
+
 namespace omniumi::app {
 
 struct TaskRunArgs {
@@ -24,5 +26,8 @@ struct PerfEpisodeArgs {
 int CmdPerfEpisode(const PerfEpisodeArgs& a);
 // Lines for `omniumi list`.
 std::string DescribeTasks();
+
+// Add `episode` to `perf` (`omniumi perf episode`).
+void RegisterPerfEpisodeCommand(CLI::App* perf, Commands* commands);
 
 }  // namespace omniumi::app

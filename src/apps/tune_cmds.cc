@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <sstream>
 #include <thread>
 
@@ -213,6 +214,33 @@ int CmdTune(const TuneArgs& a) {
   std::printf("results: %s/best.yaml, convergence.csv, summary.json%s\n", a.out.c_str(),
               a.no_plot || plot_rc != 0 ? "" : ", convergence.png");
   return plot_rc == 0 ? 0 : 1;
+}
+
+void RegisterTuneCommand(CLI::App* app, Commands* commands) {
+  auto tu = std::make_shared<TuneArgs>();
+  auto* tune = app->add_subcommand(
+      "tune",
+      "Tune controller gains in simulation with NLopt: best.yaml (for --gains), "
+      "convergence.csv/.png, summary.json with held-out seeds");
+  tune->add_option("--problem", tu->problem,
+                   "Problem name (benchmarks/tune/NAME.yaml; see --list) or a .yaml file");
+  tune->add_option("--algorithm", tu->algorithm,
+                   "NLopt algorithm: bobyqa, neldermead, sbplx, cobyla, praxis (local), crs2, "
+                   "isres, direct (global); default: the problem's");
+  tune->add_option("--budget", tu->budget,
+                   "Evaluations, the initial point included (default: the "
+                   "problem's)")
+      ->check(CLI::Range(1, 100000));
+  tune->add_option("--threads", tu->threads, "Seeds evaluated in parallel (default: one per core)")
+      ->check(CLI::Range(1, 1024));
+  tune->add_option("--seed", tu->seed, "Seed of the optimiser (global algorithms)")->default_val(0);
+  tune->add_option("--out", tu->out, "Results directory");
+  tune->add_option("--device", tu->device,
+                   "Tune for this device: a gains file's twin: section (fitted.yaml of 'omniumi "
+                   "calibrate'); best.yaml carries it. Default: the nominal twin");
+  tune->add_flag("--list", tu->list, "List the problems, evaluators, terms and algorithms");
+  tune->add_flag("--no-plot", tu->no_plot, "Skip convergence.png (no matplotlib needed)");
+  commands->emplace_back(tune, [tu] { return CmdTune(*tu); });
 }
 
 }  // namespace omniumi::app

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <string>
 
+#include "apps/command.h"
+
 namespace omniumi::app {
 
 struct TuneArgs {
@@ -14,5 +16,8 @@ struct TuneArgs {
   bool list = false, no_plot = false;
 };
 int CmdTune(const TuneArgs& a);
+
+// Add `tune` to the app.
+void RegisterTuneCommand(CLI::App* app, Commands* commands);
 
 }  // namespace omniumi::app
