@@ -36,6 +36,22 @@ long Tick(double v, const std::string& what) {
 
 }  // namespace
 
+void WriteGripperColumns(const H5Group& g, const std::vector<hal::GripperState>& readings,
+                         const GripperColumns& names) {
+  const auto m = static_cast<std::int64_t>(readings.size());
+  std::vector<double> v(readings.size());
+  const auto column = [&](const std::string& name, double hal::GripperState::*field) {
+    for (std::size_t k = 0; k < readings.size(); ++k) v[k] = readings[k].*field;
+    g.Write(name, H5Type::kF64, {m}, v.data());
+  };
+  column(names.stamp, &hal::GripperState::stamp);
+  column(names.angle, &hal::GripperState::motor_angle);
+  column(names.velocity, &hal::GripperState::motor_velocity);
+  column(names.current, &hal::GripperState::motor_current);
+  column(names.applied, &hal::GripperState::current_command);
+  column(names.width, &hal::GripperState::width);
+}
+
 void WriteControlLog(const H5Group& g, const runtime::ControlLog& log,
                      const runtime::ControlSpec& spec) {
   const auto n = static_cast<std::int64_t>(log.arm.size());
@@ -55,22 +71,10 @@ void WriteControlLog(const H5Group& g, const runtime::ControlLog& log,
   g.Write("arm_qd", H5Type::kF64, {n, dof}, qd.data());
   g.Write("arm_tau_measured", H5Type::kF64, {n, dof}, tau_m.data());
   g.Write("arm_tau_command", H5Type::kF64, {n, dof}, tau.data());
-  const auto m = static_cast<std::int64_t>(log.gripper.size());
-  std::vector<double> gs, angle, vel, cur, cur_cmd, width;
-  for (const auto& s : log.gripper) {
-    gs.push_back(s.stamp);
-    angle.push_back(s.motor_angle);
-    vel.push_back(s.motor_velocity);
-    cur.push_back(s.motor_current);
-    cur_cmd.push_back(s.current_command);
-    width.push_back(s.width);
-  }
-  g.Write("control_gripper_stamp", H5Type::kF64, {m}, gs.data());
-  g.Write("control_gripper_angle", H5Type::kF64, {m}, angle.data());
-  g.Write("control_gripper_velocity", H5Type::kF64, {m}, vel.data());
-  g.Write("control_gripper_current", H5Type::kF64, {m}, cur.data());
-  g.Write("control_gripper_current_applied", H5Type::kF64, {m}, cur_cmd.data());
-  g.Write("control_gripper_width", H5Type::kF64, {m}, width.data());
+  WriteGripperColumns(
+      g, log.gripper,
+      {"control_gripper_stamp", "control_gripper_angle", "control_gripper_velocity",
+       "control_gripper_current", "control_gripper_current_applied", "control_gripper_width"});
   g.Write("gripper_current_command", H5Type::kF64,
           {static_cast<std::int64_t>(log.gripper_current.size())}, log.gripper_current.data());
   const auto a = static_cast<std::int64_t>(log.commands.size());

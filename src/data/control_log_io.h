@@ -5,11 +5,20 @@
 // MuJoCo-free: a robot program or the replay test reads it with no simulator linked.
 
 #include <string>
+#include <vector>
 
 #include "data/hdf5.h"
 #include "runtime/control_log.h"
 
 namespace omniumi::data {
+
+// Gripper readings as one dataset per field under these names: raw/ keeps two streams of them,
+// the sensing pipeline's (gripper_stamp, motor_*) and the gripper stack's (control_gripper_*).
+struct GripperColumns {
+  std::string stamp, angle, velocity, current, applied, width;
+};
+void WriteGripperColumns(const H5Group& g, const std::vector<hal::GripperState>& readings,
+                         const GripperColumns& names);
 
 void WriteControlLog(const H5Group& raw, const runtime::ControlLog& log,
                      const runtime::ControlSpec& spec);

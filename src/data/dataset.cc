@@ -77,21 +77,9 @@ void WriteRaw(const H5Group& g, const sim::SensingLog& log) {
   g.Write("ft", H5Type::kF64, {n, 6}, ft.data());
   g.Write("ft_pose", H5Type::kF64, {n, 4, 4}, pose.data());
   g.Write("ft_wrench_ee", H5Type::kF64, {n, 6}, wee.data());
-  std::vector<double> gs, cur, vel, width, angle, applied;
-  for (const auto& s : log.raw.gripper) {
-    gs.push_back(s.stamp);
-    cur.push_back(s.motor_current);
-    vel.push_back(s.motor_velocity);
-    width.push_back(s.width);
-    angle.push_back(s.motor_angle);
-    applied.push_back(s.current_command);
-  }
-  g.Write("gripper_stamp", H5Type::kF64, {m}, gs.data());
-  g.Write("motor_current", H5Type::kF64, {m}, cur.data());
-  g.Write("motor_velocity", H5Type::kF64, {m}, vel.data());
-  g.Write("gripper_width", H5Type::kF64, {m}, width.data());
-  g.Write("motor_angle", H5Type::kF64, {m}, angle.data());
-  g.Write("motor_current_applied", H5Type::kF64, {m}, applied.data());
+  WriteGripperColumns(g, log.raw.gripper,
+                      {"gripper_stamp", "motor_angle", "motor_velocity", "motor_current",
+                       "motor_current_applied", "gripper_width"});
   g.Write("grasp_force", H5Type::kF64, {m}, log.grasp_force.data());
   const auto& c = log.compensator;
   g.Attr("payload_mass_kg", c.payload.mass);
