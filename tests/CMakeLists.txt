@@ -53,7 +53,7 @@ omniumi_test(tasks_test SOURCES tasks/task_test.cc tasks/device_fault_test.cc ta
              LABEL integration)
 
 omniumi_test(bench_unit_test SOURCES bench/stats_test.cc bench/report_test.cc
-                             bench/html_report_test.cc bench/sweep_test.cc
+                             bench/html_report_test.cc bench/sweep_test.cc bench/run_dir_test.cc
              DEPS omniumi_bench LABEL unit)
 omniumi_test(bench_test SOURCES bench/suite_test.cc DEPS omniumi_bench LABEL integration)
 

@@ -1,19 +1,14 @@
 #include "apps/bench_cmds.h"
 
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
-#include <map>
 #include <memory>
 #include <set>
-#include <sstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -22,6 +17,7 @@
 #include "bench/cluster.h"
 #include "bench/html_report.h"
 #include "bench/report.h"
+#include "bench/run_dir.h"
 #include "bench/runner.h"
 #include "bench/suite.h"
 #include "bench/sweep.h"
@@ -63,22 +59,6 @@ std::string Duration(double s) {
   return buf;
 }
 
-// "i/n" with 0 <= i < n.
-std::pair<int, int> ParseShard(const std::string& s) {
-  if (s.empty()) return {0, 1};
-  int i = -1, n = 0;
-  const auto slash = s.find('/');
-  const char* end = s.data() + s.size();
-  const bool ok = slash != std::string::npos &&
-                  std::from_chars(s.data(), s.data() + slash, i).ptr == s.data() + slash &&
-                  std::from_chars(s.data() + slash + 1, end, n).ptr == end && slash > 0 &&
-                  slash + 1 < s.size();
-  // n is bounded by what a run could ever be split into: one episode a shard.
-  if (!ok || n < 1 || n > 1000000 || i < 0 || i >= n)
-    throw UserError("--shard " + s + ": expected i/n with 0 <= i < n <= 1000000 (e.g. 0/4)");
-  return {i, n};
-}
-
 // Progress on stderr: a bar with ETA on a terminal, one line per episode otherwise.
 class Progress {
  public:
@@ -116,153 +96,6 @@ class Progress {
   Clock::time_point t0_ = Clock::now();
 };
 
-// Appends one record per line; each line goes in one write() and is synced, so that a crash
-// loses at most the episode in flight.
-class EpisodeLog {
- public:
-  explicit EpisodeLog(const fs::path& path) : path_(path) {
-    fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw UserError("--out: cannot write " + path.string());
-  }
-  ~EpisodeLog() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  EpisodeLog(const EpisodeLog&) = delete;
-  EpisodeLog& operator=(const EpisodeLog&) = delete;
-  void Append(const json& rec) {
-    const std::string line = rec.dump() + "\n";
-    if (::write(fd_, line.data(), line.size()) != static_cast<ssize_t>(line.size()))
-      throw UserError("--out: cannot append to " + path_.string() + " (disk full?)");
-    ::fdatasync(fd_);
-  }
-
- private:
-  fs::path path_;
-  int fd_ = -1;
-};
-
-// The records of DIR/episodes.jsonl. An unfinished last line (a crash mid-write) is dropped and,
-// with `repair`, cut from the file; any other bad line is an error naming it.
-std::vector<json> ReadEpisodes(const fs::path& path, bool repair) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UserError(path.string() + ": cannot read");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
-  std::vector<json> out;
-  std::size_t pos = 0, line_no = 0;
-  while (pos < text.size()) {
-    const std::size_t nl = text.find('\n', pos);
-    if (nl == std::string::npos) {
-      std::fprintf(stderr, "bench: %s: dropping an unfinished last line (%zu bytes)\n",
-                   path.c_str(), text.size() - pos);
-      if (repair) fs::resize_file(path, pos);
-      break;
-    }
-    ++line_no;
-    const std::string line = text.substr(pos, nl - pos);
-    pos = nl + 1;
-    if (line.empty()) continue;
-    json j = json::parse(line, nullptr, false);
-    if (j.is_discarded() || !j.is_object() || !j.contains("ordinal") || !j.contains("row") ||
-        !j.contains("success") || !j.contains("outcome") || !j.contains("metrics"))
-      throw UserError(path.string() + ": line " + std::to_string(line_no) +
-                      " is not an episode record");
-    out.push_back(std::move(j));
-  }
-  return out;
-}
-
-json ReadJsonFile(const fs::path& path, const std::string& what) {
-  std::ifstream in(path);
-  if (!in) throw UserError(what + ": cannot read " + path.string());
-  json j = json::parse(in, nullptr, false);
-  if (j.is_discarded()) throw UserError(what + ": " + path.string() + " is not valid JSON");
-  return j;
-}
-
-// Keeps one record per ordinal (the first); records of one ordinal must agree.
-std::vector<json> Dedupe(const std::vector<json>& recs, const std::string& where) {
-  std::map<int, json> by;
-  for (const auto& r : recs) {
-    const int o = r.at("ordinal").get<int>();
-    auto [it, fresh] = by.emplace(o, r);
-    if (!fresh) {
-      // Wall time and which videos were kept depend on the machine and the completion order.
-      json a = it->second, b = r;
-      for (const char* k : {"wall_seconds", "videos", "video_error"}) {
-        a.erase(k);
-        b.erase(k);
-      }
-      if (a != b)
-        throw UserError(where + ": two different results for " + r.at("row").get<std::string>() +
-                        " episode " + std::to_string(r.at("index").get<int>()));
-    }
-  }
-  std::vector<json> out;
-  for (auto& [_, r] : by) out.push_back(std::move(r));
-  return out;
-}
-
-struct Outputs {
-  json summary;
-  bench::GateResult gate;
-  bool gated = false;
-};
-
-// report.html of a run directory from what it holds: run.json's suite, the records, gate.json
-// (or `gate`), timing.json.
-void WriteHtmlReport(const fs::path& dir, const json& suite_json, const json& summary,
-                     const std::vector<json>& recs, const bench::GateResult* gate,
-                     const std::string& baseline, const std::string& note) {
-  bench::HtmlReportInput in;
-  in.suite = suite_json;
-  in.summary = summary;
-  in.episodes = recs;
-  in.gate = gate;
-  in.baseline = baseline;
-  std::error_code ec;
-  if (fs::exists(dir / "timing.json", ec)) {
-    std::ifstream is(dir / "timing.json");
-    in.timing = json::parse(is, nullptr, false);
-    if (in.timing.is_discarded()) in.timing = nullptr;
-  }
-  in.note = note;
-  WriteFileAtomically("--out", dir / "report.html", bench::HtmlReport(in));
-}
-
-// summary.json, summary.md, junit.xml, gate.json (and the gate), report.html and, where rows
-// form sweeps, sweep.md and sweep.json, from all records of the run.
-Outputs WriteOutputs(const fs::path& dir, const bench::Suite& suite, const std::vector<json>& recs,
-                     const std::string& baseline, bool update_baseline, double alpha, double wall_s,
-                     const std::string& note = "") {
-  Outputs o;
-  o.summary = bench::Summarize(suite, recs);
-  WriteFileAtomically("--out", dir / "summary.json", o.summary.dump(2) + "\n");
-  WriteFileAtomically("--out", dir / "summary.md", bench::MarkdownTables(o.summary));
-  if (const std::string md = bench::SweepMarkdown(o.summary); !md.empty()) {
-    WriteFileAtomically("--out", dir / "sweep.md", md);
-    WriteFileAtomically("--out", dir / "sweep.json", bench::SweepJson(o.summary).dump(2) + "\n");
-  }
-  if (!baseline.empty() && !update_baseline) {
-    o.gate = bench::CheckBaseline(o.summary, ReadJsonFile(baseline, "--baseline"), baseline, alpha);
-    o.gated = true;
-    WriteFileAtomically("--out", dir / "gate.json",
-                        bench::GateToJson(o.gate, baseline).dump(2) + "\n");
-  }
-  WriteFileAtomically("--out", dir / "junit.xml",
-                      bench::JUnitXml(o.summary, o.gated ? &o.gate : nullptr, wall_s));
-  if (update_baseline) {
-    if (!o.summary.at("complete").get<bool>())
-      throw UserError("--update-baseline: the run is incomplete; finish it first");
-    WriteFileAtomically("--baseline", baseline,
-                        bench::MakeBaseline(o.summary, alpha).dump(2) + "\n");
-  }
-  WriteHtmlReport(dir, suite.ToJson(), o.summary, recs, o.gated ? &o.gate : nullptr, baseline,
-                  note);
-  return o;
-}
-
 // "WxH", both even (H.264) in [16, 4096].
 std::pair<int, int> ParseSize(const std::string& flag, const std::string& s) {
   int w = 0, h = 0;
@@ -273,15 +106,9 @@ std::pair<int, int> ParseSize(const std::string& flag, const std::string& s) {
   return {w, h};
 }
 
-// Rewrites episodes.jsonl whole (a temporary renamed into place), e.g. after pruning videos.
-void RewriteEpisodes(const fs::path& path, const std::vector<json>& recs) {
-  std::string lines;
-  for (const auto& r : recs) lines += r.dump() + "\n";
-  WriteFileAtomically("--out", path, lines);
-}
-
 // Prints the tables and the gate's verdict; the exit code.
-int Report(const fs::path& dir, const Outputs& o, const std::string& baseline, bool updated) {
+int Report(const fs::path& dir, const bench::RunOutputs& o, const std::string& baseline,
+           bool updated) {
   std::printf("%s", bench::MarkdownTables(o.summary).c_str());
   int code = 0;
   if (o.summary.contains("gaps"))
@@ -328,7 +155,7 @@ int CmdBench(const BenchArgs& a) {
   bench::ApplyOverrides(&suite, ov, &notes);
   if (root)
     for (const auto& n : notes) std::fprintf(stderr, "bench: %s\n", n.c_str());
-  const auto [shard_i, shard_n] = ParseShard(a.shard);
+  const auto [shard_i, shard_n] = bench::ParseShard(a.shard);
   const sim::GlBackend gl = sim::ParseGlBackend(a.gl);
   bench::VideoPicker::Spec video_spec;
   video_spec.mode = a.videos;
@@ -345,39 +172,18 @@ int CmdBench(const BenchArgs& a) {
                            ? fs::path("results") / ("bench-" + suite.name + "-" + UtcStamp())
                            : fs::path(a.out);
   const fs::path log_path = dir / "episodes.jsonl";
-  const json run_info = {{"suite", suite.ToJson()},
-                         {"shard", a.shard.empty() ? json(nullptr) : json({shard_i, shard_n})}};
+  const json run_info = bench::RunInfo(suite, shard_i, shard_n, !a.shard.empty());
   // Rank 0 prepares the directory and finds what is done; the others hear the outcome.
   std::vector<json> previous;
   std::string message;  // "" or an error
   if (root) {
     try {
       if (!a.baseline.empty() && !a.update_baseline)  // a bad baseline fails before the run
-        bench::CheckBaseline({{"rows", json::array()}}, ReadJsonFile(a.baseline, "--baseline"),
-                             a.baseline, a.alpha);
-      std::error_code ec;
-      if (fs::exists(log_path, ec)) {
-        if (!a.resume)
-          throw UserError("--out " + dir.string() +
-                          " already holds a run (episodes.jsonl): add --resume to finish it, or "
-                          "choose another --out");
-        const json before = ReadJsonFile(dir / "run.json", "--resume");
-        if (before != run_info)
-          throw UserError("--resume: " + dir.string() +
-                          "/run.json is another suite, seed, episode count or shard than this "
-                          "command; rerun it with the same options");
-        previous = Dedupe(ReadEpisodes(log_path, true), log_path.string());
-        // Videos a killed run was writing (sim/video.h's temporaries) go; their episodes rerun.
-        for (const auto& e : fs::directory_iterator(dir / "videos", ec)) {
-          const std::string name = e.path().filename().string();
-          if (name.starts_with(".") && name.find(".partial-") != std::string::npos)
-            fs::remove(e.path(), ec);
-        }
-      } else {
-        fs::create_directories(dir, ec);
-        if (ec || !fs::is_directory(dir)) throw UserError("--out: cannot create " + dir.string());
-        WriteFileAtomically("--out", dir / "run.json", run_info.dump(2) + "\n");
-      }
+        bench::CheckBaseline({{"rows", json::array()}},
+                             bench::ReadJsonFile(a.baseline, "--baseline"), a.baseline, a.alpha);
+      std::vector<std::string> repaired;
+      previous = bench::OpenRunDir(dir, run_info, a.resume, &repaired);
+      for (const auto& n : repaired) std::fprintf(stderr, "bench: %s\n", n.c_str());
     } catch (const UserError& e) {
       message = e.what();
     }
@@ -402,13 +208,13 @@ int CmdBench(const BenchArgs& a) {
   for (const auto& r : hello.at("previous")) previous_records.push_back(r);
   bench::VideoPicker videos(suite, video_spec, dir.string(), previous_records);
   std::vector<json> records = previous;
-  std::unique_ptr<EpisodeLog> log;
+  std::unique_ptr<bench::EpisodeLog> log;
   std::unique_ptr<Progress> progress;
   int finished_ranks = 0;
   const auto t0 = Clock::now();
   double sim_s = 0.0;
   if (root) {
-    log = std::make_unique<EpisodeLog>(log_path);
+    log = std::make_unique<bench::EpisodeLog>(log_path);
     progress = std::make_unique<Progress>(static_cast<int>(jobs.size()),
                                           static_cast<int>(jobs.size() - todo.size()));
     std::fprintf(
@@ -459,11 +265,15 @@ int CmdBench(const BenchArgs& a) {
     // Several workers may have filmed a failure beyond the cap; keep the first ones by index.
     if (bench::PruneVideos(dir.string(), a.videos, a.videos_per_row, &records)) {
       log.reset();
-      RewriteEpisodes(log_path, records);
+      bench::RewriteEpisodes(log_path, records);
     }
     WriteFileAtomically("--out", dir / "timing.json", timing.dump(2) + "\n");
-    const Outputs o =
-        WriteOutputs(dir, suite, records, a.baseline, a.update_baseline, a.alpha, wall);
+    bench::OutputOptions opt;
+    opt.baseline = a.baseline;
+    opt.update_baseline = a.update_baseline;
+    opt.alpha = a.alpha;
+    opt.wall_seconds = wall;
+    const bench::RunOutputs o = bench::WriteRunOutputs(dir, suite, records, opt);
     code = Report(dir, o, a.baseline, a.update_baseline);
     if (fs::exists(dir / "sweep.json") && !a.no_plot) {
       if (RunPlotScript("plot_sweep.py", dir.string()) == 0)
@@ -490,7 +300,7 @@ int CmdBench(const BenchArgs& a) {
 
 int CmdReport(const ReportArgs& a) {
   const fs::path dir = a.dir;
-  const json info = ReadJsonFile(dir / "run.json", "report " + a.dir);
+  const json info = bench::ReadJsonFile(dir / "run.json", "report " + a.dir);
   if (!info.is_object() || !info.contains("suite") || !info.at("suite").is_object())
     throw UserError("report " + a.dir + ": run.json has no suite (is it a bench run directory?)");
   bench::Suite suite;
@@ -499,7 +309,13 @@ int CmdReport(const ReportArgs& a) {
   } catch (const json::exception& e) {
     throw UserError("report " + a.dir + ": run.json: " + e.what());
   }
-  const std::vector<json> recs = Dedupe(ReadEpisodes(dir / "episodes.jsonl", false), a.dir);
+  std::size_t dropped = 0;
+  const std::vector<json> recs =
+      bench::Dedupe(bench::ReadEpisodes(dir / "episodes.jsonl", false, &dropped), a.dir);
+  if (dropped > 0)
+    std::fprintf(stderr,
+                 "report: %s/episodes.jsonl: skipping an unfinished last line (%zu bytes)\n",
+                 a.dir.c_str(), dropped);
   for (const auto& r : recs)
     if (!r.contains("index") || !r.contains("seed") || !r.contains("reason"))
       throw UserError("report " + a.dir + ": episodes.jsonl has a record without index/seed");
@@ -509,15 +325,16 @@ int CmdReport(const ReportArgs& a) {
   bool gated = false;
   if (!a.baseline.empty()) {
     if (!(a.alpha > 0.0 && a.alpha < 0.5)) throw UserError("--alpha must be in (0, 0.5)");
-    gate =
-        bench::CheckBaseline(summary, ReadJsonFile(a.baseline, "--baseline"), a.baseline, a.alpha);
+    gate = bench::CheckBaseline(summary, bench::ReadJsonFile(a.baseline, "--baseline"), a.baseline,
+                                a.alpha);
     baseline = a.baseline;
     gated = true;
   } else if (std::error_code ec; fs::exists(dir / "gate.json", ec)) {
-    gate = bench::GateFromJson(ReadJsonFile(dir / "gate.json", "report"), &baseline);
+    gate = bench::GateFromJson(bench::ReadJsonFile(dir / "gate.json", "report"), &baseline);
     gated = true;
   }
-  WriteHtmlReport(dir, info.at("suite"), summary, recs, gated ? &gate : nullptr, baseline, "");
+  bench::WriteHtmlReport(dir, info.at("suite"), summary, recs, gated ? &gate : nullptr, baseline,
+                         "");
   int videos = 0;
   for (const auto& r : recs)
     if (r.contains("videos")) videos += static_cast<int>(r.at("videos").size());
@@ -528,113 +345,21 @@ int CmdReport(const ReportArgs& a) {
 }
 
 int CmdMerge(const MergeArgs& a) {
-  if (a.dirs.empty()) throw UserError("merge: give the shard directories to merge");
   // Before anything is read or written (a bad --alpha used to fail after the outputs).
   if (!(a.alpha > 0.0 && a.alpha < 0.5)) throw UserError("--alpha must be in (0, 0.5)");
-  json suite_json;
-  std::vector<json> recs;
-  std::set<int> shards_seen;
-  int shard_n = 0;
-  for (const auto& d : a.dirs) {
-    const json info = ReadJsonFile(fs::path(d) / "run.json", "merge " + d);
-    if (!info.contains("suite")) throw UserError("merge " + d + ": run.json has no suite");
-    if (suite_json.is_null())
-      suite_json = info.at("suite");
-    else if (info.at("suite") != suite_json)
-      throw UserError("merge " + d + ": another suite, seed or episode count than " + a.dirs[0]);
-    if (info.at("shard").is_array()) {
-      shards_seen.insert(info.at("shard")[0].get<int>());
-      shard_n = info.at("shard")[1].get<int>();
-    }
-    auto part = ReadEpisodes(fs::path(d) / "episodes.jsonl", false);
-    for (auto& r : part) r["__from"] = d;  // where its videos are (dropped below)
-    recs.insert(recs.end(), part.begin(), part.end());
-  }
-  for (auto& r : recs) {  // a record without its video file keeps no video
-    if (!r.contains("videos")) continue;
-    json kept = json::object();
-    for (const auto& [camera, rel] : r.at("videos").items()) {
-      std::error_code ec;
-      if (fs::is_regular_file(fs::path(r.at("__from").get<std::string>()) / rel.get<std::string>(),
-                              ec))
-        kept[camera] = rel;
-    }
-    r["videos"] = kept;
-  }
-  std::map<int, std::string> from;
-  for (const auto& r : recs) from.emplace(r.at("ordinal").get<int>(), r.at("__from"));
-  for (auto& r : recs) r.erase("__from");
-  recs = Dedupe(recs, "merge");
-  // The suite as the shards ran it (rows, seed), to summarise.
-  const bench::Suite suite = bench::Suite::FromJson(suite_json);
-  const auto all = bench::AllJobs(suite);
-  if (static_cast<int>(recs.size()) < static_cast<int>(all.size())) {
-    std::string missing;
-    std::set<int> have;
-    for (const auto& r : recs) have.insert(r.at("ordinal").get<int>());
-    int shown = 0;
-    for (const auto& j : all) {
-      if (have.count(j.ordinal) || shown >= 3) continue;
-      missing += (missing.empty() ? "" : ", ") + suite.rows[static_cast<std::size_t>(j.row)].key() +
-                 " #" + std::to_string(j.index);
-      ++shown;
-    }
-    throw UserError("merge: " + std::to_string(all.size() - recs.size()) + " of " +
-                    std::to_string(all.size()) + " episodes are missing (" + missing +
-                    (shard_n ? "...; shards seen: " + std::to_string(shards_seen.size()) + " of " +
-                                   std::to_string(shard_n)
-                             : "") +
-                    "): run or --resume the missing shards first");
-  }
   const fs::path dir = a.out;
-  std::error_code ec;
-  if (fs::exists(dir / "episodes.jsonl", ec))
-    throw UserError("--out " + dir.string() + " already holds a run; choose another --out");
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) throw UserError("--out: cannot create " + dir.string());
-  std::string mode, build;
-  for (const auto& d : a.dirs) {  // the shards' video settings and build (timing.json)
-    std::ifstream is(fs::path(d) / "timing.json");
-    const json t = json::parse(is, nullptr, false);
-    if (t.is_object() && t.contains("videos")) mode = t.at("videos").get<std::string>();
-    if (t.is_object() && t.contains("build")) build = t.at("build").get<std::string>();
-  }
-  // Each shard capped its own rows; the merged run keeps the first failures of each row.
-  if (mode == "failures") bench::PruneVideos(dir.string(), mode, a.videos_per_row, &recs);
-  // The kept videos, copied from their shards.
-  int copied = 0;
-  for (auto& r : recs) {
-    if (!r.contains("videos")) continue;
-    if (r.at("videos").empty()) {
-      r.erase("videos");
-      continue;
-    }
-    for (const auto& [camera, rel] : r.at("videos").items()) {
-      const fs::path src = fs::path(from.at(r.at("ordinal").get<int>())) / rel.get<std::string>();
-      const fs::path dst = dir / rel.get<std::string>();
-      std::error_code cec;
-      fs::create_directories(dst.parent_path(), cec);
-      fs::copy_file(src, dst, fs::copy_options::overwrite_existing, cec);
-      if (cec) throw UserError("merge: cannot copy " + src.string() + " to " + dst.string());
-      ++copied;
-    }
-  }
-  std::string lines;
-  for (const auto& r : recs) lines += r.dump() + "\n";
-  WriteFileAtomically("--out", dir / "run.json",
-                      json({{"suite", suite_json}, {"shard", nullptr}}).dump(2) + "\n");
-  WriteFileAtomically("--out", dir / "episodes.jsonl", lines);
-  double wall = 0.0;
-  for (const auto& r : recs) wall += r.at("wall_seconds").get<double>();
-  json timing = {{"merged_from", a.dirs.size()}, {"videos", mode.empty() ? "none" : mode}};
-  if (!build.empty()) timing["build"] = build;
-  WriteFileAtomically("--out", dir / "timing.json", timing.dump(2) + "\n");
-  const Outputs o = WriteOutputs(dir, suite, recs, a.baseline, false, a.alpha, wall,
-                                 "merged from " + std::to_string(a.dirs.size()) + " directories");
-  if (copied > 0) std::printf("merge: %d videos copied into %s/videos\n", copied, dir.c_str());
+  const bench::MergedRun m = bench::MergeRunDirs(a.dirs, dir, a.videos_per_row);
+  bench::OutputOptions opt;
+  opt.baseline = a.baseline;
+  opt.alpha = a.alpha;
+  opt.wall_seconds = m.wall_seconds;
+  opt.note = "merged from " + std::to_string(a.dirs.size()) + " directories";
+  const bench::RunOutputs o = bench::WriteRunOutputs(dir, m.suite, m.records, opt);
+  if (m.videos_copied > 0)
+    std::printf("merge: %d videos copied into %s/videos\n", m.videos_copied, dir.c_str());
   if (fs::exists(dir / "sweep.json") && RunPlotScript("plot_sweep.py", dir.string()) == 0)
     std::printf("sweep: %s/sweep.md, sweep.png\n", dir.c_str());
-  std::printf("merged %zu episodes from %zu directories\n", recs.size(), a.dirs.size());
+  std::printf("merged %zu episodes from %zu directories\n", m.records.size(), a.dirs.size());
   return Report(dir, o, a.baseline, false);
 }
 

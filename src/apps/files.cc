@@ -4,7 +4,6 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 
 #include "core/atomic_file.h"
 #include "core/status.h"
@@ -29,12 +28,7 @@ void RequireParentDirectory(const std::string& flag, const std::string& path) {
 }
 
 void WriteFileAtomically(const std::string& flag, const fs::path& path, std::string_view bytes) {
-  core::WriteAtomically(path.string(), flag, [&](const std::string& tmp) {
-    std::ofstream os(tmp, std::ios::binary);
-    os.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    os.close();
-    if (!os) throw core::UserError(flag + ": cannot write " + path.string());
-  });
+  core::WriteFileAtomically(path.string(), flag, bytes);
 }
 
 int RunPlotScript(const std::string& script_name, const std::string& dir) {

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "core/status.h"
 
@@ -35,6 +36,15 @@ void WriteAtomically(const std::string& path, const std::string& what,
   std::string why;
   if (!CommitTemporary(tmp, path, &why))
     throw UserError(what + ": cannot write " + path + ": " + why);
+}
+
+void WriteFileAtomically(const std::string& path, const std::string& what, std::string_view bytes) {
+  WriteAtomically(path, what, [&](const std::string& tmp) {
+    std::ofstream os(tmp, std::ios::binary);
+    os.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    os.close();
+    if (!os) throw UserError(what + ": cannot write " + path);
+  });
 }
 
 }  // namespace omniumi::core

@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <string>
+#include <string_view>
 
 namespace omniumi::core {
 
@@ -20,5 +21,9 @@ bool CommitTemporary(const std::string& tmp, const std::string& path, std::strin
 // failed rename throws core::UserError("<what>: cannot write <path>: <reason>").
 void WriteAtomically(const std::string& path, const std::string& what,
                      const std::function<void(const std::string& tmp)>& write);
+
+// WriteAtomically of `bytes` as they are; a failed write throws
+// core::UserError("<what>: cannot write <path>").
+void WriteFileAtomically(const std::string& path, const std::string& what, std::string_view bytes);
 
 }  // namespace omniumi::core

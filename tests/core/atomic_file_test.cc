@@ -78,5 +78,21 @@ TEST_F(AtomicFile, AFailedRenameIsAUserErrorNamingTheFileAndLeavesNoTemporary) {
   EXPECT_FALSE(fs::exists(dir_ / "t"));
 }
 
+TEST_F(AtomicFile, WritesBytesWholeAndNamesAnUnwritablePath) {
+  const std::string path = (dir_ / "bytes.bin").string();
+  const std::string bytes("a\0b\n", 4);
+  WriteFileAtomically(path, "--out", bytes);
+  EXPECT_EQ(Read(path), bytes);
+  EXPECT_EQ(Entries(), 1);
+  const std::string bad = (dir_ / "missing" / "x.txt").string();
+  try {
+    WriteFileAtomically(bad, "--json", "x");
+    FAIL() << "wrote into a missing directory";
+  } catch (const UserError& e) {
+    EXPECT_EQ(std::string(e.what()), "--json: cannot write " + bad);
+  }
+  EXPECT_EQ(Entries(), 1);
+}
+
 }  // namespace
 }  // namespace omniumi::core
