@@ -3,17 +3,16 @@
 #include <stdlib.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <deque>
 #include <filesystem>
+#include <memory>
 #include <mutex>
 #include <optional>
-#include <thread>
 
+#include "core/parallel.h"
 #include "core/status.h"
 #include "policy/remote_policy.h"
 #include "sim/gains.h"
@@ -206,43 +205,29 @@ void RunJobs(const Suite& suite, const std::vector<EpisodeJob>& jobs, int thread
   // Must be set before the process's first GL context; a user's own setting wins.
   ::setenv("LP_NUM_THREADS", "0", 0);
   sim::ModelCache models;
-  std::atomic<std::size_t> next{0};
   std::mutex mutex;
-  std::condition_variable cv;
   std::deque<nlohmann::json> finished;
-  std::size_t received = 0;
-  const auto worker = [&] {
-    sim::RendererPool renderers;  // this worker's GL contexts, reused across its episodes
-    for (std::size_t i = next++; i < jobs.size(); i = next++) {
-      nlohmann::json rec = RunEpisode(suite, jobs[i], &models, gl, videos, &renderers);
-      std::lock_guard<std::mutex> lock(mutex);
-      finished.push_back(std::move(rec));
-      cv.notify_one();
-    }
-  };
-  const int n = std::max(1, std::min<int>(threads, static_cast<int>(jobs.size())));
-  std::vector<std::thread> pool;
-  for (int t = 0; t < n && !jobs.empty(); ++t) pool.emplace_back(worker);
-  try {
-    while (received < jobs.size()) {
-      std::deque<nlohmann::json> batch;
-      {
-        std::unique_lock<std::mutex> lock(mutex);
-        cv.wait_for(lock, std::chrono::milliseconds(20), [&] { return !finished.empty(); });
-        batch.swap(finished);
-      }
-      for (auto& rec : batch) {
-        ++received;
-        done(std::move(rec));
-      }
-      if (pump) pump();
-    }
-  } catch (...) {
-    next = jobs.size();  // no new episodes; the running ones finish
-    for (auto& t : pool) t.join();
-    throw;
-  }
-  for (auto& t : pool) t.join();
+  core::ParallelForWithPoll(
+      static_cast<int>(jobs.size()), threads,
+      [&] {
+        // This worker's GL contexts, reused across its episodes, made and freed on its thread.
+        auto renderers = std::make_shared<sim::RendererPool>();
+        return [&, renderers](int i) {
+          nlohmann::json rec = RunEpisode(suite, jobs[static_cast<std::size_t>(i)], &models, gl,
+                                          videos, renderers.get());
+          const std::lock_guard<std::mutex> lock(mutex);
+          finished.push_back(std::move(rec));
+        };
+      },
+      [&] {
+        std::deque<nlohmann::json> batch;
+        {
+          const std::lock_guard<std::mutex> lock(mutex);
+          batch.swap(finished);
+        }
+        for (auto& rec : batch) done(std::move(rec));
+        if (pump) pump();
+      });
 }
 
 }  // namespace omniumi::bench

@@ -3,7 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
+#include <memory>
+#include <mutex>
+#include <set>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "core/interpolation.h"
@@ -29,6 +34,86 @@ TEST(ParallelFor, AThrowingJobLetsTheOthersRunThenRethrows) {
                            }),
                std::runtime_error);
   EXPECT_EQ(ran.load(), 20);
+}
+
+TEST(ParallelForWithPoll, EachWorkerKeepsItsStateOnItsThreadAndPollSeesEveryJob) {
+  for (const int threads : {1, 3}) {
+    std::mutex mutex;
+    std::vector<int> results, polled;
+    std::set<std::thread::id> made, freed;
+    const auto caller = std::this_thread::get_id();
+    struct State {  // notes the thread it is destroyed on
+      std::mutex* m;
+      std::set<std::thread::id>* freed;
+      ~State() {
+        const std::lock_guard<std::mutex> lock(*m);
+        freed->insert(std::this_thread::get_id());
+      }
+    };
+    int polls = 0;
+    ParallelForWithPoll(
+        50, threads,
+        [&]() -> std::function<void(int)> {
+          auto state = std::make_shared<State>(State{&mutex, &freed});
+          {
+            const std::lock_guard<std::mutex> lock(mutex);
+            made.insert(std::this_thread::get_id());
+          }
+          return [&, state](int i) {
+            const std::lock_guard<std::mutex> lock(mutex);
+            results.push_back(i);
+          };
+        },
+        [&] {
+          ++polls;
+          EXPECT_EQ(std::this_thread::get_id(), caller);
+          const std::lock_guard<std::mutex> lock(mutex);
+          polled.insert(polled.end(), results.begin(), results.end());
+          results.clear();
+        });
+    EXPECT_EQ(made.size(), static_cast<std::size_t>(threads));
+    EXPECT_EQ(freed, made);  // every worker's state went on its own thread
+    EXPECT_EQ(made.count(caller), 0U);
+    EXPECT_EQ(polled.size(), 50U);
+    EXPECT_EQ(std::set<int>(polled.begin(), polled.end()).size(), 50U);
+    EXPECT_GE(polls, 1);
+  }
+}
+
+TEST(ParallelForWithPoll, AThrowingJobIsRethrownAfterTheRestAndAThrowingPollStopsNewJobs) {
+  std::atomic<int> ran{0};
+  EXPECT_THROW(ParallelForWithPoll(
+                   20, 2,
+                   [&]() -> std::function<void(int)> {
+                     return [&](int i) {
+                       ++ran;
+                       if (i == 3) throw std::runtime_error("job 3");
+                     };
+                   },
+                   [] {}),
+               std::runtime_error);
+  EXPECT_EQ(ran.load(), 20);
+
+  ran = 0;
+  EXPECT_THROW(ParallelForWithPoll(
+                   1000, 2,
+                   [&]() -> std::function<void(int)> {
+                     return [&](int) {
+                       ++ran;
+                       std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                     };
+                   },
+                   [&] {
+                     if (ran > 0) throw std::runtime_error("disk full");
+                   }),
+               std::runtime_error);
+  EXPECT_LT(ran.load(), 1000);
+
+  int polls = 0;  // no job: no worker, one poll
+  ParallelForWithPoll(
+      0, 4, []() -> std::function<void(int)> { throw std::logic_error("no worker is made"); },
+      [&] { ++polls; });
+  EXPECT_EQ(polls, 1);
 }
 
 TEST(DefaultThreads, IsTheRequestOrOnePerHardwareThread) {
