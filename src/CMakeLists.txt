@@ -52,7 +52,7 @@ omniumi_library(omniumi_tasks
 # Learned policies: the observation/action spec, the policy-server protocol and its client.
 omniumi_library(omniumi_policy
   SOURCES policy/wire.cc policy/observation.cc policy/protocol.cc policy/remote_policy.cc
-          policy/checkpoint_server.cc
+          policy/checkpoint_server.cc policy/episode_setup.cc
   DEPS omniumi_tasks nlohmann_json::nlohmann_json
   PRIVATE_DEPS cppzmq msgpackc-cxx)
 target_compile_definitions(omniumi_policy PRIVATE MSGPACK_NO_BOOST)

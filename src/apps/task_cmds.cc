@@ -12,6 +12,7 @@
 
 #include "apps/files.h"
 #include "core/status.h"
+#include "policy/episode_setup.h"
 #include "policy/remote_policy.h"
 #include "sim/gains.h"
 #include "tasks/episode_perf.h"
@@ -72,9 +73,7 @@ std::string DescribeTasks() {
 int CmdRunTask(const TaskRunArgs& a) {
   if (a.policy.empty()) throw UserError("--task needs --policy (see 'omniumi list')");
   if (!a.json.empty()) RequireParentDirectory("--json", a.json);
-  auto task = tasks::MakeTask(a.task);
-  auto policy = policy::MakePolicy(a.policy, a.task);
-  for (const auto& kv : a.params) tasks::ApplyParam(*task, *policy, kv);
+  auto [task, policy] = policy::MakeTaskAndPolicy(a.task, a.policy, a.params);
   tasks::RunOptions opt;
   opt.gl = sim::ParseGlBackend(a.gl);
   opt.video = a.video;

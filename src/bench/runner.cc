@@ -14,7 +14,7 @@
 
 #include "core/parallel.h"
 #include "core/status.h"
-#include "policy/remote_policy.h"
+#include "policy/episode_setup.h"
 #include "sim/gains.h"
 #include "tasks/ref_policies.h"
 #include "tasks/registry.h"
@@ -116,18 +116,26 @@ bool PruneVideos(const std::string& dir, const std::string& mode, int per_row,
   return changed;
 }
 
-nlohmann::json RunEpisode(const Suite& suite, const EpisodeJob& job, sim::ModelCache* models,
-                          sim::GlBackend gl, VideoPicker* videos, sim::RendererPool* renderers) {
+std::vector<std::optional<sim::Gains>> RowGainsOf(const Suite& suite) {
+  std::vector<std::optional<sim::Gains>> out;
+  for (const auto& row : suite.rows) {
+    out.emplace_back();
+    if (const std::string text = RowGains(suite, row); !text.empty())
+      out.back() = sim::ParseGains(text, "--gains");
+  }
+  return out;
+}
+
+nlohmann::json RunEpisode(const Suite& suite, const EpisodeJob& job, const sim::Gains* gains,
+                          sim::ModelCache* models, sim::GlBackend gl, VideoPicker* videos,
+                          sim::RendererPool* renderers) {
   const SuiteRow& row = suite.rows.at(static_cast<std::size_t>(job.row));
   nlohmann::json j = {{"row", row.key()},      {"task", row.task},   {"policy", row.policy},
                       {"label", row.label},    {"index", job.index}, {"seed", job.seed},
                       {"ordinal", job.ordinal}};
   const auto wall0 = std::chrono::steady_clock::now();
   try {
-    auto task = tasks::MakeTask(row.task);
-    auto policy = policy::MakePolicy(row.policy, row.task);
-    for (const auto& kv : row.params)
-      if (!IsGainsKey(kv.substr(0, kv.find('=')))) tasks::ApplyParam(*task, *policy, kv);
+    auto [task, policy] = policy::MakeTaskAndPolicy(row.task, row.policy, row.params, IsGainsKey);
     tasks::RunOptions opt;
     opt.gl = gl;
     opt.models = models;
@@ -141,11 +149,7 @@ nlohmann::json RunEpisode(const Suite& suite, const EpisodeJob& job, sim::ModelC
         return videos->Choose(job, r, camera);
       };
     }
-    std::optional<sim::Gains> gains;
-    if (const std::string text = RowGains(suite, row); !text.empty()) {
-      gains = sim::ParseGains(text, "--gains");
-      opt.gains = &*gains;
-    }
+    opt.gains = gains;
     const tasks::EpisodeResult r = task->Run(*policy, job.seed, opt);
     nlohmann::json metrics = nlohmann::json::object();
     for (const auto& [k, v] : r.metrics) {
@@ -205,6 +209,7 @@ void RunJobs(const Suite& suite, const std::vector<EpisodeJob>& jobs, int thread
   // Must be set before the process's first GL context; a user's own setting wins.
   ::setenv("LP_NUM_THREADS", "0", 0);
   sim::ModelCache models;
+  const auto gains = RowGainsOf(suite);  // parsed once per suite, not per episode
   std::mutex mutex;
   std::deque<nlohmann::json> finished;
   core::ParallelForWithPoll(
@@ -213,8 +218,10 @@ void RunJobs(const Suite& suite, const std::vector<EpisodeJob>& jobs, int thread
         // This worker's GL contexts, reused across its episodes, made and freed on its thread.
         auto renderers = std::make_shared<sim::RendererPool>();
         return [&, renderers](int i) {
-          nlohmann::json rec = RunEpisode(suite, jobs[static_cast<std::size_t>(i)], &models, gl,
-                                          videos, renderers.get());
+          const EpisodeJob& job = jobs[static_cast<std::size_t>(i)];
+          const auto& g = gains[static_cast<std::size_t>(job.row)];
+          nlohmann::json rec =
+              RunEpisode(suite, job, g ? &*g : nullptr, &models, gl, videos, renderers.get());
           const std::lock_guard<std::mutex> lock(mutex);
           finished.push_back(std::move(rec));
         };

@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/suite.h"
+#include "sim/gains.h"
 #include "sim/gl_context.h"
 #include "sim/model.h"
 #include "sim/renderer.h"
@@ -72,9 +74,14 @@ bool PruneVideos(const std::string& dir, const std::string& mode, int per_row,
 // (an exception) is a failure with outcome "error" and the message as its reason.
 // `videos` (may be null) films the episode and adds "videos" (and "video_error") to the record.
 // `renderers` (may be null): the calling thread's kept renderers.
-nlohmann::json RunEpisode(const Suite& suite, const EpisodeJob& job, sim::ModelCache* models,
-                          sim::GlBackend gl, VideoPicker* videos = nullptr,
+// `gains`: the row's (RowGainsOf), null for the defaults.
+nlohmann::json RunEpisode(const Suite& suite, const EpisodeJob& job, const sim::Gains* gains,
+                          sim::ModelCache* models, sim::GlBackend gl, VideoPicker* videos = nullptr,
                           sim::RendererPool* renderers = nullptr);
+
+// Each row's gains (bench::RowGains: the suite's gains file and the row's gains.* keys) parsed
+// once; nullopt where the row runs with the defaults. core::UserError as RowGains.
+std::vector<std::optional<sim::Gains>> RowGainsOf(const Suite& suite);
 
 // The jobs reordered longest task first (by time limit; ties in suite order), so that a long
 // episode does not start last and run alone.

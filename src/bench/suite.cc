@@ -11,12 +11,11 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/status.h"
-#include "policy/remote_policy.h"
+#include "policy/episode_setup.h"
 #include "sim/gains.h"
 #include "sim/scene.h"
 #include "sim/yaml_node.h"
 #include "tasks/ref_policies.h"
-#include "tasks/registry.h"
 
 namespace omniumi::bench {
 
@@ -95,10 +94,7 @@ std::string KeyOf(const std::string& assignment) {
 
 // Checks that the row's names and parameters make an episode (the same calls a run makes).
 void CheckRow(const SuiteRow& row, const std::string& suite_gains = "") {
-  auto task = tasks::MakeTask(row.task);
-  auto policy = policy::MakePolicy(row.policy, row.task);
-  for (const auto& kv : row.params)
-    if (!IsGainsKey(KeyOf(kv))) tasks::ApplyParam(*task, *policy, kv);
+  (void)policy::MakeTaskAndPolicy(row.task, row.policy, row.params, IsGainsKey);
   Suite s;
   s.gains = suite_gains;
   (void)RowGains(s, row);
@@ -160,9 +156,8 @@ bool RowHasKey(const SuiteRow& row, const std::string& key) {
     const auto& f = GainsFields();
     return std::find(f.begin(), f.end(), key.substr(6)) != f.end();
   }
-  auto task = tasks::MakeTask(row.task);
-  auto policy = policy::MakePolicy(row.policy, row.task);
-  return task->params().Has(key) || policy->params().Has(key);
+  const auto tp = policy::MakeTaskAndPolicy(row.task, row.policy, {});
+  return tp.task->params().Has(key) || tp.policy->params().Has(key);
 }
 
 std::string RowGains(const Suite& suite, const SuiteRow& row) {

@@ -11,12 +11,11 @@
 #include "core/status.h"
 #include "data/control_log_io.h"
 #include "data/hdf5.h"
+#include "policy/episode_setup.h"
 #include "policy/observation.h"
-#include "policy/remote_policy.h"
 #include "runtime/sensing.h"
 #include "sim/sensing.h"
 #include "sim/sensor_models.h"
-#include "tasks/registry.h"
 
 namespace omniumi::data {
 
@@ -161,9 +160,7 @@ RecordSummary Record(
   const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
   if (!fs::is_directory(dir)) throw UserError("--out " + r.out + ": no directory " + dir.string());
   {  // names and parameters before any work
-    auto task = tasks::MakeTask(r.task);
-    auto pol = policy::MakePolicy(r.policy, r.task);
-    for (const auto& kv : r.params) tasks::ApplyParam(*task, *pol, kv);
+    (void)policy::MakeTaskAndPolicy(r.task, r.policy, r.params);
   }
   RecordSummary sum;
   WriteHdf5Atomically(r.out, [&](H5File& file) {
@@ -181,9 +178,7 @@ RecordSummary Record(
     spec.rgb = r.rgb;
     spec.depth = r.depth;
     for (int e = 0; e < r.episodes; ++e) {
-      auto task = tasks::MakeTask(r.task);
-      auto pol = policy::MakePolicy(r.policy, r.task);
-      for (const auto& kv : r.params) tasks::ApplyParam(*task, *pol, kv);
+      auto [task, pol] = policy::MakeTaskAndPolicy(r.task, r.policy, r.params);
       if (e == 0) {
         nlohmann::json tp, pp;
         for (const auto& p : task->params().docs()) tp[p.key] = p.value;

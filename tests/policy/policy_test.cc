@@ -10,6 +10,7 @@
 #include <zmq.hpp>
 
 #include "core/status.h"
+#include "policy/episode_setup.h"
 #include "policy/observation.h"
 #include "policy/protocol.h"
 #include "policy/remote_policy.h"
@@ -173,6 +174,23 @@ TEST(Actions, ShapeAndDtypeAreChecked) {
   EXPECT_FLOAT_EQ(static_cast<float>(c[1].w_g), 0.03f);
   const Array round = ActionsToArray(c);
   EXPECT_EQ(round.shape, (std::vector<std::int64_t>{2, 13}));
+}
+
+TEST(MakeTaskAndPolicy, SetsTheTasksKeyElseThePolicysAndLeavesSkippedKeys) {
+  const auto tp =
+      MakeTaskAndPolicy("bottle_pick_place", "ref-grasp-force",
+                        {"mass_kg=0.6", "grasp_force_N=12", "gains.bilateral.kp=3"},
+                        [](const std::string& key) { return key.starts_with("gains."); });
+  EXPECT_EQ(tp.task->name(), "bottle_pick_place");
+  EXPECT_EQ(tp.policy->name(), "ref-grasp-force");
+  EXPECT_DOUBLE_EQ(tp.task->params().Get("mass_kg"), 0.6);
+  EXPECT_DOUBLE_EQ(tp.policy->params().Get("grasp_force_N"), 12.0);
+  // Without the skip the gains key is an unknown parameter; a policy of another task is refused.
+  EXPECT_THROW(MakeTaskAndPolicy("bottle_pick_place", "ref-grasp-force", {"gains.bilateral.kp=3"}),
+               core::UserError);
+  EXPECT_THROW(MakeTaskAndPolicy("whiteboard_erase", "ref-grasp-force", {}), core::UserError);
+  EXPECT_THROW(MakeTaskAndPolicy("bottle_pick_place", "ref-grasp-force", {"grasp_force_N"}),
+               core::UserError);
 }
 
 TEST(RemotePolicy, AddressesAreChecked) {
