@@ -44,7 +44,8 @@ target_compile_definitions(omniumi_sim PUBLIC OMNIUMI_SOURCE_DIR="${OMNIUMI_ROOT
 
 omniumi_library(omniumi_tasks
   SOURCES tasks/action.cc tasks/action_noise.cc tasks/task.cc tasks/metrics.cc tasks/ink.cc tasks/bottle_task.cc tasks/cup_task.cc tasks/whiteboard_task.cc
-          tasks/ref_policies.cc tasks/demo_stats.cc
+          tasks/ref_policies.cc tasks/policy_kit.cc tasks/bottle_policy.cc tasks/whiteboard_policy.cc
+          tasks/cup_policy.cc tasks/demo_stats.cc
           tasks/registry.cc tasks/episode_perf.cc
   DEPS omniumi_sim
   PRIVATE_DEPS yaml-cpp)

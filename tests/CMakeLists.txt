@@ -46,7 +46,7 @@ omniumi_test(film_video_test SOURCES sim/film_video_test.cc DEPS omniumi_sim LAB
 target_include_directories(gl_context_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(film_video_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 omniumi_test(tasks_unit_test SOURCES tasks/metrics_test.cc tasks/ink_test.cc tasks/action_noise_test.cc
-             tasks/ref_policies_test.cc DEPS omniumi_tasks
+             tasks/ref_policies_test.cc tasks/policy_kit_test.cc DEPS omniumi_tasks
              LABEL unit)
 omniumi_test(tasks_test SOURCES tasks/task_test.cc tasks/device_fault_test.cc tasks/demo_stats_test.cc
              DEPS omniumi_tasks

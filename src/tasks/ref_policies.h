@@ -21,22 +21,10 @@ std::unique_ptr<Policy> MakeReferencePolicy(const std::string& name);
 // core::UserError when `policy` is a reference policy of another task than `task`.
 void RequirePolicyOfTask(const std::string& policy, const std::string& task);
 
-// Moves a commanded TCP position toward waypoints at a bounded speed (base frame).
-class WaypointFollower {
- public:
-  explicit WaypointFollower(double speed_m_s, double dt) : step_(speed_m_s * dt) {}
-  void Start(const Eigen::Vector3d& p) { cmd_ = p; }
-  // Advances the command toward `goal` (at `scale` x the speed); true when it has arrived.
-  bool Toward(const Eigen::Vector3d& goal, double scale = 1.0);
-  [[nodiscard]] const Eigen::Vector3d& command() const { return cmd_; }
-
- private:
-  double step_;
-  Eigen::Vector3d cmd_ = Eigen::Vector3d::Zero();
-};
-
-// The action holding the start orientation with the TCP at p (base frame).
-Action ActionAt(const TaskObservation& obs, const Eigen::Vector3d& p_base, double width,
-                const Eigen::Vector3d& f_start = Eigen::Vector3d::Zero());
+// The reference policies of one task by name, null for another name: one file per task
+// (tasks/bottle_policy.cc, whiteboard_policy.cc, cup_policy.cc) over tasks/policy_kit.h.
+std::unique_ptr<Policy> MakeBottlePolicy(const std::string& name);
+std::unique_ptr<Policy> MakeWhiteboardPolicy(const std::string& name);
+std::unique_ptr<Policy> MakeCupPolicy(const std::string& name);
 
 }  // namespace omniumi::tasks

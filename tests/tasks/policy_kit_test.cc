@@ -1,0 +1,59 @@
+// The reference policies' shared kit, without a scene.
+#include "tasks/policy_kit.h"
+
+#include <gtest/gtest.h>
+
+namespace omniumi::tasks::kit {
+namespace {
+
+TEST(WaypointFollower, MovesAtMostOneStepAPeriodAndLandsOnTheGoal) {
+  WaypointFollower move(kSpeed, kDt);  // 12 mm a period
+  move.Start({0, 0, 0});
+  EXPECT_FALSE(move.Toward({0.03, 0, 0}));
+  EXPECT_NEAR(move.command().x(), 0.012, 1e-15);
+  EXPECT_FALSE(move.Toward({0.03, 0, 0}, 0.5));  // at half speed
+  EXPECT_NEAR(move.command().x(), 0.018, 1e-15);
+  EXPECT_TRUE(move.Toward({0.03, 0, 0}));
+  EXPECT_EQ(move.command(), Eigen::Vector3d(0.03, 0, 0));
+}
+
+TEST(ActionAt, CarriesTheBasePositionInTheStartFrame) {
+  TaskObservation o;
+  o.T_base_start.translation() = Eigen::Vector3d(0.4, 0.1, 0.3);
+  o.T_base_start.linear() = Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitZ()).matrix();
+  const Action a = ActionAt(o, {0.4, 0.2, 0.3}, 0.05, {1, 2, 3});
+  EXPECT_NEAR((a.d - Eigen::Vector3d(0.1, 0, 0)).norm(), 0.0, 1e-12);  // base +y is start +x
+  EXPECT_DOUBLE_EQ(a.w_g, 0.05);
+  EXPECT_EQ(a.f, Eigen::Vector3d(1, 2, 3));
+}
+
+TEST(PhaseClock, CountsTicksAndSettledPeriodsPerPhaseAndTimesOutNearness) {
+  enum class P { kA, kB };
+  PhaseClock<P> clock(P::kA);
+  Eigen::Isometry3d T_base_tcp = Eigen::Isometry3d::Identity();
+  const Eigen::Vector3d far(0.1, 0, 0);
+  EXPECT_TRUE(clock.Near(T_base_tcp, {0.005, 0, 0}));
+  for (int k = 0; k < 40; ++k) clock.Tick();
+  clock.Settle();
+  EXPECT_FALSE(clock.Near(T_base_tcp, far));
+  clock.Tick();  // 41 periods: move on wherever it is
+  EXPECT_TRUE(clock.Near(T_base_tcp, far));
+  EXPECT_EQ(clock.stable(), 1);
+  clock.Next(P::kB);
+  EXPECT_EQ(clock.phase(), P::kB);
+  EXPECT_EQ(clock.ticks(), 0);
+  EXPECT_EQ(clock.stable(), 0);
+  clock.Tick();
+  clock.Reset(P::kA);
+  EXPECT_EQ(clock.phase(), P::kA);
+  EXPECT_EQ(clock.ticks(), 0);
+}
+
+TEST(RegulateWidth, ClosesOnTooLittleForceAndOpensOnTooMuch) {
+  EXPECT_DOUBLE_EQ(RegulateWidth(0.05, 10.0, 4.0), 0.05 - 6e-4);
+  EXPECT_DOUBLE_EQ(RegulateWidth(0.05, 10.0, 13.0), 0.05 + 3e-4);
+  EXPECT_DOUBLE_EQ(RegulateWidth(0.05, 10.0, 10.0), 0.05);
+}
+
+}  // namespace
+}  // namespace omniumi::tasks::kit
