@@ -121,7 +121,7 @@ DemoTrace RunDemonstration(const OperatorModel& op, std::uint64_t seed,
   for (int i = 0; i < 4; ++i) d->mocap_quat[4 * hand + i] = d->qpos[handle_q + 3 + i] = qa[i];
   mj_forward(m, d);
 
-  const int tcp = sim::RequireId(m, mjOBJ_SITE, "tcp", src);
+  const int tcp_site = sim::RequireId(m, mjOBJ_SITE, "tcp", src);
   const int felt_geom = sim::RequireId(m, mjOBJ_GEOM, "eraser_felt", src);
   const int board_geom = sim::RequireId(m, mjOBJ_GEOM, "board", src);
   const int pad_l = sim::RequireId(m, mjOBJ_GEOM, "pad_left_geom", src);
@@ -129,9 +129,9 @@ DemoTrace RunDemonstration(const OperatorModel& op, std::uint64_t seed,
   const int finger = sim::RequireId(m, mjOBJ_ACTUATOR, "operator_finger", src);
   const Eigen::Vector3d hand0(d->mocap_pos[3 * hand], d->mocap_pos[3 * hand + 1],
                               d->mocap_pos[3 * hand + 2]);
-  const Eigen::Vector3d tcp0(d->site_xpos[3 * tcp], d->site_xpos[3 * tcp + 1],
-                             d->site_xpos[3 * tcp + 2]);
-  const Eigen::Vector3d hand_to_tcp = tcp0 - hand0;  // constant: the hand never turns
+  const Eigen::Vector3d p_world_tcp0(d->site_xpos[3 * tcp_site], d->site_xpos[3 * tcp_site + 1],
+                                     d->site_xpos[3 * tcp_site + 2]);
+  const Eigen::Vector3d hand_to_tcp = p_world_tcp0 - hand0;  // constant: the hand never turns
   const Eigen::Vector3d ex(d->xpos[3 * eraser], d->xpos[3 * eraser + 1], 0.0);
   const double board_top = d->xpos[3 * board + 2];
   const Eigen::Vector3d grasp(ex.x(), ex.y(), 0.06), lifted(ex.x(), ex.y(), 0.16);
@@ -172,7 +172,7 @@ DemoTrace RunDemonstration(const OperatorModel& op, std::uint64_t seed,
   DelayLine seen_width(ticks(op.visual_delay_s)), seen_gap(ticks(op.visual_delay_s)),
       seen_tcp_z(ticks(op.visual_delay_s));
   const long frame_ticks = std::max(1L, std::lround(1000.0 / op.visual_rate_hz));
-  double frame_width = gp.width_open, frame_gap = 1.0, frame_tcp = tcp0.z();
+  double frame_width = gp.width_open, frame_gap = 1.0, frame_tcp_z = p_world_tcp0.z();
   double prev_seen_width = gp.width_open;
   // Operator state.
   double f_cmd = -1.0;  // N, the direct human's finger force (closing > 0)
@@ -204,11 +204,11 @@ DemoTrace RunDemonstration(const OperatorModel& op, std::uint64_t seed,
     if (tick % frame_ticks == 0) {  // a camera frame
       frame_width = sls.width;
       frame_gap = felt_bottom - board_top;
-      frame_tcp = d->site_xpos[3 * tcp + 2];
+      frame_tcp_z = d->site_xpos[3 * tcp_site + 2];
     }
     seen_width.Push(frame_width);
     seen_gap.Push(frame_gap);
-    seen_tcp_z.Push(frame_tcp);
+    seen_tcp_z.Push(frame_tcp_z);
     ++tick;
 
     // Grasp.
@@ -244,11 +244,11 @@ DemoTrace RunDemonstration(const OperatorModel& op, std::uint64_t seed,
     theta = std::clamp(theta, 0.0, 0.6);
 
     // The hand: TCP waypoints; the press phase regulated by what the operator perceives.
-    Eigen::Vector3d p = tcp0;
+    Eigen::Vector3d p = p_world_tcp0;
     if (t < kDescend) {
-      p = tcp0;
+      p = p_world_tcp0;
     } else if (t < kGrasp) {
-      p = Lerp(tcp0, grasp, kDescend, kGrasp, t);
+      p = Lerp(p_world_tcp0, grasp, kDescend, kGrasp, t);
     } else if (t < kLift) {
       p = grasp;
     } else if (t < kCarry) {

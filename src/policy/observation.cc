@@ -140,9 +140,9 @@ void ObsHistory::Push(const tasks::TaskObservation& o) {
     if (k.name == "t") {
       a.as<double>()[0] = o.t;
     } else if (k.name == "tcp_pos") {
-      Fill(&a, o.tcp.translation().data(), 3);
+      Fill(&a, o.T_start_tcp.translation().data(), 3);
     } else if (k.name == "tcp_rot6d") {
-      const core::Vector6d r = core::ToRot6d(o.tcp.linear());
+      const core::Vector6d r = core::ToRot6d(o.T_start_tcp.linear());
       Fill(&a, r.data(), 6);
     } else if (k.name == "gripper_width") {
       a.as<double>()[0] = o.gripper_width;
@@ -270,9 +270,9 @@ void ObservationView::Set(const ArrayMap& obs, const ArrayMap& context) {
   const unsigned char* r = newest("tcp_rot6d", DType::kF64, {6}, true);
   core::Vector6d r6;
   for (int i = 0; i < 6; ++i) r6[i] = f64(r, i);
-  obs_.tcp = Eigen::Isometry3d::Identity();
-  obs_.tcp.linear() = core::FromRot6d(r6);
-  obs_.tcp.translation() = Eigen::Vector3d(f64(p, 0), f64(p, 1), f64(p, 2));
+  obs_.T_start_tcp = Eigen::Isometry3d::Identity();
+  obs_.T_start_tcp.linear() = core::FromRot6d(r6);
+  obs_.T_start_tcp.translation() = Eigen::Vector3d(f64(p, 0), f64(p, 1), f64(p, 2));
   obs_.gripper_width = f64(newest("gripper_width", DType::kF64, {1}, true), 0);
   obs_.gripper_command = f64(newest("gripper_command", DType::kF64, {1}, true), 0);
   obs_.frame.gripper.grasp_force = f64(newest("f_int", DType::kF64, {1}, true), 0);

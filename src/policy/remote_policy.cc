@@ -173,8 +173,8 @@ std::string RemotePolicy::Call(const MessageWriter& request, std::unique_ptr<Mes
 
 tasks::Action RemotePolicy::HoldAt(const tasks::TaskObservation& obs) {
   tasks::Action a;
-  a.d = obs.tcp.translation();
-  a.r6d = core::ToRot6d(obs.tcp.linear());
+  a.d = obs.T_start_tcp.translation();
+  a.r6d = core::ToRot6d(obs.T_start_tcp.linear());
   a.w_g = obs.gripper_command;
   return a;
 }

@@ -66,7 +66,7 @@ class BottlePolicy final : public Policy {
   }
 
   ActionChunk Act(const TaskObservation& o) override {
-    const Eigen::Isometry3d T_base_tcp = o.T_base_start * o.tcp;
+    const Eigen::Isometry3d T_base_tcp = o.T_base_start * o.T_start_tcp;
     const double f_int = o.frame.gripper.grasp_force;
     clock_.Tick();
     switch (clock_.phase()) {

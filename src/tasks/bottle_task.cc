@@ -68,16 +68,19 @@ void BottleTask::Monitor(double t, const mjModel* m, const mjData* d) {
     }
   }
   const bool pad_contact = left || right;
-  const Eigen::Vector3d p = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * bottle_);
-  const Eigen::Vector3d tcp = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * tcp_site_);
-  const Eigen::Matrix3d R = sim::SitePose(d, tcp_site_).linear();
-  const Eigen::Vector3d rel = R.transpose() * (p - tcp);
-  const double lift = p.z() - half_height_ - 0.001;
+  const Eigen::Vector3d p_world_bottle = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * bottle_);
+  const Eigen::Vector3d p_world_tcp =
+      Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * tcp_site_);
+  const Eigen::Matrix3d R_world_tcp = sim::SitePose(d, tcp_site_).linear();
+  const Eigen::Vector3d p_tcp_bottle = R_world_tcp.transpose() * (p_world_bottle - p_world_tcp);
+  const double lift = p_world_bottle.z() - half_height_ - 0.001;
   s_.max_lift = std::max(s_.max_lift, lift);
   // A set-down leaves the bottle in the tray, within 2 cm of its base.
-  const Eigen::Vector3d q = p - Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * tray_);
-  const bool zone = std::abs(q.x()) < 0.096 && std::abs(q.y()) < 0.076 && lift < 0.028;
-  grasp_.Update({t, left, right, rel.z(), zone});
+  const Eigen::Vector3d p_tray_bottle =
+      p_world_bottle - Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * tray_);
+  const bool zone =
+      std::abs(p_tray_bottle.x()) < 0.096 && std::abs(p_tray_bottle.y()) < 0.076 && lift < 0.028;
+  grasp_.Update({t, left, right, p_tcp_bottle.z(), zone});
   if (grasp_.established() && !grasp_.ended() && left && right && lift > 0.005 && !other_contact) {
     s_.force_sum += 0.5 * pad_force;  // per pad
     ++s_.force_n;

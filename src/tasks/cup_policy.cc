@@ -57,7 +57,7 @@ class CupPolicy final : public Policy {
     opening_ = mode_ == Mode::kOpening ? params_.Get("opening_m") : 0.0;
   }
   ActionChunk Act(const TaskObservation& o) override {
-    const Eigen::Vector3d p_base_tcp = (o.T_base_start * o.tcp).translation();
+    const Eigen::Vector3d p_base_tcp = (o.T_base_start * o.T_start_tcp).translation();
     if (!started_) {
       started_ = true;
       p_base_hold_ = p_base_tcp;

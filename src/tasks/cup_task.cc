@@ -62,16 +62,18 @@ void CupTask::Begin(const mjModel* m, mjData*) {
 void CupTask::Start(mjModel* m, mjData* d) {
   for (const char* w : {"hold_outer", "hold_inner"})
     m->eq_active[sim::RequireId(m, mjOBJ_EQUALITY, w, scene())] = 0;
-  const Eigen::Vector3d tcp = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * tcp_site_);
-  outer_rel0_ = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * outer_) - tcp;
-  inner_rel0_ = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * inner_) - tcp;
+  const Eigen::Vector3d p_world_tcp =
+      Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * tcp_site_);
+  outer_rel0_ = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * outer_) - p_world_tcp;
+  inner_rel0_ = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * inner_) - p_world_tcp;
   started_ = true;
 }
 
 std::pair<double, double> CupTask::Drops(const mjData* d) const {
-  const Eigen::Vector3d tcp = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * tcp_site_);
+  const Eigen::Vector3d p_world_tcp =
+      Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * tcp_site_);
   const auto below = [&](int body, const Eigen::Vector3d& rel0) {
-    return (Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * body) - tcp).z() - rel0.z();
+    return (Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * body) - p_world_tcp).z() - rel0.z();
   };
   return {below(inner_, inner_rel0_), below(outer_, outer_rel0_)};
 }

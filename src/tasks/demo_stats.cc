@@ -63,7 +63,7 @@ BottleSqueeze BottleSqueezeOf(const DemoTrace& trace) {
   std::vector<double> measured, command;
   for (std::size_t k = 1; k < trace.size(); ++k) {
     const DemoStep& s = trace[k];
-    const double z = (s.T_base_start * s.tcp).translation().z();
+    const double z = (s.T_base_start * s.T_start_tcp).translation().z();
     if (std::isnan(stall_width)) {
       if (GraspStalled(s.width, trace[k - 1].width, s.command)) {
         stall_width = s.width;
@@ -105,10 +105,10 @@ double PressDepthOf(const DemoTrace& trace) {
     tared = true;
     if (f < kMinForce) continue;
     const Eigen::Vector3d n = s.action.f / f;  // the fitted board's normal, start frame
-    const double pressing = (s.force - tare).dot(s.tcp.linear().transpose() * n);
+    const double pressing = (s.force - tare).dot(s.T_start_tcp.linear().transpose() * n);
     if (pressing < kPressing * f) continue;
     // Along the normal the lateral tracking lag drops out; vertical, as ref-no-wrench commands.
-    const double along = (s.action.d - s.tcp.translation()).dot(n);
+    const double along = (s.action.d - s.T_start_tcp.translation()).dot(n);
     const double up = (s.T_base_start.linear() * n).z();
     if (up <= 0.0) continue;
     depth.push_back(along / up);
@@ -152,7 +152,7 @@ DemoStats ComputeDemoStats(std::uint64_t seed, int episodes, int threads,
       s.command = o.gripper_command;
       s.grasp_force = o.frame.gripper.grasp_force;
       s.force = o.frame.wrench.head<3>();
-      s.tcp = o.tcp;
+      s.T_start_tcp = o.T_start_tcp;
       s.T_base_start = o.T_base_start;
       s.action = a;
       trace.push_back(s);

@@ -36,7 +36,7 @@ struct DemoStep {
   double width = 0.0, command = 0.0;                // m: the encoder width, the width commanded now
   double grasp_force = 0.0;                         // N, the motor-current estimate
   Eigen::Vector3d force = Eigen::Vector3d::Zero();  // N, compensated F/T force (TCP frame)
-  Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();           // w.r.t. the episode start
+  Eigen::Isometry3d T_start_tcp = Eigen::Isometry3d::Identity();   // TCP in the start frame
   Eigen::Isometry3d T_base_start = Eigen::Isometry3d::Identity();  // start TCP in the base
   Action action;
 };

@@ -296,23 +296,23 @@ Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const Run
   setup_s_ = Seconds(Clock::now() - wall0_);
   twin_->Run(task.settle_seconds_);
   task.Start(m, d);
-  T_start_ = *twin_->TcpPose();
-  executor_->Start(T_start_);
+  T_base_start_ = *twin_->TcpPose();
+  executor_->Start(T_base_start_);
   t0_ = d->time;
 
   // Depth camera mount in the TCP frame (a fixed calibration on the real device).
-  obs_.T_base_start = T_start_;
+  obs_.T_base_start = T_base_start_;
   obs_.control_hz = 1.0 / period_;
   if (rig_ && wants_depth_) {
     const int cam = mj_name2id(m, mjOBJ_CAMERA, "depth_mount");
-    const int tcp = mj_name2id(m, mjOBJ_SITE, "tcp");
+    const int tcp_site = mj_name2id(m, mjOBJ_SITE, "tcp");
     Eigen::Isometry3d T_cam = Eigen::Isometry3d::Identity();
     Eigen::Matrix3d R;
     Eigen::Vector3d p;
     sim::OpenCvCameraPose(d, cam, &R, &p);
     T_cam.linear() = R;
     T_cam.translation() = p;
-    obs_.T_tcp_depth = sim::SitePose(d, tcp).inverse() * T_cam;
+    obs_.T_tcp_depth = sim::SitePose(d, tcp_site).inverse() * T_cam;
     obs_.depth_intrinsics = profile.depth.intrinsics;
   }
 }
@@ -357,7 +357,7 @@ const TaskObservation& Episode::Observe() {
   for (int k = 0; k < sensors::kModalities; ++k)
     if (obs_.frame.status[static_cast<std::size_t>(k)].faults & sensors::kFaultStale)
       ++stale_observations_[static_cast<std::size_t>(k)];
-  obs_.tcp = T_start_.inverse() * *twin_->TcpPose();
+  obs_.T_start_tcp = T_base_start_.inverse() * *twin_->TcpPose();
   obs_.gripper_width = twin_->gripper_state().width;
   obs_.gripper_command = gripper_command_;
   obs_.fisheye = rig_ && wants_fisheye_ ? &rig_->fisheye() : nullptr;
@@ -376,13 +376,14 @@ const TaskObservation& Episode::Observe() {
 
 void Episode::Trace(const ActionChunk& chunk) const {
   if (!trace_) return;
-  const Eigen::Vector3d p = (T_start_ * obs_.tcp).translation();
-  const Eigen::Vector3d c =
-      chunk.empty() ? Eigen::Vector3d::Zero() : (T_start_ * chunk[0].d).eval();
+  const Eigen::Vector3d p_base_tcp = (T_base_start_ * obs_.T_start_tcp).translation();
+  const Eigen::Vector3d p_base_cmd =
+      chunk.empty() ? Eigen::Vector3d::Zero() : (T_base_start_ * chunk[0].d).eval();
   std::fprintf(stderr,
                "t %6.2f tcp %.4f %.4f %.4f cmd %.4f %.4f %.4f w %.4f w_g %.4f F_int %6.2f "
                "wrench %6.2f %6.2f %6.2f tactile %7.2f %7.2f um\n",
-               obs_.t, p.x(), p.y(), p.z(), c.x(), c.y(), c.z(), obs_.gripper_width,
+               obs_.t, p_base_tcp.x(), p_base_tcp.y(), p_base_tcp.z(), p_base_cmd.x(),
+               p_base_cmd.y(), p_base_cmd.z(), obs_.gripper_width,
                chunk.empty() ? 0.0 : chunk[0].w_g, obs_.frame.gripper.grasp_force,
                obs_.frame.wrench[0], obs_.frame.wrench[1], obs_.frame.wrench[2],
                1e6 * obs_.frame.tactile_left.norm(), 1e6 * obs_.frame.tactile_right.norm());

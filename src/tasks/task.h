@@ -44,7 +44,7 @@ namespace omniumi::tasks {
 struct TaskObservation {
   double t = 0.0;                   // s since the episode started (after settling)
   sensors::ObservationFrame frame;  // wrench (TCP frame), gripper (current, F_int, width), tactile
-  Eigen::Isometry3d tcp = Eigen::Isometry3d::Identity();  // TCP w.r.t. the episode start (FK)
+  Eigen::Isometry3d T_start_tcp = Eigen::Isometry3d::Identity();   // TCP in the start frame (FK)
   Eigen::Isometry3d T_base_start = Eigen::Isometry3d::Identity();  // start TCP in the robot base
                                                                    // frame (the robot's own FK)
   double gripper_width = 0.0;                                      // m, motor encoder
@@ -298,7 +298,7 @@ class Episode {
   double fisheye_max_age_ = 0.0, depth_max_age_ = 0.0;
   bool camera_faults_enabled_ = false;
   double setup_s_ = 0.0, monitor_s_ = 0.0, policy_s_ = 0.0, observe_s_ = 0.0, paint_s_ = 0.0;
-  Eigen::Isometry3d T_start_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d T_base_start_ = Eigen::Isometry3d::Identity();  // the start TCP in the base
   double period_ = 0.1, t0_ = 0.0, gripper_command_ = 0.0;
   TaskObservation obs_;
 };

@@ -59,7 +59,7 @@ class WhiteboardPolicy final : public Policy {
   }
 
   ActionChunk Act(const TaskObservation& o) override {
-    const Eigen::Isometry3d T_base_tcp = o.T_base_start * o.tcp;
+    const Eigen::Isometry3d T_base_tcp = o.T_base_start * o.T_start_tcp;
     const double f_int = o.frame.gripper.grasp_force;
     if (clock_.phase() == Phase::kTurn && clock_.ticks() == 0) {
       move_.Start(T_base_tcp.translation());

@@ -22,7 +22,7 @@ tasks::TaskObservation Obs(double t) {
   tasks::TaskObservation o;
   o.t = t;
   o.frame.t = t + 0.5;
-  o.tcp.translation() = Eigen::Vector3d(t, 2 * t, 3 * t);
+  o.T_start_tcp.translation() = Eigen::Vector3d(t, 2 * t, 3 * t);
   o.gripper_width = 0.05;
   o.frame.gripper.grasp_force = 10 * t;
   o.frame.tactile_left[3] = 1e-4 * t;
@@ -63,7 +63,7 @@ TEST(ObservationView, RebuildsTheNewestStep) {
   v.Set(h.Build(), ObsHistory::Context(Obs(0.0)));
   EXPECT_DOUBLE_EQ(v.obs().t, 0.2);
   EXPECT_DOUBLE_EQ(v.obs().frame.gripper.grasp_force, 2.0);
-  EXPECT_NEAR(v.obs().tcp.translation().z(), 0.6, 1e-15);
+  EXPECT_NEAR(v.obs().T_start_tcp.translation().z(), 0.6, 1e-15);
   EXPECT_DOUBLE_EQ(v.obs().frame.tactile_left[3], 2e-5);
   EXPECT_EQ(v.obs().depth, nullptr);
   ArrayMap bad = h.Build();
@@ -337,7 +337,7 @@ TEST(RemotePolicy, LatencyHoldsTheLastCommandAndDropsThePassedRows) {
   EXPECT_DOUBLE_EQ(p.control_hz(), 20.0);
   p.Reset(0);
   tasks::TaskObservation o = Obs(0.0);
-  o.tcp.translation() = Eigen::Vector3d(0.5, 0, 0);
+  o.T_start_tcp.translation() = Eigen::Vector3d(0.5, 0, 0);
   const tasks::ActionChunk first = p.Act(o);
   ASSERT_EQ(first.size(), 4u) << p.failure();
   EXPECT_DOUBLE_EQ(first[0].d.x(), 0.5);  // held: where the TCP is

@@ -35,7 +35,7 @@ DemoTrace BottleTrace() {
     if (k >= 70) cmd = 0.076;  // released
     s.width = w;
     s.command = cmd;
-    s.tcp.translation() = Eigen::Vector3d(0, 0, z);
+    s.T_start_tcp.translation() = Eigen::Vector3d(0, 0, z);
     s.action.w_g = cmd;
     tr.push_back(s);
   }
@@ -48,7 +48,7 @@ TEST(DemoStats, TheBottleSqueezesAreReadFromTheStallAndTheCarry) {
   EXPECT_NEAR(b.command, 0.003, 1e-12);    // commanded 57 mm in the air
   // Without a lift there is no carry to read.
   DemoTrace flat = BottleTrace();
-  for (auto& s : flat) s.tcp.translation().z() = 0.0;
+  for (auto& s : flat) s.T_start_tcp.translation().z() = 0.0;
   EXPECT_TRUE(std::isnan(BottleSqueezeOf(flat).measured));
   EXPECT_TRUE(GraspStalled(0.060, 0.060, 0.057));
   EXPECT_FALSE(GraspStalled(0.060, 0.062, 0.057));  // still closing
@@ -83,11 +83,11 @@ TEST(DemoStats, ThePressDepthIsVerticalBelowTheCommandWhileThePadPresses) {
     s.force = Eigen::Vector3d(0.1, 0.2, 0.3);  // the tare: weight and bias in the air
     const Eigen::Vector3d cmd = Eigen::Vector3d(0.5, 0, 0.2) + 0.01 * k * along;
     s.action.d = cmd;
-    s.tcp.translation() = cmd;
+    s.T_start_tcp.translation() = cmd;
     if (k >= 10) {
       s.action.f = 10.0 * n;
-      s.tcp.translation() = cmd - 0.002 * n - 0.005 * along;  // behind it, and lagging
-      if (k >= 15) s.force += (k < 35 ? 10.0 : 2.0) * n;      // pressing; lifting off at 35
+      s.T_start_tcp.translation() = cmd - 0.002 * n - 0.005 * along;  // behind it, and lagging
+      if (k >= 15) s.force += (k < 35 ? 10.0 : 2.0) * n;              // pressing; lifting off at 35
     }
     tr.push_back(s);
   }
