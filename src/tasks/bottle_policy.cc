@@ -83,10 +83,10 @@ class BottlePolicy final : public Policy {
         break;
       }
       case Phase::kAbove:
-        if (move_.Toward(At(0.30)) && clock_.Near(T_base_tcp, At(0.30))) Next(Phase::kDescend);
+        if (Reach(T_base_tcp, At(0.30))) Next(Phase::kDescend);
         break;
       case Phase::kDescend:
-        if (move_.Toward(At(0.19)) && clock_.Near(T_base_tcp, At(0.19))) Next(Phase::kClose);
+        if (Reach(T_base_tcp, At(0.19))) Next(Phase::kClose);
         break;
       case Phase::kClose:
         if (use_force_) {
@@ -118,16 +118,15 @@ class BottlePolicy final : public Policy {
         break;
       case Phase::kLift:
         Hold(f_int);
-        if (move_.Toward(At(0.35)) && clock_.Near(T_base_tcp, At(0.35))) Next(Phase::kCarry);
+        if (Reach(T_base_tcp, At(0.35))) Next(Phase::kCarry);
         break;
       case Phase::kCarry:
         Hold(f_int);
-        if (move_.Toward(Tray(0.35)) && clock_.Near(T_base_tcp, Tray(0.35))) Next(Phase::kLower);
+        if (Reach(T_base_tcp, Tray(0.35))) Next(Phase::kLower);
         break;
       case Phase::kLower:
         Hold(f_int);
-        if (move_.Toward(Tray(0.200)) && clock_.Near(T_base_tcp, Tray(0.200)))
-          Next(Phase::kRelease);
+        if (Reach(T_base_tcp, Tray(0.200))) Next(Phase::kRelease);
         break;
       case Phase::kRelease:
         width_ = kOpen;
@@ -162,6 +161,9 @@ class BottlePolicy final : public Policy {
   Eigen::Vector3d At(double h) const { return {bottle_xy_.x(), bottle_xy_.y(), table_z_ + h}; }
   Eigen::Vector3d Tray(double h) const { return {kTrayX, kTrayY, table_z_ + h}; }
   void Next(Phase p) { clock_.Next(p); }
+  bool Reach(const Eigen::Isometry3d& T_base_tcp, const Eigen::Vector3d& p) {
+    return MoveTo(&move_, clock_, T_base_tcp, p);
+  }
   void Regulate(double f_int) { width_ = RegulateWidth(width_, force_, f_int); }
   void Hold(double f_int) {
     if (use_force_) Regulate(f_int);

@@ -64,6 +64,14 @@ class PhaseClock {
   int ticks_ = 0, stable_ = 0;
 };
 
+// Moves the command toward p; true once it is there and the TCP near it (or the phase has run
+// out of time: PhaseClock::Near).
+template <typename Phase>
+bool MoveTo(WaypointFollower* move, const PhaseClock<Phase>& clock,
+            const Eigen::Isometry3d& T_base_tcp, const Eigen::Vector3d& p) {
+  return move->Toward(p) && clock.Near(T_base_tcp, p);
+}
+
 // Integral regulation of the grasp-force estimate through the width command: the gripper's
 // position loop is ~3200 N/m at the pads, so 1e-4 m/N per period moves the force by a third of
 // the error. The next width command.

@@ -74,8 +74,7 @@ class WhiteboardPolicy final : public Policy {
         turn_ = std::min(1.0, turn_ + 0.05);
         R_cmd_ = Eigen::Quaterniond(R0_).slerp(turn_, Eigen::Quaterniond(R_turned_)).matrix();
         move_.Toward(kEraserView);
-        if (turn_ >= 1.0 && move_.Toward(kEraserView) && clock_.Near(T_base_tcp, kEraserView) &&
-            clock_.ticks() > 25)
+        if (turn_ >= 1.0 && Reach(T_base_tcp, kEraserView) && clock_.ticks() > 25)
           Next(Phase::kLocateEraser);
         break;
       case Phase::kLocateEraser: {
@@ -90,11 +89,10 @@ class WhiteboardPolicy final : public Policy {
         break;
       }
       case Phase::kAboveEraser:
-        if (move_.Toward(Grasp(0.10)) && clock_.Near(T_base_tcp, Grasp(0.10)))
-          Next(Phase::kDescend);
+        if (Reach(T_base_tcp, Grasp(0.10))) Next(Phase::kDescend);
         break;
       case Phase::kDescend:
-        if (move_.Toward(Grasp(0.0)) && clock_.Near(T_base_tcp, Grasp(0.0))) Next(Phase::kClose);
+        if (Reach(T_base_tcp, Grasp(0.0))) Next(Phase::kClose);
         break;
       case Phase::kClose:
         if (f_int < 1.0 && !contact_) {
@@ -112,13 +110,11 @@ class WhiteboardPolicy final : public Policy {
         break;
       case Phase::kLift:
         Regulate(f_int);
-        if (move_.Toward(Grasp(0.10)) && clock_.Near(T_base_tcp, Grasp(0.10)))
-          Next(Phase::kBoardView);
+        if (Reach(T_base_tcp, Grasp(0.10))) Next(Phase::kBoardView);
         break;
       case Phase::kBoardView:
         Regulate(f_int);
-        if (move_.Toward(kBoardView) && clock_.Near(T_base_tcp, kBoardView) && clock_.ticks() > 5)
-          Next(Phase::kFitBoard);
+        if (Reach(T_base_tcp, kBoardView) && clock_.ticks() > 5) Next(Phase::kFitBoard);
         break;
       case Phase::kFitBoard: {
         Regulate(f_int);
@@ -143,7 +139,7 @@ class WhiteboardPolicy final : public Policy {
       case Phase::kAboveBoard: {
         Regulate(f_int);
         const Eigen::Vector3d p = OnBoard(path_[0], 0.03);
-        if (move_.Toward(p) && clock_.Near(T_base_tcp, p) && clock_.ticks() > 5) {
+        if (Reach(T_base_tcp, p) && clock_.ticks() > 5) {
           if (feedback_) baseline_ = o.frame.wrench.head<3>();  // in the air: weight and bias
           Next(Phase::kTouch);
         }
@@ -182,19 +178,17 @@ class WhiteboardPolicy final : public Policy {
         Regulate(f_int);
         f_cmd_ = 0.0;
         const Eigen::Vector3d p = OnBoard(path_.back(), 0.08);
-        if (move_.Toward(p) && clock_.Near(T_base_tcp, p)) Next(Phase::kCarryBack);
+        if (Reach(T_base_tcp, p)) Next(Phase::kCarryBack);
         break;
       }
       case Phase::kCarryBack:
         Regulate(f_int);
         R_cmd_ = R_turned_;
-        if (move_.Toward(Grasp(0.10)) && clock_.Near(T_base_tcp, Grasp(0.10)))
-          Next(Phase::kSetDown);
+        if (Reach(T_base_tcp, Grasp(0.10))) Next(Phase::kSetDown);
         break;
       case Phase::kSetDown:
         Regulate(f_int);
-        if (move_.Toward(Grasp(0.002)) && clock_.Near(T_base_tcp, Grasp(0.002)))
-          Next(Phase::kRelease);
+        if (Reach(T_base_tcp, Grasp(0.002))) Next(Phase::kRelease);
         break;
       case Phase::kRelease:
         width_ = kOpen;
@@ -261,6 +255,9 @@ class WhiteboardPolicy final : public Policy {
     return {xy.x(), xy.y(), plane_.HeightAt(xy.x(), xy.y()) + seat_ + h - depth_};
   }
   void Next(Phase p) { clock_.Next(p); }
+  bool Reach(const Eigen::Isometry3d& T_base_tcp, const Eigen::Vector3d& p) {
+    return MoveTo(&move_, clock_, T_base_tcp, p);
+  }
   void Regulate(double f_int) {
     if (contact_) width_ = std::max(0.0, RegulateWidth(width_, grip_, f_int));
   }

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <string>
 
+#include "common/user_error.h"
 #include "core/status.h"
 
 namespace omniumi::bench {
@@ -22,16 +23,7 @@ std::string Read(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// What a core::UserError from f says ("" when none is thrown).
-template <class F>
-std::string ErrorOf(F f) {
-  try {
-    f();
-  } catch (const core::UserError& e) {
-    return e.what();
-  }
-  return "";
-}
+using omniumi::test_util::ErrorOf;
 
 Suite TwoRows() {
   Suite s;

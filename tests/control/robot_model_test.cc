@@ -11,6 +11,7 @@
 #include <map>
 
 #include "common/urdf_fk.h"
+#include "common/user_error.h"
 #include "control/kinematics.h"
 #include "core/rng.h"
 #include "core/status.h"
@@ -294,16 +295,7 @@ TEST_F(BadUrdf, UnknownLinkAndWrongDirection) {
   }
 }
 
-// The message of the UserError `f` throws ("" if it throws none).
-template <typename F>
-std::string ErrorOf(F f) {
-  try {
-    f();
-  } catch (const core::UserError& e) {
-    return e.what();
-  }
-  return "";
-}
+using omniumi::test_util::ErrorOf;
 
 std::string OneLink(const std::string& inertial) {
   return "<robot name='x'><link name='a'/><link name='b'><inertial>" + inertial +

@@ -49,6 +49,20 @@ TEST(PhaseClock, CountsTicksAndSettledPeriodsPerPhaseAndTimesOutNearness) {
   EXPECT_EQ(clock.ticks(), 0);
 }
 
+TEST(MoveTo, ArrivesWhenTheCommandIsThereAndTheTcpNear) {
+  enum class P { kA };
+  PhaseClock<P> clock(P::kA);
+  WaypointFollower move(kSpeed, kDt);
+  move.Start({0, 0, 0});
+  const Eigen::Vector3d goal(0.01, 0, 0);
+  Eigen::Isometry3d T_base_tcp = Eigen::Isometry3d::Identity();
+  T_base_tcp.translation() = Eigen::Vector3d(-0.01, 0, 0);  // lagging 2 cm behind
+  EXPECT_FALSE(MoveTo(&move, clock, T_base_tcp, goal));
+  EXPECT_EQ(move.command(), goal);  // the command got there in one period
+  T_base_tcp.translation() = Eigen::Vector3d(0.008, 0, 0);
+  EXPECT_TRUE(MoveTo(&move, clock, T_base_tcp, goal));
+}
+
 TEST(RegulateWidth, ClosesOnTooLittleForceAndOpensOnTooMuch) {
   EXPECT_DOUBLE_EQ(RegulateWidth(0.05, 10.0, 4.0), 0.05 - 6e-4);
   EXPECT_DOUBLE_EQ(RegulateWidth(0.05, 10.0, 13.0), 0.05 + 3e-4);
