@@ -73,7 +73,7 @@ omniumi_library(omniumi_data
 # The benchmark runner: suites, the worker pool, summaries and the gate; MPI when built with it.
 omniumi_library(omniumi_bench
   SOURCES bench/suite.cc bench/stats.cc bench/runner.cc bench/report.cc bench/html_report.cc bench/sweep.cc
-          bench/cluster.cc bench/run_dir.cc
+          bench/cluster.cc bench/run_dir.cc bench/bench_run.cc
   DEPS omniumi_tasks omniumi_policy nlohmann_json::nlohmann_json
   PRIVATE_DEPS yaml-cpp)
 if(OMNIUMI_WITH_MPI)

@@ -56,7 +56,9 @@ omniumi_test(bench_unit_test SOURCES bench/stats_test.cc bench/report_test.cc
                              bench/html_report_test.cc bench/sweep_test.cc bench/run_dir_test.cc
              DEPS omniumi_bench LABEL unit)
 target_include_directories(bench_unit_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-omniumi_test(bench_test SOURCES bench/suite_test.cc DEPS omniumi_bench LABEL integration)
+omniumi_test(bench_test SOURCES bench/suite_test.cc bench/bench_run_test.cc DEPS omniumi_bench
+             LABEL integration)
+target_include_directories(bench_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 omniumi_test(tune_test SOURCES tune/tune_test.cc DEPS omniumi_tune LABEL integration)
 if(NOT OMNIUMI_SANITIZE)

@@ -8,19 +8,17 @@
 #include <ctime>
 #include <filesystem>
 #include <memory>
-#include <set>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "apps/files.h"
+#include "bench/bench_run.h"
 #include "bench/cluster.h"
-#include "bench/html_report.h"
 #include "bench/report.h"
 #include "bench/run_dir.h"
 #include "bench/runner.h"
 #include "bench/suite.h"
-#include "bench/sweep.h"
 #include "core/parallel.h"
 #include "core/status.h"
 #include "sim/gl_context.h"
@@ -155,146 +153,54 @@ int CmdBench(const BenchArgs& a) {
   bench::ApplyOverrides(&suite, ov, &notes);
   if (root)
     for (const auto& n : notes) std::fprintf(stderr, "bench: %s\n", n.c_str());
-  const auto [shard_i, shard_n] = bench::ParseShard(a.shard);
-  const sim::GlBackend gl = sim::ParseGlBackend(a.gl);
-  bench::VideoPicker::Spec video_spec;
-  video_spec.mode = a.videos;
-  video_spec.per_row = a.videos_per_row;
-  video_spec.cameras = a.video_cameras;
-  std::tie(video_spec.width, video_spec.height) = ParseSize("--video-size", a.video_size);
-  video_spec.fps = a.video_fps;
-  const int threads = core::DefaultThreads(a.threads);
-  std::vector<bench::EpisodeJob> jobs;
-  for (const auto& j : bench::AllJobs(suite))
-    if (j.ordinal % shard_n == shard_i) jobs.push_back(j);
-
-  const fs::path dir = a.out.empty()
-                           ? fs::path("results") / ("bench-" + suite.name + "-" + UtcStamp())
+  bench::BenchRunSpec spec;
+  spec.shard = a.shard;
+  (void)bench::ParseShard(a.shard);  // a bad --shard fails before the directory is named
+  spec.gl = sim::ParseGlBackend(a.gl);
+  spec.videos.mode = a.videos;
+  spec.videos.per_row = a.videos_per_row;
+  spec.videos.cameras = a.video_cameras;
+  std::tie(spec.videos.width, spec.videos.height) = ParseSize("--video-size", a.video_size);
+  spec.videos.fps = a.video_fps;
+  spec.threads = core::DefaultThreads(a.threads);
+  spec.dir = a.out.empty() ? fs::path("results") / ("bench-" + suite.name + "-" + UtcStamp())
                            : fs::path(a.out);
-  const fs::path log_path = dir / "episodes.jsonl";
-  const json run_info = bench::RunInfo(suite, shard_i, shard_n, !a.shard.empty());
-  // Rank 0 prepares the directory and finds what is done; the others hear the outcome.
-  std::vector<json> previous;
-  std::string message;  // "" or an error
-  if (root) {
-    try {
-      if (!a.baseline.empty() && !a.update_baseline)  // a bad baseline fails before the run
-        bench::CheckBaseline({{"rows", json::array()}},
-                             bench::ReadJsonFile(a.baseline, "--baseline"), a.baseline, a.alpha);
-      std::vector<std::string> repaired;
-      previous = bench::OpenRunDir(dir, run_info, a.resume, &repaired);
-      for (const auto& n : repaired) std::fprintf(stderr, "bench: %s\n", n.c_str());
-    } catch (const UserError& e) {
-      message = e.what();
-    }
-  }
-  std::string shared = root ? json({{"error", message}, {"previous", previous}}).dump() : "";
-  cluster->Broadcast(&shared);
-  const json hello = json::parse(shared);
-  if (!hello.at("error").get<std::string>().empty())
-    throw UserError(hello.at("error").get<std::string>());
-  std::set<int> done;
-  for (const auto& r : hello.at("previous")) done.insert(r.at("ordinal").get<int>());
-  std::vector<bench::EpisodeJob> todo;
-  for (const auto& j : jobs)
-    if (!done.count(j.ordinal)) todo.push_back(j);
-  todo = bench::LongestFirst(suite, todo);
-  std::vector<bench::EpisodeJob> mine;
-  for (std::size_t i = 0; i < todo.size(); ++i)
-    if (static_cast<int>(i % static_cast<std::size_t>(cluster->size())) == cluster->rank())
-      mine.push_back(todo[i]);
-
-  std::vector<json> previous_records;
-  for (const auto& r : hello.at("previous")) previous_records.push_back(r);
-  bench::VideoPicker videos(suite, video_spec, dir.string(), previous_records);
-  std::vector<json> records = previous;
-  std::unique_ptr<bench::EpisodeLog> log;
+  spec.resume = a.resume;
+  spec.outputs.baseline = a.baseline;
+  spec.outputs.update_baseline = a.update_baseline;
+  spec.outputs.alpha = a.alpha;
+  spec.build = VersionString();
+  const fs::path& dir = spec.dir;
   std::unique_ptr<Progress> progress;
-  int finished_ranks = 0;
-  const auto t0 = Clock::now();
-  double sim_s = 0.0;
-  if (root) {
-    log = std::make_unique<bench::EpisodeLog>(log_path);
-    progress = std::make_unique<Progress>(static_cast<int>(jobs.size()),
-                                          static_cast<int>(jobs.size() - todo.size()));
+  bench::BenchRunEvents events;
+  events.note = [](const std::string& n) { std::fprintf(stderr, "bench: %s\n", n.c_str()); };
+  events.start = [&](int episodes, int done_before) {
+    progress = std::make_unique<Progress>(episodes, done_before);
     std::fprintf(
-        stderr,
-        "bench: suite %s, %zu episodes (%zu done before) on %d thread%s x %d rank%s -> %s\n",
-        suite.name.c_str(), jobs.size(), jobs.size() - todo.size(), threads,
-        threads == 1 ? "" : "s", cluster->size(), cluster->size() == 1 ? "" : "s", dir.c_str());
-  }
-  const auto take = [&](json rec) {
-    sim_s += rec.at("sim_seconds").get<double>();
-    log->Append(rec);
-    progress->Episode(rec);
-    records.push_back(std::move(rec));
+        stderr, "bench: suite %s, %d episodes (%d done before) on %d thread%s x %d rank%s -> %s\n",
+        suite.name.c_str(), episodes, done_before, spec.threads, spec.threads == 1 ? "" : "s",
+        cluster->size(), cluster->size() == 1 ? "" : "s", dir.c_str());
   };
-  const auto pump = [&] {
-    if (!root) return;
-    for (auto& s : cluster->Poll(&finished_ranks)) take(json::parse(s));
-  };
-  bench::RunJobs(
-      suite, mine, threads, gl,
-      [&](json rec) {
-        if (root)
-          take(std::move(rec));
-        else
-          cluster->Send(rec.dump());
-      },
-      pump, &videos);
-  if (!root) {
-    cluster->Done();
-    return cluster->AgreeExitCode(0);
+  events.episode = [&](const json& rec) { progress->Episode(rec); };
+  const bench::BenchRunResult r = bench::RunBench(suite, spec, cluster.get(), events);
+  if (!r.root) return cluster->AgreeExitCode(0);
+  const int code = Report(dir, r.outputs, a.baseline, a.update_baseline);
+  if (fs::exists(dir / "sweep.json") && !a.no_plot) {
+    if (RunPlotScript("plot_sweep.py", dir.string()) == 0)
+      std::printf("sweep: %s/sweep.md, sweep.png\n", dir.c_str());
+  } else if (fs::exists(dir / "sweep.json")) {
+    std::printf("sweep: %s/sweep.md\n", dir.c_str());
   }
-  while (finished_ranks < cluster->size() - 1) {
-    pump();
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-  const int ran = static_cast<int>(todo.size());
-  const json timing = {{"wall_seconds", wall},
-                       {"episodes_run", ran},
-                       {"episodes_per_s", wall > 0 ? ran / wall : 0.0},
-                       {"sim_seconds_per_wall_second", wall > 0 ? sim_s / wall : 0.0},
-                       {"threads", threads},
-                       {"ranks", cluster->size()},
-                       {"videos", a.videos},
-                       {"build", VersionString()}};
-  int code = 1;
-  try {
-    // Several workers may have filmed a failure beyond the cap; keep the first ones by index.
-    if (bench::PruneVideos(dir.string(), a.videos, a.videos_per_row, &records)) {
-      log.reset();
-      bench::RewriteEpisodes(log_path, records);
-    }
-    WriteFileAtomically("--out", dir / "timing.json", timing.dump(2) + "\n");
-    bench::OutputOptions opt;
-    opt.baseline = a.baseline;
-    opt.update_baseline = a.update_baseline;
-    opt.alpha = a.alpha;
-    opt.wall_seconds = wall;
-    const bench::RunOutputs o = bench::WriteRunOutputs(dir, suite, records, opt);
-    code = Report(dir, o, a.baseline, a.update_baseline);
-    if (fs::exists(dir / "sweep.json") && !a.no_plot) {
-      if (RunPlotScript("plot_sweep.py", dir.string()) == 0)
-        std::printf("sweep: %s/sweep.md, sweep.png\n", dir.c_str());
-    } else if (fs::exists(dir / "sweep.json")) {
-      std::printf("sweep: %s/sweep.md\n", dir.c_str());
-    }
-    std::printf("%d episodes in %s (%.2f episodes/s, %.1f s simulated per wall second)\n", ran,
-                Duration(wall).c_str(), timing["episodes_per_s"].get<double>(),
-                timing["sim_seconds_per_wall_second"].get<double>());
-    int kept = 0;
-    for (const auto& r : records)
-      if (r.contains("videos")) kept += static_cast<int>(r.at("videos").size());
-    if (a.videos != "none")
-      std::printf("videos: %d in %s/videos (--videos %s, %d per row)\n", kept, dir.c_str(),
-                  a.videos.c_str(), a.videos_per_row);
-
-  } catch (const UserError&) {
-    cluster->AgreeExitCode(2);
-    throw;
-  }
+  std::printf("%d episodes in %s (%.2f episodes/s, %.1f s simulated per wall second)\n", r.ran,
+              Duration(r.timing.at("wall_seconds").get<double>()).c_str(),
+              r.timing.at("episodes_per_s").get<double>(),
+              r.timing.at("sim_seconds_per_wall_second").get<double>());
+  int kept = 0;
+  for (const auto& rec : r.records)
+    if (rec.contains("videos")) kept += static_cast<int>(rec.at("videos").size());
+  if (a.videos != "none")
+    std::printf("videos: %d in %s/videos (--videos %s, %d per row)\n", kept, dir.c_str(),
+                a.videos.c_str(), a.videos_per_row);
   return cluster->AgreeExitCode(code);
 }
 
