@@ -228,6 +228,8 @@ endif()
 # The runtime is the robot's code: an episode recorded in the twin (omniumi record) replays from
 # its raw/ log through the runtime's stacks in an executable that links no MuJoCo, and every
 # torque and current command comes out bit for bit.
+omniumi_test(datalog_test SOURCES data/control_log_io_test.cc DEPS omniumi_datalog LABEL unit)
+target_include_directories(datalog_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 omniumi_test_executable(runtime_replay_test SOURCES runtime/replay_test.cc
                         DEPS omniumi_datalog omniumi_runtime omniumi_urdfdom)
 add_test(NAME runtime.record_control_log

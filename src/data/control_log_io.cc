@@ -27,6 +27,11 @@ Eigen::Isometry3d Unflatten(const double* v) {
   return T;
 }
 
+// The gripper stack's readings (the sensing pipeline's are dataset.cc's kSensingGripper).
+const GripperColumns kControlGripper = {
+    "control_gripper_stamp",   "control_gripper_angle",           "control_gripper_velocity",
+    "control_gripper_current", "control_gripper_current_applied", "control_gripper_width"};
+
 // A tick index stored as a double: a whole number in [-1, 1e12].
 long Tick(double v, const std::string& what) {
   if (!(v >= -1.0 && v <= 1e12) || v != std::floor(v))
@@ -52,6 +57,38 @@ void WriteGripperColumns(const H5Group& g, const std::vector<hal::GripperState>&
   column(names.width, &hal::GripperState::width);
 }
 
+std::vector<hal::GripperState> ReadGripperColumns(const H5Group& g, const GripperColumns& names,
+                                                  const std::string& file, bool older_ok,
+                                                  bool* complete) {
+  std::vector<std::int64_t> shape;
+  const std::vector<double> stamp = g.Read(names.stamp, &shape);
+  const auto column = [&](const std::string& name) {
+    std::vector<double> v = g.Read(name, &shape);
+    if (shape.size() != 1 || v.size() != stamp.size())
+      throw UserError(file + ": " + g.path() + "/" + name + ": shape does not match its stamps");
+    return v;
+  };
+  const bool has_motor = !older_ok || (g.Has(names.angle) && g.Has(names.applied));
+  if (complete != nullptr) *complete = has_motor;
+  const std::vector<double> velocity = column(names.velocity), current = column(names.current),
+                            width = column(names.width);
+  const std::vector<double> angle = has_motor ? column(names.angle) : std::vector<double>(),
+                            applied = has_motor ? column(names.applied) : std::vector<double>();
+  std::vector<hal::GripperState> out(stamp.size());
+  for (std::size_t k = 0; k < stamp.size(); ++k) {
+    hal::GripperState& s = out[k];
+    s.stamp = stamp[k];
+    s.motor_velocity = velocity[k];
+    s.motor_current = current[k];
+    s.width = width[k];
+    if (has_motor) {
+      s.motor_angle = angle[k];
+      s.current_command = applied[k];
+    }
+  }
+  return out;
+}
+
 void WriteControlLog(const H5Group& g, const runtime::ControlLog& log,
                      const runtime::ControlSpec& spec) {
   const auto n = static_cast<std::int64_t>(log.arm.size());
@@ -71,10 +108,7 @@ void WriteControlLog(const H5Group& g, const runtime::ControlLog& log,
   g.Write("arm_qd", H5Type::kF64, {n, dof}, qd.data());
   g.Write("arm_tau_measured", H5Type::kF64, {n, dof}, tau_m.data());
   g.Write("arm_tau_command", H5Type::kF64, {n, dof}, tau.data());
-  WriteGripperColumns(
-      g, log.gripper,
-      {"control_gripper_stamp", "control_gripper_angle", "control_gripper_velocity",
-       "control_gripper_current", "control_gripper_current_applied", "control_gripper_width"});
+  WriteGripperColumns(g, log.gripper, kControlGripper);
   g.Write("gripper_current_command", H5Type::kF64,
           {static_cast<std::int64_t>(log.gripper_current.size())}, log.gripper_current.data());
   const auto a = static_cast<std::int64_t>(log.commands.size());
@@ -149,24 +183,9 @@ ControlRecording LoadControlLog(const std::string& path, int demo) {
     out.log.arm.push_back(s);
     out.log.arm_tau.emplace_back(Eigen::Map<const Eigen::VectorXd>(tau.data() + o, dof));
   }
-  const std::vector<double> gt = raw.Read("control_gripper_stamp", &shape);
-  const auto m = static_cast<std::int64_t>(gt.size());
-  const auto angle = read("control_gripper_angle", m, 0),
-             vel = read("control_gripper_velocity", m, 0),
-             cur = read("control_gripper_current", m, 0),
-             applied = read("control_gripper_current_applied", m, 0),
-             width = read("control_gripper_width", m, 0);
-  out.log.gripper_current = read("gripper_current_command", m, 0);
-  for (std::size_t k = 0; k < gt.size(); ++k) {
-    hal::GripperState s;
-    s.stamp = gt[k];
-    s.motor_angle = angle[k];
-    s.motor_velocity = vel[k];
-    s.motor_current = cur[k];
-    s.current_command = applied[k];
-    s.width = width[k];
-    out.log.gripper.push_back(s);
-  }
+  out.log.gripper = ReadGripperColumns(raw, kControlGripper, path);
+  out.log.gripper_current =
+      read("gripper_current_command", static_cast<std::int64_t>(out.log.gripper.size()), 0);
   const std::vector<double> at = raw.Read("executor_t", &shape);
   const auto a = static_cast<std::int64_t>(at.size());
   const auto atick = read("executor_tick", a, 0), force = read("executor_force_start", a, 3);

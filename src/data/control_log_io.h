@@ -19,6 +19,13 @@ struct GripperColumns {
 };
 void WriteGripperColumns(const H5Group& g, const std::vector<hal::GripperState>& readings,
                          const GripperColumns& names);
+// The readings WriteGripperColumns wrote. Each column must be 1-D and as long as the stamps, or
+// core::UserError "<file>: <group>/<name>: shape does not match its stamps". Where the angle
+// and applied-current columns are missing and `older_ok` is set (logs recorded before omniumi
+// kept them) they read 0 and *complete (may be null) is false.
+std::vector<hal::GripperState> ReadGripperColumns(const H5Group& g, const GripperColumns& names,
+                                                  const std::string& file, bool older_ok = false,
+                                                  bool* complete = nullptr);
 
 void WriteControlLog(const H5Group& raw, const runtime::ControlLog& log,
                      const runtime::ControlSpec& spec);

@@ -24,6 +24,10 @@ using core::UserError;
 
 namespace {
 
+// The sensing pipeline's gripper readings in raw/ (the gripper stack's: control_log_io.cc).
+const GripperColumns kSensingGripper = {"gripper_stamp", "motor_angle",           "motor_velocity",
+                                        "motor_current", "motor_current_applied", "gripper_width"};
+
 H5Type ToH5(policy::DType t) {
   switch (t) {
     case policy::DType::kU8:
@@ -76,9 +80,7 @@ void WriteRaw(const H5Group& g, const sim::SensingLog& log) {
   g.Write("ft", H5Type::kF64, {n, 6}, ft.data());
   g.Write("ft_pose", H5Type::kF64, {n, 4, 4}, pose.data());
   g.Write("ft_wrench_ee", H5Type::kF64, {n, 6}, wee.data());
-  WriteGripperColumns(g, log.raw.gripper,
-                      {"gripper_stamp", "motor_angle", "motor_velocity", "motor_current",
-                       "motor_current_applied", "gripper_width"});
+  WriteGripperColumns(g, log.raw.gripper, kSensingGripper);
   g.Write("grasp_force", H5Type::kF64, {m}, log.grasp_force.data());
   const auto& c = log.compensator;
   g.Attr("payload_mass_kg", c.payload.mass);
@@ -328,27 +330,11 @@ ReplayLog LoadReplayLog(const std::string& path, int demo) {
       throw UserError(path + ": " + raw.path() + "/" + ds + ": length does not match");
     return v;
   };
-  const auto cur = need_g("motor_current"), vel = need_g("motor_velocity"),
-             width = need_g("gripper_width");
   out.grasp_force = need_g("grasp_force");
   // The encoder angle, the driver's applied current and the monitor that judged them: logs
   // recorded before omniumi kept them replay every reading as used.
-  const bool monitored = raw.Has("motor_angle");
-  const std::vector<double> angle = monitored ? need_g("motor_angle") : std::vector<double>{},
-                            applied =
-                                monitored ? need_g("motor_current_applied") : std::vector<double>{};
-  for (std::size_t i = 0; i < g_t.size(); ++i) {
-    hal::GripperState s;
-    s.stamp = g_t[i];
-    s.motor_current = cur[i];
-    s.motor_velocity = vel[i];
-    s.width = width[i];
-    if (monitored) {
-      s.motor_angle = angle[i];
-      s.current_command = applied[i];
-    }
-    out.log.gripper.push_back(s);
-  }
+  bool monitored = false;
+  out.log.gripper = ReadGripperColumns(raw, kSensingGripper, path, true, &monitored);
   if (monitored) {
     sensors::GripperMonitor::Spec mo;
     mo.jump_margin_rad = raw.AttrDouble("gripper_monitor_jump_margin_rad");
