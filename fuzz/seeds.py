@@ -112,11 +112,13 @@ def yaml_seeds():
     write("corpus", "gains", "schedule_only", "virtual_target:\n  k_max: 1500\n  shape: linear\n")
 
 
-def raw_log_seed():
-    """A three-reading raw device log in the layout `omniumi record` writes (data/demo_0/raw)."""
+def raw_log_seed(monitored=False):
+    """A three-reading raw device log in the layout `omniumi record` writes (data/demo_0/raw);
+    `monitored`: the layout since the gripper monitor's inputs are kept (motor_angle,
+    motor_current_applied, gripper_monitor_*), which the replay runs the monitor on."""
     d = os.path.join(HERE, "corpus", "raw_log")
     os.makedirs(d, exist_ok=True)
-    path = os.path.join(d, "three_readings.hdf5")
+    path = os.path.join(d, "three_readings_monitored.hdf5" if monitored else "three_readings.hdf5")
     n, m = 3, 2
     pose = np.tile(np.eye(4).reshape(1, 16), (n, 1))
     with h5py.File(path, "w", libver="earliest", track_order=False) as f:
@@ -129,6 +131,14 @@ def raw_log_seed():
         for k in ("motor_current", "motor_velocity", "gripper_width", "grasp_force"):
             raw[k] = np.full(m, 0.1)
         a = raw.attrs
+        if monitored:
+            raw["motor_angle"] = np.array([0.5, 0.5001])
+            raw["motor_current_applied"] = np.full(m, 0.1)
+            for k, v in (("gripper_monitor_jump_margin_rad", 0.05),
+                         ("gripper_monitor_drift_rad_per_s", 5.0),
+                         ("gripper_monitor_spike_current_A", 3.0),
+                         ("gripper_monitor_width_per_rad", 0.02)):
+                a[k] = v
         a["payload_mass_kg"] = 0.3
         for k in ("payload_com_m", "force_bias_N", "torque_bias_Nm"):
             a[k] = np.zeros(3)
@@ -176,4 +186,5 @@ if __name__ == "__main__":
     urdf_seeds()
     yaml_seeds()
     raw_log_seed()
+    raw_log_seed(monitored=True)
     mjcf_seeds()
