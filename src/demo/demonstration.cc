@@ -15,6 +15,7 @@
 #include "sim/model.h"
 #include "sim/mujoco_errors.h"
 #include "sim/mujoco_hal.h"
+#include "sim/pose.h"
 #include "sim/scene.h"
 #include "sim/scene_config.h"
 #include "sim/sensing.h"
@@ -194,8 +195,7 @@ DemoTrace RunDemonstration(const OperatorModel& op, std::uint64_t seed,
     const double grasp_f = sim::PadGraspForce(m, d, pad_l, pad_r);
     const double press_f = sim::ContactBetween(m, d, felt_geom, board_geom, false).force;
     if (press_f > 0.5) on_board = true;
-    const Eigen::Vector3d ft_world =
-        Eigen::Map<const Eigen::Matrix3d>(d->site_xmat + 9 * ft_site).transpose() * w.w.head<3>();
+    const Eigen::Vector3d ft_world = sim::SitePose(d, ft_site).linear() * w.w.head<3>();
     felt_grasp.Push(grasp_f);
     felt_torque.Push(-d->actuator_force[master_act]);
     const double handle_f = ft0 - ft_world.z();  // load change felt through the handle
