@@ -323,33 +323,12 @@ std::vector<std::string> ListSuites() {
   return names;
 }
 
-SeedRange SuiteSeeds(const std::string& name) {
-  const std::string where = (SuiteDir() / (name + ".yaml")).string();
-  const YAML::Node root = sim::ParseYamlFile(where);
-  if (!root.IsMap()) throw UserError(where + ": expected a mapping with name, seed and rows");
-  SeedRange r;
-  if (root["seed"]) r.first = Scalar<std::uint64_t>(root["seed"], where + ": seed");
-  int most = root["episodes"] ? Scalar<int>(root["episodes"], where + ": episodes") : 0;
-  if (const YAML::Node rows = root["rows"]; rows && rows.IsSequence())
-    for (const auto& row : rows)
-      if (row.IsMap() && row["episodes"])
-        most = std::max(most, Scalar<int>(row["episodes"], where + ": rows: episodes"));
-  r.count = static_cast<std::uint64_t>(std::max(0, most));
-  return r;
-}
+namespace {
 
-Suite LoadSuite(const std::string& name_or_file) {
-  fs::path path = name_or_file;
-  const bool is_file = name_or_file.find('/') != std::string::npos || path.extension() == ".yaml" ||
-                       path.extension() == ".yml";
-  if (!is_file) path = SuiteDir() / (name_or_file + ".yaml");
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) {
-    if (is_file) throw UserError("--suite " + name_or_file + ": file not found");
-    std::string known;
-    for (const auto& n : ListSuites()) known += (known.empty() ? "" : ", ") + n;
-    throw UserError("--suite " + name_or_file + ": no such suite (known: " + known + ")");
-  }
+// A suite file read and checked as far as its text goes; with `check_rows` also each row's
+// names and parameters (the calls an episode makes, which build the policy: a checkpoint row
+// loads its checkpoint), its sweeps expanded, and its row keys and gaps matched.
+Suite ParseSuite(const fs::path& path, bool check_rows) {
   const std::string where = path.string();
   const YAML::Node root = sim::ParseYamlFile(where);
   if (!root.IsMap()) throw UserError(where + ": expected a mapping with name, seed and rows");
@@ -447,19 +426,22 @@ Suite LoadSuite(const std::string& name_or_file) {
                         " episodes in all");
       SuiteRow row = base;
       row.policy = p;
-      try {
-        CheckRow(row);
-      } catch (const UserError& e) {
-        throw UserError(at + ": " + e.what());
+      if (check_rows) {
+        try {
+          CheckRow(row);
+        } catch (const UserError& e) {
+          throw UserError(at + ": " + e.what());
+        }
       }
       expanded.rows.push_back(row);
     }
-    ApplySweeps(&expanded, axes, at + ": sweep");
+    if (check_rows) ApplySweeps(&expanded, axes, at + ": sweep");
     for (auto& row : expanded.rows) {
       if (s.total_episodes() > kMaxEpisodes - row.episodes)
         throw UserError(at + ": the suite has more than " + std::to_string(kMaxEpisodes) +
                         " episodes in all");
-      if (!keys.insert(row.key()).second)
+      // Row keys are the sweep's (it labels the rows it makes): checked with the rows.
+      if (check_rows && !keys.insert(row.key()).second)
         throw UserError(at + ": row " + row.key() + " appears twice (give one a label)");
       s.rows.push_back(std::move(row));
     }
@@ -484,12 +466,39 @@ Suite LoadSuite(const std::string& name_or_file) {
       if (g["by"]) gap.by = Scalar<double>(g["by"], at + ": by");
       if (!(gap.by >= 0.0 && gap.by < 1.0)) throw UserError(at + ": by must be in [0, 1)");
       for (const std::string* k : {&gap.better, &gap.than})
-        if (!keys.count(*k)) throw UserError(at + ": no row " + *k + " in this suite");
+        if (check_rows && !keys.count(*k))
+          throw UserError(at + ": no row " + *k + " in this suite");
       if (gap.better == gap.than) throw UserError(at + ": better and than are the same row");
       s.gaps.push_back(gap);
     }
   }
   return s;
+}
+
+}  // namespace
+
+SeedRange SuiteSeeds(const std::string& name) {
+  const Suite s = ParseSuite(SuiteDir() / (name + ".yaml"), false);
+  SeedRange r;
+  r.first = s.seed;
+  for (const auto& row : s.rows)
+    r.count = std::max(r.count, static_cast<std::uint64_t>(row.episodes));
+  return r;
+}
+
+Suite LoadSuite(const std::string& name_or_file) {
+  fs::path path = name_or_file;
+  const bool is_file = name_or_file.find('/') != std::string::npos || path.extension() == ".yaml" ||
+                       path.extension() == ".yml";
+  if (!is_file) path = SuiteDir() / (name_or_file + ".yaml");
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) {
+    if (is_file) throw UserError("--suite " + name_or_file + ": file not found");
+    std::string known;
+    for (const auto& n : ListSuites()) known += (known.empty() ? "" : ", ") + n;
+    throw UserError("--suite " + name_or_file + ": no such suite (known: " + known + ")");
+  }
+  return ParseSuite(path, true);
 }
 
 void ApplyOverrides(Suite* suite, const SuiteOverrides& o, std::vector<std::string>* notes) {

@@ -83,7 +83,8 @@ void ApplySweeps(Suite* suite, const std::vector<SweepAxis>& axes,
 std::vector<std::string> ListSuites();
 
 // The seeds a suite under the data dir evaluates: its seed and its largest row's episode count
-// (read from the file without checking the rows; core::UserError for an unreadable file).
+// (the file parsed and checked as LoadSuite does but for the row checks, which would load each
+// checkpoint row's policy; core::UserError for an unreadable or malformed file).
 struct SeedRange {
   std::uint64_t first = 0, count = 0;
 };

@@ -3,7 +3,9 @@
 #include "bench/suite.h"
 
 #include <gtest/gtest.h>
+
 #include <unistd.h>
+#include <algorithm>
 
 #include <fstream>
 #include <string>
@@ -32,6 +34,19 @@ void ExpectError(const std::string& text, const std::string& needle) {
     EXPECT_NE(msg.find(path), std::string::npos) << msg;
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
   }
+}
+
+TEST(Suite, SuiteSeedsAreTheSeedAndTheLargestRowOfEveryShippedSuite) {
+  for (const std::string& name : ListSuites()) {
+    const Suite s = LoadSuite(name);
+    int most = 0;
+    for (const auto& r : s.rows) most = std::max(most, r.episodes);
+    const SeedRange seeds = SuiteSeeds(name);
+    EXPECT_EQ(seeds.first, s.seed) << name;
+    EXPECT_EQ(seeds.count, static_cast<std::uint64_t>(most)) << name;
+  }
+  EXPECT_EQ(SuiteSeeds("ci").first, 1000u);
+  EXPECT_EQ(SuiteSeeds("ci").count, 6u);
 }
 
 TEST(Suite, ShippedSuitesLoad) {
