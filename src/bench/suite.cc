@@ -114,19 +114,20 @@ bool Agree(const std::string& a, const std::string& b) {
   return true;
 }
 
-// The gains a sweep or a param can set: section.field of sim/gains.h's scalar fields, and the
-// twin section's device parameters as twin.NAME (sim/twin_params.h: pad softness, friction,
-// sensor noise, ...).
+// The gains a sweep or a param can set (sim/gains.h's fields, twin.* included).
 const std::vector<std::string>& GainsFields() {
-  static const std::vector<std::string> k = [] {
-    std::vector<std::string> f = {
-        "virtual_target.k_min", "virtual_target.k_max", "virtual_target.f_scale",
-        "virtual_target.shape", "hybrid.damping_ratio", "bilateral.kp",
-        "bilateral.kd",         "bilateral.a",          "bilateral.b_l"};
-    for (const auto& info : sim::TwinParamList()) f.push_back("twin." + info.name);
-    return f;
-  }();
+  static const std::vector<std::string> k = sim::GainsFieldNames();
   return k;
+}
+
+// Sets root[path[0]][path[1]]... = value, making the mappings on the way.
+void SetAt(YAML::Node node, const std::vector<std::string>& path, std::size_t i,
+           const std::string& value) {
+  if (i + 1 == path.size()) {
+    node[path[i]] = value;
+    return;
+  }
+  SetAt(node[path[i]], path, i + 1, value);
 }
 
 template <typename T>
@@ -185,12 +186,7 @@ std::string RowGains(const Suite& suite, const SuiteRow& row) {
       if (dot == std::string::npos) break;
       at = dot + 1;
     }
-    if (path.size() == 2)
-      root[path[0]][path[1]] = value;
-    else if (path.size() == 3)
-      root[path[0]][path[1]][path[2]] = value;
-    else
-      throw UserError("--param " + kv + ": not a gains key");
+    SetAt(root, path, 0, value);
   }
   YAML::Emitter out;
   out << root;

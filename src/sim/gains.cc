@@ -19,9 +19,35 @@ bool Gains::empty() const {
 
 namespace {
 
+// The gains one value sets, in the order of their sections and of the files: one table for the
+// parser, the writer and the list of keys a bench --param or --sweep may set. The shape is not a
+// number (member null): FromNode and GainsToYaml handle it themselves.
+struct ScalarGain {
+  const char* section;
+  const char* key;
+  std::optional<double> Gains::*member;
+  double lo, hi;
+};
+const ScalarGain kScalarGains[] = {
+    {"virtual_target", "k_min", &Gains::k_min, 1e-6, INFINITY},
+    {"virtual_target", "k_max", &Gains::k_max, 1e-6, INFINITY},
+    {"virtual_target", "f_scale", &Gains::f_scale, 1e-6, INFINITY},
+    {"virtual_target", "shape", nullptr, 0.0, 0.0},
+    {"hybrid", "damping_ratio", &Gains::damping_ratio, 0.0, 100.0},
+    {"bilateral", "kp", &Gains::bilateral_kp, 0.0, INFINITY},
+    {"bilateral", "kd", &Gains::bilateral_kd, 0.0, INFINITY},
+    {"bilateral", "a", &Gains::bilateral_a, 1e-9, INFINITY},
+    {"bilateral", "b_l", &Gains::bilateral_b_l, 0.0, INFINITY},
+};
+
 std::optional<double> Opt(YamlNode& n, const std::string& key, double lo, double hi = INFINITY) {
   if (!n.Has(key)) return std::nullopt;
   return n.Number(key, std::nullopt, lo, hi);
+}
+
+void ReadScalars(YamlNode& n, const std::string& section, Gains* g) {
+  for (const auto& f : kScalarGains)
+    if (f.member != nullptr && f.section == section) g->*f.member = Opt(n, f.key, f.lo, f.hi);
 }
 
 Gains FromNode(const YAML::Node& root_node, const std::string& where) {
@@ -33,9 +59,7 @@ Gains FromNode(const YAML::Node& root_node, const std::string& where) {
   g.source = where;
   if (root.Has("virtual_target")) {
     YamlNode v = root.Child("virtual_target");
-    g.k_min = Opt(v, "k_min", 1e-6);
-    g.k_max = Opt(v, "k_max", 1e-6);
-    g.f_scale = Opt(v, "f_scale", 1e-6);
+    ReadScalars(v, "virtual_target", &g);
     if (v.Has("shape")) {
       const std::string s = v.String("shape", std::nullopt);
       if (s == "linear") {
@@ -51,17 +75,14 @@ Gains FromNode(const YAML::Node& root_node, const std::string& where) {
   }
   if (root.Has("hybrid")) {
     YamlNode h = root.Child("hybrid");
-    g.damping_ratio = Opt(h, "damping_ratio", 0.0, 100.0);
+    ReadScalars(h, "hybrid", &g);
     if (h.Has("joint_stiffness")) g.joint_stiffness = h.Numbers("joint_stiffness", std::nullopt, 0);
     if (h.Has("joint_damping")) g.joint_damping = h.Numbers("joint_damping", std::nullopt, 0);
     h.Finish();
   }
   if (root.Has("bilateral")) {
     YamlNode b = root.Child("bilateral");
-    g.bilateral_kp = Opt(b, "kp", 0.0);
-    g.bilateral_kd = Opt(b, "kd", 0.0);
-    g.bilateral_a = Opt(b, "a", 1e-9);
-    g.bilateral_b_l = Opt(b, "b_l", 0.0);
+    ReadScalars(b, "bilateral", &g);
     b.Finish();
   }
   if (root.Has("twin")) {
@@ -79,6 +100,11 @@ void Line(std::ostringstream& o, const char* key, const std::optional<double>& v
   if (v) o << "  " << key << ": " << *v << "\n";
 }
 
+void Lines(std::ostringstream& o, const std::string& section, const Gains& g) {
+  for (const auto& f : kScalarGains)
+    if (f.member != nullptr && f.section == section) Line(o, f.key, g.*f.member);
+}
+
 void List(std::ostringstream& o, const char* key, const std::vector<double>& v) {
   if (v.empty()) return;
   o << "  " << key << ": [";
@@ -87,6 +113,13 @@ void List(std::ostringstream& o, const char* key, const std::vector<double>& v) 
 }
 
 }  // namespace
+
+std::vector<std::string> GainsFieldNames() {
+  std::vector<std::string> out;
+  for (const auto& f : kScalarGains) out.push_back(std::string(f.section) + "." + f.key);
+  for (const auto& info : TwinParamList()) out.push_back("twin." + info.name);
+  return out;
+}
 
 Gains LoadGains(const std::string& path) { return FromNode(ParseYamlFile(path), path); }
 
@@ -101,25 +134,20 @@ std::string GainsToYaml(const Gains& g, const std::string& comment) {
   for (std::string l; std::getline(lines, l);) o << "# " << l << "\n";
   if (g.k_min || g.k_max || g.f_scale || g.shape) {
     o << "virtual_target:\n";
-    Line(o, "k_min", g.k_min);
-    Line(o, "k_max", g.k_max);
-    Line(o, "f_scale", g.f_scale);
+    Lines(o, "virtual_target", g);
     if (g.shape)
       o << "  shape: " << (*g.shape == StiffnessSchedule::Shape::kLinear ? "linear" : "exponential")
         << "\n";
   }
   if (g.damping_ratio || !g.joint_stiffness.empty() || !g.joint_damping.empty()) {
     o << "hybrid:\n";
-    Line(o, "damping_ratio", g.damping_ratio);
+    Lines(o, "hybrid", g);
     List(o, "joint_stiffness", g.joint_stiffness);
     List(o, "joint_damping", g.joint_damping);
   }
   if (g.bilateral_kp || g.bilateral_kd || g.bilateral_a || g.bilateral_b_l) {
     o << "bilateral:\n";
-    Line(o, "kp", g.bilateral_kp);
-    Line(o, "kd", g.bilateral_kd);
-    Line(o, "a", g.bilateral_a);
-    Line(o, "b_l", g.bilateral_b_l);
+    Lines(o, "bilateral", g);
   }
   if (!g.twin.empty()) o << "twin:\n" << TwinParamsToYaml(g.twin, 2);
   return o.str();

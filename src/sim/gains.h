@@ -49,6 +49,10 @@ struct Gains {
 Gains LoadGains(const std::string& path);
 // The same from YAML text (`where` names it in errors).
 Gains ParseGains(const std::string& yaml_text, const std::string& where);
+// The fields one value sets, as SECTION.FIELD in the file's order: the scalar gains, the
+// schedule's shape and the twin section's device parameters as twin.NAME (sim/twin_params.h).
+// What a bench row's gains.* keys and sweeps may set (bench/suite.h).
+std::vector<std::string> GainsFieldNames();
 // YAML in the format above (only the fields that are set), after `comment` lines ("# ...").
 std::string GainsToYaml(const Gains& gains, const std::string& comment = "");
 

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "common/mujoco_test.h"
 #include "core/status.h"
 
@@ -40,6 +42,29 @@ TEST_F(GainsTest, ParsesEverySectionAndRoundTrips) {
   EXPECT_EQ(b.kp, 0.3);
   EXPECT_EQ(b.a, 4.5);
   EXPECT_EQ(b.kd, kd);
+}
+
+TEST_F(GainsTest, EveryFieldNameIsAFieldOfTheFileThatOneValueSets) {
+  const std::vector<std::string> names = GainsFieldNames();
+  ASSERT_GE(names.size(), 10u);
+  EXPECT_EQ(names[0], "virtual_target.k_min");
+  EXPECT_EQ(names[3], "virtual_target.shape");
+  for (const std::string& name : names) {
+    // SECTION.FIELD (twin.A.B) as nested YAML mappings holding one value.
+    std::string yaml, indent;
+    std::size_t at = 0;
+    for (std::size_t dot; (dot = name.find('.', at)) != std::string::npos; at = dot + 1) {
+      yaml += indent + name.substr(at, dot - at) + ":\n";
+      indent += "  ";
+    }
+    double v = 0.5;  // in every range but the twin's, whose lower ends say
+    if (name.starts_with("twin.")) v = std::max(v, TwinParam(name.substr(5), "test").lo);
+    yaml += indent + name.substr(at) + ": " +
+            (name.ends_with("shape") ? std::string("linear") : std::to_string(v)) + "\n";
+    const Gains g = ParseGains(yaml, name);
+    EXPECT_FALSE(g.empty()) << name;
+    EXPECT_NE(GainsToYaml(g).find(name.substr(at) + ": "), std::string::npos) << name;
+  }
 }
 
 TEST_F(GainsTest, RejectsBadFilesNamingTheField) {
