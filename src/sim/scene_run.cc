@@ -59,30 +59,28 @@ SceneRunResult RunScene(const SceneConfig& cfg, const SceneRunOptions& o) {
     os << "\n";
     os.precision(9);
   }
-  const auto write_row = [&] {
+  const auto write_row = [&](const std::optional<Eigen::Isometry3d>& f) {
     std::ostream& os = *o.log;
     os << d->time;
     for (int i = 0; i < m->nq; ++i) os << ',' << d->qpos[i];
-    if (const auto f = twin.FlangePose()) {
+    if (f) {
       os << ',' << f->translation().x() << ',' << f->translation().y() << ','
          << f->translation().z();
     }
     os << '\n';
   };
-  if (o.log != nullptr) write_row();
-
   SceneRunResult r;
   const auto flange0 = twin.FlangePose();
+  if (o.log != nullptr) write_row(flange0);
   double max_drift = 0.0;
   const long total = std::lround(o.seconds / m->opt.timestep);
   long next_report = total / 10;
   const auto wall0 = std::chrono::steady_clock::now();
   twin.Run(o.seconds, [&] {
-    if (o.log != nullptr) write_row();
-    if (flange0) {
-      max_drift =
-          std::max(max_drift, (twin.FlangePose()->translation() - flange0->translation()).norm());
-    }
+    const auto flange = twin.FlangePose();  // once a tick, for the log and the drift
+    if (o.log != nullptr) write_row(flange);
+    if (flange)
+      max_drift = std::max(max_drift, (flange->translation() - flange0->translation()).norm());
     if (o.progress && twin.loop().ticks() >= next_report && total >= 10) {
       o.progress(static_cast<double>(twin.loop().ticks()) / static_cast<double>(total), d->time);
       next_report += total / 10;
