@@ -90,14 +90,7 @@ class BottlePolicy final : public Policy {
         break;
       case Phase::kClose:
         if (use_force_) {
-          if (f_int < 1.0 && !contact_) {
-            width_ -= 0.004;
-          } else {
-            contact_ = true;
-            Regulate(f_int);
-            if (std::abs(f_int - force_) < 1.0) clock_.Settle();
-            if (clock_.stable() >= 5) Next(Phase::kLift);
-          }
+          if (CloseToForce(f_int, force_, 1.0, &width_, &contact_, &clock_)) Next(Phase::kLift);
         } else {
           const double w = o.gripper_width;
           if (!contact_) {

@@ -4,6 +4,8 @@
 // position, a phase clock, and the grasp-force regulation through the width command. Positions
 // are in the robot base frame (p_base_tcp); the action carries them in the start TCP frame.
 
+#include <cmath>
+
 #include <Eigen/Geometry>
 
 #include "tasks/task.h"
@@ -77,6 +79,22 @@ bool MoveTo(WaypointFollower* move, const PhaseClock<Phase>& clock,
 // the error. The next width command.
 inline double RegulateWidth(double width, double target_N, double grasp_force_N) {
   return width - 1e-4 * (target_N - grasp_force_N);
+}
+
+// The force-sensed close: the width command closes 4 mm a period until the grasp force reads
+// 1 N (*contact), then regulates the force to target_N; true once it has been within tol_N of
+// it for 5 periods of this phase (the grasp is made). The caller keeps the width >= 0.
+template <typename Phase>
+bool CloseToForce(double grasp_force_N, double target_N, double tol_N, double* width, bool* contact,
+                  PhaseClock<Phase>* clock) {
+  if (grasp_force_N < 1.0 && !*contact) {
+    *width -= 0.004;
+    return false;
+  }
+  *contact = true;
+  *width = RegulateWidth(*width, target_N, grasp_force_N);
+  if (std::abs(grasp_force_N - target_N) < tol_N) clock->Settle();
+  return clock->stable() >= 5;
 }
 
 }  // namespace omniumi::tasks::kit

@@ -95,16 +95,9 @@ class WhiteboardPolicy final : public Policy {
         if (Reach(T_base_tcp, Grasp(0.0))) Next(Phase::kClose);
         break;
       case Phase::kClose:
-        if (f_int < 1.0 && !contact_) {
-          width_ -= 0.004;
-        } else {
-          contact_ = true;
-          Regulate(f_int);
-          if (std::abs(f_int - grip_) < 1.5) clock_.Settle();
-          if (clock_.stable() >= 5) {
-            seat_ = T_base_tcp.translation().z() - table_z_;
-            Next(Phase::kLift);
-          }
+        if (CloseToForce(f_int, grip_, 1.5, &width_, &contact_, &clock_)) {
+          seat_ = T_base_tcp.translation().z() - table_z_;
+          Next(Phase::kLift);
         }
         width_ = std::max(width_, 0.0);
         break;

@@ -63,6 +63,24 @@ TEST(MoveTo, ArrivesWhenTheCommandIsThereAndTheTcpNear) {
   EXPECT_TRUE(MoveTo(&move, clock, T_base_tcp, goal));
 }
 
+TEST(CloseToForce, ClosesUntilContactThenSettlesOnTheTarget) {
+  enum class P { kClose };
+  PhaseClock<P> clock(P::kClose);
+  double width = 0.05;
+  bool contact = false;
+  EXPECT_FALSE(CloseToForce(0.5, 10.0, 1.0, &width, &contact, &clock));
+  EXPECT_DOUBLE_EQ(width, 0.046);  // 4 mm a period in the air
+  EXPECT_FALSE(contact);
+  for (int k = 0; k < 4; ++k) EXPECT_FALSE(CloseToForce(9.5, 10.0, 1.0, &width, &contact, &clock));
+  EXPECT_TRUE(contact);
+  EXPECT_TRUE(CloseToForce(10.2, 10.0, 1.0, &width, &contact, &clock));  // the 5th settled period
+  EXPECT_DOUBLE_EQ(width, 0.046 - 4 * 5e-5 + 2e-5);
+  // A force that falls after contact is regulated (1e-4 m/N), not closed on 4 mm again.
+  const double before = width;
+  CloseToForce(0.2, 10.0, 1.0, &width, &contact, &clock);
+  EXPECT_DOUBLE_EQ(width, before - 9.8e-4);
+}
+
 TEST(RegulateWidth, ClosesOnTooLittleForceAndOpensOnTooMuch) {
   EXPECT_DOUBLE_EQ(RegulateWidth(0.05, 10.0, 4.0), 0.05 - 6e-4);
   EXPECT_DOUBLE_EQ(RegulateWidth(0.05, 10.0, 13.0), 0.05 + 3e-4);
