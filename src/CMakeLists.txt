@@ -26,7 +26,8 @@ omniumi_library(omniumi_control
 # The robot's runtime: the composition of hal devices, the sensing pipeline, the arm and gripper
 # stacks and the policy executor, MuJoCo- and GL-free like the libraries it composes.
 omniumi_library(omniumi_runtime
-  SOURCES runtime/scheduler.cc runtime/sensing.cc runtime/arm_stack.cc runtime/gripper_stack.cc
+  SOURCES runtime/scheduler.cc runtime/sensing.cc runtime/arm_stack.cc runtime/chain_pose.cc
+          runtime/gripper_stack.cc
           runtime/executor.cc runtime/control_log.cc runtime/replay.cc
   DEPS omniumi_core omniumi_hal omniumi_sensors omniumi_control
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

@@ -24,6 +24,6 @@ statistics:
     hi: 0.00575
   whiteboard_press_depth_m:  # TCP below its command on the fitted board while pressing, vertical (ref-no-wrench)
     from: {task: whiteboard_erase, policy: ref-wrench, episodes: 20}
-    value: 0.00103533269
-    lo: 0.000557288201
-    hi: 0.00137176436
+    value: 0.00103548022
+    lo: 0.000557297796
+    hi: 0.00137176473

@@ -6,10 +6,13 @@
 
 namespace omniumi::runtime {
 
-ArmStack::ArmStack(hal::Arm* arm, control::RobotModel* robot, const Spec& spec,
-                   hal::ForceTorqueSensor* ft, hal::PoseTracker* ft_pose)
-    : arm_(arm), robot_(robot), spec_(spec), ft_(ft), ft_pose_(ft_pose) {
+ArmStack::ArmStack(hal::Arm* arm, control::RobotModel* robot, const Spec& spec, const FtInput* ft)
+    : arm_(arm), robot_(robot), spec_(spec) {
   state_.Resize(robot_->nq());
+  if (ft != nullptr) {  // before a Cartesian path appends the tool: the mount is on the tip
+    ft_ = ft->sensor;
+    ft_pose_ = std::make_unique<ChainPose>(*robot_, ft->mount);
+  }
   command_.Resize(robot_->nq());
   if (spec.controller == "joint") {
     joint_ = std::make_unique<control::JointImpedanceController>(*robot_, spec.joint);
@@ -30,6 +33,7 @@ void ArmStack::Register(Scheduler* s) {
   scheduler_ = s;
   s->Add("arm.read", Stage::kRead, spec_.rate_hz, [this](double t, double) {
     const hal::Status st = arm_->Read(t, &state_);
+    if (ft_pose_) ft_pose_->Push(state_);
     if (log_ != nullptr) log_->arm.push_back(state_);
     return st;
   });
@@ -52,7 +56,9 @@ core::Status ArmStack::UpdateCartesian(double t) {
   if (ft_ != nullptr) {
     (void)ft_->Read(t, &ft_sample_);
     (void)ft_pose_->Read(t, &ft_pose_sample_);
-    const Eigen::Vector3d f = -(ft_pose_sample_.pose.linear() * ft_sample_.w.head<3>());
+    const Eigen::Matrix3d R_base_sensor =
+        ft_pose_->spec().T_world_base.linear().transpose() * ft_pose_sample_.pose.linear();
+    const Eigen::Vector3d f = -(R_base_sensor * ft_sample_.w.head<3>());
     if (scheduler_->ticks() <= 1) ft_tare_ = f;  // tick 0 still has zero torques applied
     f_ext_ = f - ft_tare_;
   }

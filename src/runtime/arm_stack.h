@@ -15,6 +15,7 @@
 #include "control/kinematics.h"
 #include "control/robot_model.h"
 #include "hal/devices.h"
+#include "runtime/chain_pose.h"
 #include "runtime/scheduler.h"
 
 namespace omniumi::runtime {
@@ -36,11 +37,17 @@ class ArmStack {
     Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();  // TCP in the chain's tip frame
     Eigen::Vector3d cartesian_stiffness = Eigen::Vector3d::Constant(1000.0);  // home target's
   };
-  // robot: the URDF chain, not owned (a Cartesian path appends spec.tool to it). ft and
-  // ft_pose: the F/T's raw readings and its pose in the base frame for the external force of
-  // the Cartesian paths (null: none). Throws core::UserError for an unknown controller.
+  // The F/T sensor on the flange: its raw readings, and where it sits on the chain (its pose
+  // comes from the FK of the joint readings, ft_pose()).
+  struct FtInput {
+    hal::ForceTorqueSensor* sensor = nullptr;
+    ChainPose::Spec mount;
+  };
+  // robot: the URDF chain, not owned (a Cartesian path appends spec.tool to it). ft: the F/T
+  // for the external force of the admittance path (null: none). Throws core::UserError for an
+  // unknown controller.
   ArmStack(hal::Arm* arm, control::RobotModel* robot, const Spec& spec,
-           hal::ForceTorqueSensor* ft = nullptr, hal::PoseTracker* ft_pose = nullptr);
+           const FtInput* ft = nullptr);
   ~ArmStack();
 
   // "arm.read" (read), "arm.joint_impedance" or "arm.<path>" (update), "arm.write" (write).
@@ -57,14 +64,17 @@ class ArmStack {
   [[nodiscard]] const hal::ArmCommand& command() const { return command_; }
   // The F/T's force in the base frame less its tare (the admittance path's input).
   [[nodiscard]] const Eigen::Vector3d& external_force() const { return f_ext_; }
+  // The F/T sensor's pose in the world from the FK of the joint readings (null without an F/T):
+  // the sensing pipeline's orientation source.
+  [[nodiscard]] hal::PoseTracker* ft_pose() { return ft_pose_.get(); }
 
  private:
   core::Status UpdateCartesian(double t);
   hal::Arm* arm_;
   control::RobotModel* robot_;
   Spec spec_;
-  hal::ForceTorqueSensor* ft_;
-  hal::PoseTracker* ft_pose_;
+  hal::ForceTorqueSensor* ft_ = nullptr;
+  std::unique_ptr<ChainPose> ft_pose_;
   Scheduler* scheduler_ = nullptr;
   ControlLog* log_ = nullptr;
   std::unique_ptr<control::JointImpedanceController> joint_;

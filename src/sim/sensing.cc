@@ -115,7 +115,7 @@ SensingStack::SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& 
       marker_noise_(spec.seed, spec.episode, "tactile_marker_noise") {
   const SensorProfile& p = spec.profile;
   ft_ = std::make_unique<SimForceTorqueSensor>(m, d, p.ft, spec.seed, spec.episode, model_name);
-  ft_pose_ = std::make_unique<MujocoSiteTracker>(d, ft_->site());
+  if (spec.ft_pose == nullptr) site_pose_ = std::make_unique<MujocoSiteTracker>(d, ft_->site());
   const double k_tau = spec.motor_k_tau > 0.0 ? spec.motor_k_tau : spec.gripper.k_tau;
   gripper_ =
       std::make_unique<SimGripperSensing>(m, d, spec.gripper, k_tau, p.motor_current, spec.seed,
@@ -150,7 +150,7 @@ SensingStack::SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& 
   ps.log = spec.log;
   runtime::SensingDevices dev;
   dev.ft = ft_.get();
-  dev.ft_pose = ft_pose_.get();
+  dev.ft_pose = spec.ft_pose != nullptr ? spec.ft_pose : site_pose_.get();
   dev.gripper = gripper_.get();
   dev.tactile_left = tac_l_.get();
   dev.tactile_right = tac_r_.get();

@@ -85,6 +85,10 @@ class SensingStack {
     // The motor's true torque constant (a fitted device's, Twin::motor_k_tau()); 0: the
     // driver's, gripper.k_tau. The current sensor reads the applied torque over it.
     double motor_k_tau = 0.0;
+    // The F/T sensor's orientation for the compensation (not owned): on an arm, the FK of the
+    // joint readings (runtime::ArmStack::ft_pose()); null: the F/T site's pose, as the handheld
+    // device's tracker reports it.
+    hal::PoseTracker* ft_pose = nullptr;
   };
   // Wires the tasks into `loop`; names are resolved now (core::UserError if missing).
   SensingStack(const mjModel* m, mjData* d, Loop* loop, const Spec& spec,
@@ -132,7 +136,7 @@ class SensingStack {
 
  private:
   std::unique_ptr<SimForceTorqueSensor> ft_;
-  std::unique_ptr<MujocoSiteTracker> ft_pose_;
+  std::unique_ptr<MujocoSiteTracker> site_pose_;  // the F/T site, without spec.ft_pose
   std::unique_ptr<SimGripperSensing> gripper_;
   sensors::ElasticMarkerModel gel_;
   core::Rng marker_noise_;  // profile tactile.marker_noise_m (drawn only when > 0)

@@ -61,6 +61,8 @@ void Twin::WireArm(const ArmConfig& arm, const std::string& controller, const Ga
     arm_actuators_.push_back(RequireId(model_.get(), mjOBJ_ACTUATOR, name, config_.mjcf_path));
   const auto n = static_cast<Eigen::Index>(robot_->nq());
   runtime::ArmStack::Spec spec;
+  runtime::ArmStack::FtInput ft_input;
+  bool have_ft = false;
   spec.controller = controller;
   spec.home = Eigen::Map<const Eigen::VectorXd>(arm.home.data(), n);
   spec.rate_hz = arm.rate_hz;
@@ -79,22 +81,33 @@ void Twin::WireArm(const ArmConfig& arm, const std::string& controller, const Ga
     spec.execution.cartesian.rot_stiffness = k_rot;
     spec.execution.cartesian.tau_rate_limit = arm.tau_rate_limit;
     spec.cartesian_stiffness = Eigen::Map<const Eigen::Vector3d>(arm.cartesian_stiffness.data());
-    // The F/T for the admittance path's external force, its orientation from the site.
+    // The F/T for the admittance path's external force and the sensing pipeline's
+    // compensation. Its orientation comes from the URDF FK of the joint readings, as on the
+    // robot; its mount on the tip link and the base's place in the world are read off the
+    // model once, as a robot's calibration gives them.
     const mjModel* m = model_.get();
     if (mj_name2id(m, mjOBJ_SENSOR, "ft_force") >= 0 &&
         mj_name2id(m, mjOBJ_SENSOR, "ft_torque") >= 0) {
       ft_ = std::make_unique<MujocoForceTorque>(m, data_.get(), "ft_force", "ft_torque",
                                                 config_.mjcf_path);
-      ft_pose_ = std::make_unique<MujocoSiteTracker>(
-          data_.get(), m->sensor_objid[mj_name2id(m, mjOBJ_SENSOR, "ft_force")]);
+      const int ft_site = m->sensor_objid[mj_name2id(m, mjOBJ_SENSOR, "ft_force")];
+      const int base = RequireId(m, mjOBJ_BODY, arm.base_link, config_.mjcf_path);
+      const int tip = RequireId(m, mjOBJ_BODY, arm.tip_link, config_.mjcf_path);
+      ft_input.sensor = ft_.get();
+      ft_input.mount.T_world_base = BodyPose(data_.get(), base);
+      ft_input.mount.T_tip_frame =
+          BodyPose(data_.get(), tip).inverse() * SitePose(data_.get(), ft_site);
+      // MuJoCo's sensors after mj_step describe the state at the start of that step.
+      ft_input.mount.lag_s = m->opt.timestep;
+      have_ft = true;
     }
   }
   control_spec_.urdf = arm.urdf;
   control_spec_.base_link = arm.base_link;
   control_spec_.tip_link = arm.tip_link;
   control_spec_.arm = spec;
-  arm_stack_ = std::make_unique<runtime::ArmStack>(arm_.get(), robot_.get(), spec, ft_.get(),
-                                                   ft_pose_.get());
+  arm_stack_ = std::make_unique<runtime::ArmStack>(arm_.get(), robot_.get(), spec,
+                                                   have_ft ? &ft_input : nullptr);
   arm_stack_->Register(&loop_->scheduler());
 }
 

@@ -111,7 +111,6 @@ class Twin {
   std::unique_ptr<control::RobotModel> robot_;
   std::unique_ptr<MujocoArm> arm_;
   std::unique_ptr<MujocoForceTorque> ft_;
-  std::unique_ptr<MujocoSiteTracker> ft_pose_;
   std::unique_ptr<runtime::ArmStack> arm_stack_;
   int flange_site_ = -1;
   std::vector<int> arm_actuators_;

@@ -216,6 +216,7 @@ Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const Run
   ss.log = options.sensing_log;
   ss.gripper_faults = gripper_faults_.get();
   ss.motor_k_tau = twin_->motor_k_tau();
+  ss.ft_pose = twin_->arm_stack()->ft_pose();
   sensing_ = std::make_unique<sim::SensingStack>(m, d, &twin_->loop(), ss, cfg.mjcf_path);
 
   if (wants_depth_ || wants_fisheye_ || !options.video.empty()) {

@@ -14,7 +14,6 @@ namespace {
 
 using ::testing::_;
 using testing::FakeFt;
-using testing::FakePose;
 using ::testing::Invoke;
 using testing::MockArm;
 using ::testing::NiceMock;
@@ -92,16 +91,25 @@ TEST_F(Arm, ACartesianPathAppendsTheToolAndStartsAtHome) {
 TEST_F(Arm, AdmittanceTaresTheForceSensorOnItsFirstTicks) {
   spec_.controller = "admittance";
   FakeFt ft;
-  FakePose pose;
   ft.w.head<3>() = Eigen::Vector3d(0.0, 0.0, -4.0);  // the tool's weight
-  ArmStack stack(&arm_, &robot_, spec_, &ft, &pose);
+  ArmStack::FtInput input;
+  input.sensor = &ft;
+  input.mount.T_tip_frame.linear() = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()).matrix();
+  ArmStack stack(&arm_, &robot_, spec_, &input);
   Scheduler s(0.001);
   stack.Register(&s);
   for (int k = 0; k < 3; ++k) s.Tick(0.001 * k);
   EXPECT_TRUE(stack.external_force().isZero(1e-12));
   ft.w[0] = 2.0;  // a push along the sensor's x: the sensor reads the reaction
   s.Tick(0.003);
-  EXPECT_TRUE(stack.external_force().isApprox(Eigen::Vector3d(-2.0, 0.0, 0.0), 1e-12));
+  // The sensor's orientation in the base frame from the FK of the joint readings.
+  const control::RobotModel bare =
+      control::RobotModel::FromUrdfFile(kArmUrdf, "fr3_link0", "fr3_link8");
+  control::KinematicsData kin(bare);
+  control::ForwardKinematics(bare, kin, q_);
+  const Eigen::Matrix3d R = kin.tip_pose.linear() * input.mount.T_tip_frame.linear();
+  EXPECT_TRUE(stack.external_force().isApprox(-R * Eigen::Vector3d(2.0, 0.0, 0.0), 1e-12));
+  ASSERT_NE(stack.ft_pose(), nullptr);
 }
 
 TEST_F(Arm, AnUnknownControllerIsAUserError) {

@@ -205,3 +205,43 @@ TEST_F(ArmControllersErrors, UnknownControllerIsAUserError) {
 
 }  // namespace
 }  // namespace omniumi::sim
+
+namespace omniumi::sim {
+namespace {
+
+TEST_F(TwinTest, TheFtPoseFromTheUrdfFkIsTheSensorSiteAtTheStateItMeasured) {
+  // A Cartesian arm moving and turning: the F/T sensor's pose from the FK of the joint readings
+  // must be MuJoCo's site pose at the state its sensors describe (the start of the last step).
+  SceneConfig cfg = ResolveScene("arm_home");
+  cfg.arm->controller = "hybrid";
+  Twin twin(cfg, Twin::Options::WithSeed(0));
+  hal::PoseTracker* fk = twin.arm_stack()->ft_pose();
+  ASSERT_NE(fk, nullptr);
+  const mjModel* m = twin.model();
+  const int site = m->sensor_objid[mj_name2id(m, mjOBJ_SENSOR, "ft_force")];
+  twin.Run(0.01);
+  Eigen::Isometry3d goal = *twin.TcpPose();
+  goal.translation() += Eigen::Vector3d(0.05, -0.04, 0.03);
+  goal.linear() = goal.linear() * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).matrix();
+  ASSERT_TRUE(twin.SetArmTarget(goal, Eigen::Vector3d::Constant(800.0)).ok());
+  double worst_rot = 0.0, worst_pos = 0.0, turned = 0.0;
+  const Eigen::Matrix3d R0 = SitePose(twin.data(), site).linear();
+  // Read where the sensing pipeline reads: a read task after the arm's.
+  twin.loop().Add("test.ft_pose", Stage::kRead, 1000.0, [&](double t, double) {
+    hal::PoseSample p;
+    EXPECT_TRUE(fk->Read(t, &p).ok());
+    EXPECT_TRUE(p.valid);
+    const Eigen::Isometry3d s = SitePose(twin.data(), site);
+    worst_rot = std::max(worst_rot, (p.pose.linear() - s.linear()).cwiseAbs().maxCoeff());
+    worst_pos = std::max(worst_pos, (p.pose.translation() - s.translation()).norm());
+    turned = std::max(turned, Eigen::AngleAxisd(R0.transpose() * s.linear()).angle());
+    return core::Status::Ok();
+  });
+  twin.Run(0.5);
+  EXPECT_GT(turned, 0.1);  // it did turn: a one-step error would show
+  EXPECT_LT(worst_rot, 1e-12);
+  EXPECT_LT(worst_pos, 1e-12);
+}
+
+}  // namespace
+}  // namespace omniumi::sim
