@@ -255,6 +255,7 @@ int CmdMerge(const MergeArgs& a) {
   if (!(a.alpha > 0.0 && a.alpha < 0.5)) throw UserError("--alpha must be in (0, 0.5)");
   const fs::path dir = a.out;
   const bench::MergedRun m = bench::MergeRunDirs(a.dirs, dir, a.videos_per_row);
+  for (const auto& n : m.notes) std::fprintf(stderr, "merge: %s\n", n.c_str());
   bench::OutputOptions opt;
   opt.baseline = a.baseline;
   opt.alpha = a.alpha;

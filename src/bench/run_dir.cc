@@ -212,6 +212,7 @@ MergedRun MergeRunDirs(const std::vector<std::string>& dirs, const fs::path& out
   std::vector<json> recs;
   std::set<int> shards_seen;
   int shard_n = 0;
+  std::vector<std::string> notes;
   for (const auto& d : dirs) {
     const json info = ReadJsonFile(fs::path(d) / "run.json", "merge " + d);
     if (!info.contains("suite")) throw UserError("merge " + d + ": run.json has no suite");
@@ -223,7 +224,11 @@ MergedRun MergeRunDirs(const std::vector<std::string>& dirs, const fs::path& out
       shards_seen.insert(info.at("shard")[0].get<int>());
       shard_n = info.at("shard")[1].get<int>();
     }
-    auto part = ReadEpisodes(fs::path(d) / "episodes.jsonl", false);
+    std::size_t dropped = 0;
+    auto part = ReadEpisodes(fs::path(d) / "episodes.jsonl", false, &dropped);
+    if (dropped > 0)
+      notes.push_back(d + "/episodes.jsonl: skipping an unfinished last line (" +
+                      std::to_string(dropped) + " bytes)");
     for (auto& r : part) r["__from"] = d;  // where its videos are (dropped below)
     recs.insert(recs.end(), part.begin(), part.end());
   }
@@ -244,6 +249,7 @@ MergedRun MergeRunDirs(const std::vector<std::string>& dirs, const fs::path& out
   recs = Dedupe(recs, "merge");
   // The suite as the shards ran it (rows, seed), to summarise.
   MergedRun m;
+  m.notes = std::move(notes);
   m.suite = Suite::FromJson(suite_json);
   const auto all = AllJobs(m.suite);
   if (static_cast<int>(recs.size()) < static_cast<int>(all.size())) {

@@ -99,7 +99,8 @@ struct MergedRun {
   Suite suite;
   std::vector<nlohmann::json> records;
   int videos_copied = 0;
-  double wall_seconds = 0.0;  // the episodes' wall time summed
+  double wall_seconds = 0.0;       // the episodes' wall time summed
+  std::vector<std::string> notes;  // what a reader should hear (a shard's unfinished last line)
 };
 MergedRun MergeRunDirs(const std::vector<std::string>& dirs, const std::filesystem::path& out,
                        int videos_per_row);

@@ -186,7 +186,13 @@ TEST_F(RunDirTest, MergeNeedsEveryEpisodeAndJoinsTheShards) {
             "missing shards first");
   EXPECT_FALSE(fs::exists(root_ / "m0"));
 
+  {  // a shard killed mid-write: its unfinished last line is skipped, and said
+    std::ofstream f(fs::path(dirs[1]) / "episodes.jsonl", std::ios::app);
+    f << "{\"ordinal\": 3, \"suc";
+  }
   const MergedRun m = MergeRunDirs(dirs, root_ / "m", 2);
+  ASSERT_EQ(m.notes.size(), 1U);
+  EXPECT_EQ(m.notes[0], dirs[1] + "/episodes.jsonl: skipping an unfinished last line (19 bytes)");
   ASSERT_EQ(m.records.size(), 4U);
   for (int o = 0; o < 4; ++o) EXPECT_EQ(m.records[static_cast<std::size_t>(o)].at("ordinal"), o);
   EXPECT_DOUBLE_EQ(m.wall_seconds, 1.0);
