@@ -155,7 +155,6 @@ int CmdBench(const BenchArgs& a) {
     for (const auto& n : notes) std::fprintf(stderr, "bench: %s\n", n.c_str());
   bench::BenchRunSpec spec;
   spec.shard = a.shard;
-  (void)bench::ParseShard(a.shard);  // a bad --shard fails before the directory is named
   spec.gl = sim::ParseGlBackend(a.gl);
   spec.videos.mode = a.videos;
   spec.videos.per_row = a.videos_per_row;

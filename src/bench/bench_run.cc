@@ -47,12 +47,9 @@ BenchRunResult RunBench(const Suite& suite, const BenchRunSpec& spec, Cluster* c
   const json hello = json::parse(shared);
   if (!hello.at("error").get<std::string>().empty())
     throw UserError(hello.at("error").get<std::string>());
+  if (!root) previous = hello.at("previous").get<std::vector<json>>();
   std::set<int> done;
-  std::vector<json> previous_records;
-  for (const auto& r : hello.at("previous")) {
-    done.insert(r.at("ordinal").get<int>());
-    previous_records.push_back(r);
-  }
+  for (const auto& r : previous) done.insert(r.at("ordinal").get<int>());
   std::vector<EpisodeJob> todo;
   for (const auto& j : jobs)
     if (!done.count(j.ordinal)) todo.push_back(j);
@@ -62,7 +59,7 @@ BenchRunResult RunBench(const Suite& suite, const BenchRunSpec& spec, Cluster* c
     if (static_cast<int>(i % static_cast<std::size_t>(cluster->size())) == cluster->rank())
       mine.push_back(todo[i]);
 
-  VideoPicker videos(suite, spec.videos, dir.string(), previous_records);
+  VideoPicker videos(suite, spec.videos, dir.string(), previous);
   BenchRunResult res;
   res.root = root;
   res.episodes = static_cast<int>(jobs.size());
