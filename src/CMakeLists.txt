@@ -27,6 +27,7 @@ omniumi_library(omniumi_control
 # stacks and the policy executor, MuJoCo- and GL-free like the libraries it composes.
 omniumi_library(omniumi_runtime
   SOURCES runtime/scheduler.cc runtime/sensing.cc runtime/arm_stack.cc runtime/chain_pose.cc
+          runtime/observer.cc
           runtime/gripper_stack.cc
           runtime/executor.cc runtime/control_log.cc runtime/replay.cc
   DEPS omniumi_core omniumi_hal omniumi_sensors omniumi_control

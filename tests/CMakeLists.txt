@@ -26,7 +26,7 @@ target_compile_definitions(control_test PRIVATE
 omniumi_test(hal_test SOURCES hal/clock_test.cc hal/replay_test.cc DEPS omniumi_hal LABEL unit)
 omniumi_test(runtime_test
              SOURCES runtime/scheduler_test.cc runtime/sensing_test.cc runtime/arm_stack_test.cc
-                     runtime/gripper_stack_test.cc runtime/executor_test.cc
+                     runtime/gripper_stack_test.cc runtime/executor_test.cc runtime/observer_test.cc
                      runtime/chain_pose_test.cc
              DEPS omniumi_runtime omniumi_urdfdom LABEL unit)
 target_include_directories(runtime_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

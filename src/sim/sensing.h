@@ -114,6 +114,8 @@ class SensingStack {
   }
   [[nodiscard]] const UnusableStreak& gripper_streak() const { return pipeline_->gripper_streak(); }
   [[nodiscard]] bool gripper_unusable() const { return gripper_streak().stop; }
+  // The robot's pipeline these transducers feed (what the observer reads).
+  [[nodiscard]] const runtime::SensingPipeline& pipeline() const { return *pipeline_; }
   // For reports and tests.
   [[nodiscard]] const SimForceTorqueSensor& ft() const { return *ft_; }
   [[nodiscard]] const SimTactileSensor& tactile(int pad) const {

@@ -297,7 +297,9 @@ Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const Run
   setup_s_ = Seconds(Clock::now() - wall0_);
   twin_->Run(task.settle_seconds_);
   task.Start(m, d);
-  T_base_start_ = *twin_->TcpPose();
+  observer_ = std::make_unique<runtime::Observer>(&sensing_->pipeline(), twin_->arm_stack(),
+                                                  twin_->gripper_stack());
+  T_base_start_ = observer_->Start();
   executor_->Start(T_base_start_);
   t0_ = d->time;
 
@@ -350,17 +352,10 @@ const TaskObservation& Episode::Observe() {
   const mjData* d = twin_->data();
   const auto t0 = Clock::now();
   const double img0 = image_seconds();
-  obs_.t = time();
   if (rig_) Paint(rig_.get(), &rig_drawn_);  // may draw a fisheye frame taken before
   const auto t1 = Clock::now();
   paint_s_ += Seconds(t1 - t0) - (image_seconds() - img0);
-  sensing_->Assemble(d->time, &obs_.frame);
-  for (int k = 0; k < sensors::kModalities; ++k)
-    if (obs_.frame.status[static_cast<std::size_t>(k)].faults & sensors::kFaultStale)
-      ++stale_observations_[static_cast<std::size_t>(k)];
-  obs_.T_start_tcp = T_base_start_.inverse() * *twin_->TcpPose();
-  obs_.gripper_width = twin_->gripper_state().width;
-  obs_.gripper_command = gripper_command_;
+  observer_->Observe(d->time, time(), gripper_command_, &obs_);
   obs_.fisheye = rig_ && wants_fisheye_ ? &rig_->fisheye() : nullptr;
   obs_.depth = rig_ && wants_depth_ ? &rig_->depth() : nullptr;
   const auto fresh = [&](const sim::CameraFrame* f, double max_age, long* stale) {
@@ -455,11 +450,12 @@ EpisodeResult Episode::Finish(const std::string& policy_error) {
   // tracking losses and hub bursts injected, when any were injected or flagged.
   {
     long stale = 0;
-    for (long c : stale_observations_) stale += c;
+    const auto& stale_observations = observer_->stale_observations();
+    for (long c : stale_observations) stale += c;
     if (link_faults_enabled_ || stale > 0) {
       for (int k = 0; k < sensors::kModalities; ++k)
         result.metrics[std::string("stale_observations_") + sensors::ModalityName(k)] =
-            static_cast<double>(stale_observations_[static_cast<std::size_t>(k)]);
+            static_cast<double>(stale_observations[static_cast<std::size_t>(k)]);
       result.metrics["tracker_losses"] = static_cast<double>(sensing_->tracker_losses());
       result.metrics["hub_bursts"] = static_cast<double>(sensing_->hub_bursts());
     }

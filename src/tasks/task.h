@@ -24,6 +24,7 @@
 #include "core/rng.h"
 #include "runtime/control_log.h"
 #include "runtime/executor.h"
+#include "runtime/observer.h"
 #include "sensors/depth_camera.h"
 #include "sensors/observation.h"
 #include "sim/camera_rig.h"
@@ -41,22 +42,16 @@ class VideoRecorder;
 
 namespace omniumi::tasks {
 
-struct TaskObservation {
-  double t = 0.0;                   // s since the episode started (after settling)
-  sensors::ObservationFrame frame;  // wrench (TCP frame), gripper (current, F_int, width), tactile
-  Eigen::Isometry3d T_start_tcp = Eigen::Isometry3d::Identity();   // TCP in the start frame (FK)
-  Eigen::Isometry3d T_base_start = Eigen::Isometry3d::Identity();  // start TCP in the robot base
-                                                                   // frame (the robot's own FK)
-  double gripper_width = 0.0;                                      // m, motor encoder
-  double gripper_command = 0.0;                                    // m, the width commanded now
-  const sim::CameraFrame* fisheye = nullptr;                       // when the policy wants images
+// The runtime's observation (frame, TCP, gripper: what a robot program assembles) and the
+// cameras' frames.
+struct TaskObservation : runtime::Observation {
+  const sim::CameraFrame* fisheye = nullptr;  // when the policy wants images
   const sim::CameraFrame* depth = nullptr;
   // The freshness check's flags of the camera frames (sensors::kFaultStale: no frame for 5 of the
   // camera's periods, e.g. dropped frames); 0 when fresh or not wanted.
   std::uint32_t fisheye_faults = 0, depth_faults = 0;
   sensors::PinholeIntrinsics depth_intrinsics;
   Eigen::Isometry3d T_tcp_depth = Eigen::Isometry3d::Identity();  // calibrated camera mount
-  double control_hz = 10.0;  // actions per second (one per control period)
 };
 
 struct ParamDoc {
@@ -293,7 +288,7 @@ class Episode {
   std::string model_name_;
   std::unique_ptr<runtime::TargetExecutor> executor_;  // actions -> the arm's virtual targets
   bool ft_faults_enabled_ = false, link_faults_enabled_ = false;
-  std::array<long, sensors::kModalities> stale_observations_{};
+  std::unique_ptr<runtime::Observer> observer_;  // the frame, TCP and gripper of obs_
   long stale_fisheye_ = 0, stale_depth_ = 0;
   double fisheye_max_age_ = 0.0, depth_max_age_ = 0.0;
   bool camera_faults_enabled_ = false;
