@@ -14,10 +14,8 @@ namespace {
 
 using ::testing::_;
 using testing::FakeFt;
-using ::testing::Invoke;
 using testing::MockArm;
 using ::testing::NiceMock;
-using ::testing::Return;
 
 const std::string kArmUrdf = std::string(OMNIUMI_SOURCE_DIR) + "/models/arm/fr3.urdf";
 
@@ -34,15 +32,7 @@ class Arm : public ::testing::Test {
     spec_.execution.hybrid.joint_damping = Eigen::VectorXd::Constant(7, 2.0);
     spec_.execution.cartesian.rot_stiffness = Eigen::Vector3d::Constant(50.0);
     spec_.tool.translation() = Eigen::Vector3d(0.0, 0.0, 0.1);
-    ON_CALL(arm_, dof()).WillByDefault(Return(7));
-    // The arm holds still at q (set by each test).
-    ON_CALL(arm_, Read(_, _)).WillByDefault(Invoke([this](double t, hal::ArmState* s) {
-      s->stamp = t;
-      s->q = q_;
-      s->qd.setZero(7);
-      s->tau_measured.setZero(7);
-      return hal::Status::Ok();
-    }));
+    testing::HoldAt(&arm_, &q_);  // the arm holds still at q_ (set by each test)
     q_ = home_;
   }
   control::RobotModel robot_;

@@ -63,4 +63,19 @@ class MockArm : public hal::Arm {
   MOCK_METHOD(hal::Status, Write, (double t, const hal::ArmCommand& command), (override));
 };
 
+// The arm at rest at *q (read anew each time, so a test can move it): what a held arm reports.
+inline void HoldAt(MockArm* arm, const Eigen::VectorXd* q) {
+  ON_CALL(*arm, dof()).WillByDefault(::testing::Invoke([q] {
+    return static_cast<int>(q->size());
+  }));
+  ON_CALL(*arm, Read(::testing::_, ::testing::_))
+      .WillByDefault(::testing::Invoke([q](double t, hal::ArmState* s) {
+        s->stamp = t;
+        s->q = *q;
+        s->qd.setZero(q->size());
+        s->tau_measured.setZero(q->size());
+        return hal::Status::Ok();
+      }));
+}
+
 }  // namespace omniumi::runtime::testing

@@ -12,10 +12,7 @@
 namespace omniumi::runtime {
 namespace {
 
-using ::testing::_;
-using ::testing::Invoke;
 using ::testing::NiceMock;
-using ::testing::Return;
 
 const std::string kArmUrdf = std::string(OMNIUMI_SOURCE_DIR) + "/models/arm/fr3.urdf";
 
@@ -31,14 +28,7 @@ class ObserverTest : public ::testing::Test {
     arm_spec_.execution.hybrid.rot_stiffness = Eigen::Vector3d::Constant(50.0);
     arm_spec_.execution.hybrid.joint_damping = Eigen::VectorXd::Constant(7, 2.0);
     arm_spec_.tool.translation() = Eigen::Vector3d(0.0, 0.0, 0.1);
-    ON_CALL(arm_, dof()).WillByDefault(Return(7));
-    ON_CALL(arm_, Read(_, _)).WillByDefault(Invoke([this](double t, hal::ArmState* s) {
-      s->stamp = t;
-      s->q = q_;
-      s->qd.setZero(7);
-      s->tau_measured.setZero(7);
-      return hal::Status::Ok();
-    }));
+    testing::HoldAt(&arm_, &q_);  // the arm holds still at q_ (set by each test)
     gripper_spec_.controller.kp = 0.05;
     gripper_spec_.width_open = 0.08;
     gripper_spec_.r_g = 0.0125;
