@@ -96,7 +96,7 @@ Status SimDepthCamera::Grab(double, hal::ImageView* depth) {
   v.znear = kZNear, v.zfar = kZFar;
   v.w = in.width, v.h = in.height;
   r_->UpdateScene(d_, /*headlight=*/true);
-  r_->Draw(v, in.height);
+  r_->DrawDepth(v, in.height);
   r_->Read(in.width, in.height, nullptr, raw_.ptr<float>());
   for (int r = 0; r < in.height; ++r) {
     const float* src = raw_.ptr<float>(in.height - 1 - r);

@@ -1,6 +1,7 @@
 #include "sim/renderer.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/rng.h"
 #include "core/status.h"
@@ -34,6 +35,7 @@ std::uint64_t ContextSignature(const mjModel* m, GlBackend backend, const Render
     mix(p, sizeof(float) * static_cast<std::size_t>(n));
   };
   const int head[] = {static_cast<int>(backend),
+                      s.Lean(),
                       s.shadows,
                       s.reflections,
                       s.multisamples,
@@ -86,6 +88,10 @@ Renderer::Renderer(const mjModel* m, GlBackend backend, const RenderSettings& se
   scn_.flags[mjRND_SHADOW] = settings.shadows ? 1 : 0;
   scn_.flags[mjRND_REFLECTION] = settings.reflections ? 1 : 0;
   scn_.stereo = mjSTEREO_NONE;
+  lean_ = settings.Lean();
+  bool skybox = false;
+  for (int i = 0; i < model_->ntex; ++i) skybox = skybox || model_->tex_type[i] == mjTEXTURE_SKYBOX;
+  unlit_depth_ = lean_ && !skybox;
 }
 
 Renderer::~Renderer() {
@@ -127,9 +133,103 @@ void Renderer::UpdateScene(mjData* d, bool headlight) {
       if (scn_.lights[i].headlight == 0) scn_.lights[n++] = scn_.lights[i];
     scn_.nlight = n;
   }
+  if (lean_) all_.assign(scn_.geoms, scn_.geoms + scn_.ngeom);
+}
+
+namespace {
+
+// A radius about pos that holds all of a model geom (false: not a primitive or mesh, or no
+// bound known). The sum of the three sizes bounds every primitive whatever the size convention.
+bool BoundingRadius(const mjvGeom& g, float* r) {
+  if (g.objtype != mjOBJ_GEOM) return false;
+  switch (g.type) {
+    case mjGEOM_SPHERE:
+    case mjGEOM_CAPSULE:
+    case mjGEOM_ELLIPSOID:
+    case mjGEOM_CYLINDER:
+    case mjGEOM_BOX:
+    case mjGEOM_MESH:
+      break;
+    default:
+      return false;
+  }
+  const float sum = std::fabs(g.size[0]) + std::fabs(g.size[1]) + std::fabs(g.size[2]);
+  if (g.type == mjGEOM_MESH && !(g.modelrbound > 0)) return false;
+  *r = std::max(sum, g.modelrbound);
+  return std::isfinite(*r);
+}
+
+// mjr_render's own test (render_gl3.c, MuJoCo 2.2.2) of a plane seen from behind, in its float
+// arithmetic: such planes, and geoms with alpha < 0.995, are drawn transparent (no depth write).
+float FacingPlane(const float* head, const mjvGeom& g) {
+  return (head[0] - g.pos[0]) * g.mat[2] + (head[1] - g.pos[1]) * g.mat[5] +
+         (head[2] - g.pos[2]) * g.mat[8];
+}
+
+}  // namespace
+
+bool Renderer::Select(const PinholeView& v, bool depth_only) {
+  const Eigen::Vector3d right_d = v.R_world_cam.col(0), down_d = v.R_world_cam.col(1),
+                        fwd_d = v.R_world_cam.col(2);
+  const Eigen::Vector3f right = right_d.cast<float>(), down = down_d.cast<float>(),
+                        fwd = fwd_d.cast<float>();
+  const float head[3] = {static_cast<float>(v.p_world[0]), static_cast<float>(v.p_world[1]),
+                         static_cast<float>(v.p_world[2])};
+  // The frustum's side planes through the eye: x >= u0 z, x <= u1 z, y >= v0 z, y <= v1 z.
+  const auto norm = [](double t) { return static_cast<float>(std::sqrt(1.0 + t * t)); };
+  const float u0 = static_cast<float>(v.u0), u1 = static_cast<float>(v.u1);
+  const float v0 = static_cast<float>(v.v0), v1 = static_cast<float>(v.v1);
+  const float nu0 = norm(v.u0), nu1 = norm(v.u1), nv0 = norm(v.v0), nv1 = norm(v.v1);
+  const float znear = static_cast<float>(v.znear), zfar = static_cast<float>(v.zfar);
+  const auto outside = [&](const mjvGeom& g) {
+    float r = 0;
+    if (!BoundingRadius(g, &r)) return false;
+    r = 1.01f * r + 1e-4f;  // float rounding of the frustum and the pose
+    const Eigen::Vector3f d(g.pos[0] - head[0], g.pos[1] - head[1], g.pos[2] - head[2]);
+    const float x = right.dot(d), y = down.dot(d), z = fwd.dot(d);
+    return z < znear - r || z > zfar + r || x - u0 * z < -r * nu0 || u1 * z - x < -r * nu1 ||
+           y - v0 * z < -r * nv0 || v1 * z - y < -r * nv1;
+  };
+  // Opaque planes go after the other opaque geoms; transparent geoms keep their places and
+  // order (mjr_render sorts them by distance itself), so none is culled or moved.
+  int n = 0;
+  const int total = static_cast<int>(all_.size());
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const mjvGeom& g : all_) {
+      const bool transparent = g.rgba[3] < 0.995;
+      const bool plane = g.type == mjGEOM_PLANE;
+      float facing = 1.0f;
+      if (plane) {
+        facing = FacingPlane(head, g);
+        // Near edge-on, mjr_render's call could go either way: leave it to the plain path.
+        if (std::fabs(facing) < 1e-5f && depth_only) return false;
+      }
+      const bool opaque_plane = plane && !transparent && facing > 1e-5f;
+      if ((pass == 1) != opaque_plane) continue;
+      if (depth_only && (transparent || (plane && facing < 0))) continue;
+      if (!transparent && !plane && outside(g)) continue;
+      scn_.geoms[n++] = g;
+    }
+  }
+  scn_.ngeom = n;
+  skipped_ += total - n;
+  return true;
 }
 
 void Renderer::Draw(const PinholeView& v, int frame_height) {
+  if (lean_) (void)Select(v, /*depth_only=*/false);
+  Render(v, frame_height);
+}
+
+void Renderer::DrawDepth(const PinholeView& v, int frame_height) {
+  if (!unlit_depth_ || !Select(v, /*depth_only=*/true)) return Draw(v, frame_height);
+  scn_.flags[mjRND_SEGMENT] = 1;
+  Render(v, frame_height);
+  scn_.flags[mjRND_SEGMENT] = 0;
+}
+
+void Renderer::Render(const PinholeView& v, int frame_height) {
+  drawn_ += scn_.ngeom;
   const Eigen::Vector3d fwd = v.R_world_cam.col(2), up = -v.R_world_cam.col(1);
   for (auto& c : scn_.camera) {
     for (int i = 0; i < 3; ++i) {
@@ -158,6 +258,8 @@ void Renderer::DrawMujocoCamera(mjData* d, int camera_id, int width, int height)
     mjv_defaultFreeCamera(model_.get(), &cam);
   }
   mjv_updateScene(model_.get(), d, &opt_, nullptr, &cam, mjCAT_ALL, &scn_);
+  if (lean_) all_.assign(scn_.geoms, scn_.geoms + scn_.ngeom);
+  drawn_ += scn_.ngeom;
   mjr_render(mjrRect{0, 0, width, height}, &scn_, &con_);
 }
 

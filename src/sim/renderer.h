@@ -21,6 +21,14 @@ struct RenderSettings {
   bool shadows = false;
   bool reflections = false;
   int multisamples = 0;
+  // Leave out the work that cannot change a pixel: opaque geoms wholly outside a view (a
+  // conservative bounding-sphere test against its frustum), opaque planes drawn after the other
+  // opaque geoms (so the depth test rejects the floor under the table before shading it), and
+  // depth views drawn unlit and untextured without the transparent geoms, which never write
+  // depth. The pixels are those of the plain path, bit for bit (tests/sim/camera_test.cc). Not
+  // applied with shadows or reflections, where geoms outside a view shade or mirror into it.
+  bool lean = true;
+  [[nodiscard]] bool Lean() const { return lean && !shadows && !reflections; }
   // "fast" (the default: benchmarks, policies) or "quality" (figures); else core::UserError.
   static RenderSettings Preset(const std::string& name);
 };
@@ -69,6 +77,8 @@ class Renderer final : public TextureSink {
   void UpdateScene(mjData* d, bool headlight);
   // Draws a view of the scene last updated.
   void Draw(const PinholeView& view, int frame_height);
+  // Draws a view whose colour is not read: the depth buffer holds what Draw leaves there.
+  void DrawDepth(const PinholeView& view, int frame_height);
   // Draws through a MuJoCo camera (fixed camera id, or -1 for the model's free camera) into the
   // w x h rectangle at the buffer's origin; geometry from d.
   void DrawMujocoCamera(mjData* d, int camera_id, int width, int height);
@@ -86,8 +96,20 @@ class Renderer final : public TextureSink {
   // painted); the GL context and mjr context stay. Requires Serves(m, ...).
   void Rebind(const mjModel* m);
 
+  // Geoms the lean settings left out of views, and geoms drawn, so far.
+  [[nodiscard]] long geoms_skipped() const { return skipped_; }
+  [[nodiscard]] long geoms_drawn() const { return drawn_; }
+
  private:
   void Begin();
+  // Fills the scene's geoms for one view from all_ (lean settings only); false when a depth-only
+  // view cannot tell which geoms write depth (a plane seen edge-on): draw it the plain way.
+  bool Select(const PinholeView& view, bool depth_only);
+  void Render(const PinholeView& view, int frame_height);
+  bool lean_ = false;
+  bool unlit_depth_ = false;  // lean, and no skybox (which the unlit path leaves out)
+  std::vector<mjvGeom> all_;  // the scene's geoms as last updated (lean settings only)
+  long skipped_ = 0, drawn_ = 0;
   std::uint64_t signature_ = 0;
   ModelPtr model_;
   RenderSettings settings_;

@@ -390,5 +390,61 @@ TEST_F(RendererPoolTest, AKeptRendererDrawsWhatANewOneDoes) {
   EXPECT_NE(other.first, fresh.first) << "the randomisation should show";
 }
 
+// The lean settings (culling, opaque planes last, unlit depth) leave every pixel of both cameras
+// as the plain path draws it, on each task scene with the arm and the objects moving, while
+// leaving geoms out of views.
+class LeanRenderingTest : public testing::MujocoTest,
+                          public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(LeanRenderingTest, DrawsThePlainPixelsWithFewerGeoms) {
+  const SceneConfig cfg = ResolveScene(GetParam());
+  const SensorProfile profile = LoadSensorProfile(DefaultSensorProfilePath());
+  struct Side {
+    std::unique_ptr<Twin> twin;
+    std::unique_ptr<CameraRig> rig;
+  };
+  const auto make = [&](bool lean) {
+    Side s;
+    s.twin = std::make_unique<Twin>(cfg, Twin::Options::WithSeed(3));
+    mjData* d = s.twin->data();
+    for (int i = 0; i < s.twin->model()->nv; ++i) d->qvel[i] = 0.6 * ((i % 3) - 1.0);
+    CameraRig::Spec spec;
+    spec.fisheye_profile = profile.fisheye;
+    spec.depth_profile = profile.depth;
+    spec.settings.lean = lean;
+    spec.render_every_frame = true;
+    s.rig = std::make_unique<CameraRig>(s.twin->model(), d, &s.twin->loop(), spec, cfg.mjcf_path);
+    return s;
+  };
+  Side plain = make(false), lean = make(true);
+  long fisheye_seen = 0, depth_seen = 0;
+  for (int tick = 0; tick < 1500; ++tick) {
+    plain.twin->Run(0.001);
+    lean.twin->Run(0.001);
+    ASSERT_EQ(lean.rig->fisheye().count, plain.rig->fisheye().count);
+    ASSERT_EQ(lean.rig->depth().count, plain.rig->depth().count);
+    if (lean.rig->fisheye().count > fisheye_seen) {
+      fisheye_seen = lean.rig->fisheye().count;
+      ASSERT_EQ(lean.rig->fisheye().rgb(), plain.rig->fisheye().rgb())
+          << GetParam() << ": fisheye frame " << fisheye_seen;
+    }
+    if (lean.rig->depth().count > depth_seen) {
+      depth_seen = lean.rig->depth().count;
+      ASSERT_EQ(lean.rig->depth().depth(), plain.rig->depth().depth())
+          << GetParam() << ": depth frame " << depth_seen;
+    }
+  }
+  EXPECT_GE(fisheye_seen, 40);
+  EXPECT_GE(depth_seen, 40);
+  EXPECT_EQ(plain.rig->renderer().geoms_skipped(), 0);
+  EXPECT_GT(lean.rig->renderer().geoms_skipped(), 0) << "the views should leave geoms out";
+  EXPECT_LT(lean.rig->renderer().geoms_drawn(), plain.rig->renderer().geoms_drawn());
+}
+
+INSTANTIATE_TEST_SUITE_P(TaskScenes, LeanRenderingTest,
+                         ::testing::Values("bottle_pick_place", "whiteboard_erase",
+                                           "nested_cup_release", "handheld_block",
+                                           "whiteboard_erase_handheld"));
+
 }  // namespace
 }  // namespace omniumi::sim
