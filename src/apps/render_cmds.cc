@@ -167,6 +167,12 @@ int CmdPerfRender(const PerfRenderArgs& a) {
   sim::SimFisheyeCamera fisheye(&renderer, d, "fisheye_mount", profile.fisheye, cfg.mjcf_path);
   sim::DepthProfile depth_profile = profile.depth;
   sim::SimDepthCamera depth(&renderer, d, "depth_mount", depth_profile, 0, 0, cfg.mjcf_path);
+  // The same cameras on the plain path (every geom in every view, lit), and the raw baseline.
+  sim::RenderSettings plain_settings = settings;
+  plain_settings.lean = false;
+  sim::Renderer plain(twin.model(), backend, plain_settings);
+  sim::SimFisheyeCamera plain_fisheye(&plain, d, "fisheye_mount", profile.fisheye, cfg.mjcf_path);
+  sim::SimDepthCamera plain_depth(&plain, d, "depth_mount", depth_profile, 0, 0, cfg.mjcf_path);
   const sensors::ElasticMarkerModel gel{sensors::ElasticMarkerModel::Spec{}};
   sim::SimTactileSensor pad(twin.model(), d, "pad_left_geom", "pad_left", gel, cfg.mjcf_path);
   std::vector<unsigned char> rgb(static_cast<size_t>(w * h * 3));
@@ -176,18 +182,18 @@ int CmdPerfRender(const PerfRenderArgs& a) {
   cv::Mat tactile;
   sensors::MarkerField dm;
 
-  // Raw baseline: one pinhole view of the same output size through the same renderer.
+  // Raw baseline: one plain pinhole view of the same output size (MuJoCo's mjr_render as is).
   sim::PinholeView raw;
   sim::OpenCvCameraPose(d, mj_name2id(twin.model(), mjOBJ_CAMERA, "fisheye_mount"),
                         &raw.R_world_cam, &raw.p_world);
   raw.w = w, raw.h = h;
   raw.u1 = static_cast<double>(w) / h;
   raw.u0 = -raw.u1;
-  renderer.CheckFits(w, h, "raw pinhole");
+  plain.CheckFits(w, h, "raw pinhole");
   const auto raw_frame = [&] {
-    renderer.UpdateScene(d, true);
-    renderer.Draw(raw, h);
-    renderer.Read(w, h, rgb.data(), nullptr);
+    plain.UpdateScene(d, true);
+    plain.Draw(raw, h);
+    plain.Read(w, h, rgb.data(), nullptr);
   };
   const auto time_fps = [&](const char* name, const std::function<void()>& frame) {
     for (int i = 0; i < 5; ++i) frame();  // warm-up (shader compilation, caches)
@@ -195,12 +201,16 @@ int CmdPerfRender(const PerfRenderArgs& a) {
     for (int i = 0; i < a.frames; ++i) frame();
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double fps = a.frames / s;
-    std::fprintf(stderr, "perf render: %-10s %8.1f fps (%d frames)\n", name, fps, a.frames);
+    std::fprintf(stderr, "perf render: %-16s %8.1f fps (%d frames)\n", name, fps, a.frames);
     return fps;
   };
   const double raw_fps = time_fps("raw", raw_frame);
   const double fish_fps = time_fps("fisheye", [&] { (void)fisheye.Grab(d->time, &rgb_view); });
   const double depth_fps = time_fps("depth", [&] { (void)depth.Grab(d->time, &depth_view); });
+  const double plain_fish_fps =
+      time_fps("fisheye (plain)", [&] { (void)plain_fisheye.Grab(d->time, &rgb_view); });
+  const double plain_depth_fps =
+      time_fps("depth (plain)", [&] { (void)plain_depth.Grab(d->time, &depth_view); });
   const double tactile_fps = time_fps("tactile", [&] {
     (void)pad.Read(d->time, dm.data());
     sensors::RenderTactileImage(gel, dm, pad.depth(), sensors::TactileImageSpec{}, &tactile);
@@ -213,20 +223,25 @@ int CmdPerfRender(const PerfRenderArgs& a) {
   j["width"] = w;
   j["height"] = h;
   j["frames"] = a.frames;
+  j["lean"] = settings.Lean();
   j["fisheye"] = {{"fps", fish_fps},
+                  {"plain_fps", plain_fish_fps},
                   {"faces", fisheye.remap().faces.size()},
                   {"atlas", {fisheye.remap().atlas_width, fisheye.remap().atlas_height}}};
-  j["depth"] = {{"fps", depth_fps}, {"width", depth.width()}, {"height", depth.height()}};
+  j["depth"] = {{"fps", depth_fps},
+                {"plain_fps", plain_depth_fps},
+                {"width", depth.width()},
+                {"height", depth.height()}};
   j["tactile"] = {{"fps", tactile_fps}, {"width", tactile.cols}, {"height", tactile.rows}};
   j["raw_pinhole"] = {{"fps", raw_fps}};
   j["fisheye_cost_ratio"] = raw_fps / fish_fps;
   const std::string text = j.dump(2) + "\n";
   if (!a.json.empty()) WriteFileAtomically("--json", a.json, text);
   std::printf(
-      "render %d x %d (%s, %s): fisheye %.1f fps, depth %.1f fps (%d x %d), tactile %.1f fps, raw "
-      "pinhole %.1f fps; fisheye costs %.2fx a raw render\n",
-      w, h, sim::GlBackendName(backend), a.quality.c_str(), fish_fps, depth_fps, depth.width(),
-      depth.height(), tactile_fps, raw_fps, raw_fps / fish_fps);
+      "render %d x %d (%s, %s): fisheye %.1f fps (plain %.1f), depth %.1f fps (plain %.1f; %d x "
+      "%d), tactile %.1f fps, raw pinhole %.1f fps; fisheye costs %.2fx a raw render\n",
+      w, h, sim::GlBackendName(backend), a.quality.c_str(), fish_fps, plain_fish_fps, depth_fps,
+      plain_depth_fps, depth.width(), depth.height(), tactile_fps, raw_fps, raw_fps / fish_fps);
   if (!a.json.empty()) std::printf("written: %s\n", a.json.c_str());
   return 0;
 }

@@ -128,6 +128,7 @@ int CmdPerfEpisode(const PerfEpisodeArgs& a) {
   tasks::RunOptions opt;
   opt.gl = sim::ParseGlBackend(a.gl);
   opt.render_every_frame = a.every_frame;
+  opt.plain_rendering = a.plain_rendering;
   static const char* kStages[] = {"physics", "sensing", "control", "rendering", "image_noise",
                                   "monitor", "policy",  "setup",   "video",     "other"};
   std::printf("%-18s %-20s %6s %7s %7s %6s |", "task", "policy", "sim s", "wall s", "bare s",
@@ -140,7 +141,8 @@ int CmdPerfEpisode(const PerfEpisodeArgs& a) {
                  policy_name.c_str(), static_cast<unsigned long long>(a.seed));
     auto task = tasks::MakeTask(task_name);
     auto policy = tasks::MakeReferencePolicy(policy_name);
-    const tasks::EpisodePerf p = tasks::MeasureEpisode(*task, *policy, a.seed, opt, a.read_images);
+    const tasks::EpisodePerf p =
+        tasks::MeasureEpisode(*task, *policy, a.seed, opt, a.read_images, a.warm);
     const tasks::EpisodeStages& s = p.stages;
     const std::map<std::string, double> by = {{"physics", s.physics},
                                               {"sensing", s.sensing},
@@ -178,6 +180,8 @@ int CmdPerfEpisode(const PerfEpisodeArgs& a) {
     const nlohmann::json out = {{"build", VersionString()},
                                 {"render_every_frame", a.every_frame},
                                 {"read_images", a.read_images},
+                                {"plain_rendering", a.plain_rendering},
+                                {"warm", a.warm},
                                 {"gl", a.gl},
                                 {"episodes", rows}};
     WriteFileAtomically("--json", a.json, out.dump(2) + "\n");
@@ -201,6 +205,12 @@ void RegisterPerfEpisodeCommand(CLI::App* app, Commands* commands) {
   perf_episode->add_flag("--read-images", pe->read_images,
                          "The policy also reads fisheye and depth every control period, as a "
                          "learned policy with both images does");
+  perf_episode->add_flag("--plain-rendering", pe->plain_rendering,
+                         "Draw every geom in every camera view, lit: the same pixels without the "
+                         "lean render path, to compare");
+  perf_episode->add_flag("--warm", pe->warm,
+                         "Time the episode as a benchmark worker runs it: after the recording run, "
+                         "sharing its renderer (default: first in the process, as a lone run)");
   commands->emplace_back(perf_episode, [pe] { return CmdPerfEpisode(*pe); });
 }
 

@@ -20,8 +20,10 @@ int CmdRunTask(const TaskRunArgs& a);
 struct PerfEpisodeArgs {
   std::string task, policy, json, gl = "osmesa";  // task/policy "": every task, every reference
   std::uint64_t seed = 3;
-  bool every_frame = false;  // render every camera frame at its tick (the old way), to compare
-  bool read_images = false;  // the policy also reads fisheye and depth every control period
+  bool every_frame = false;      // render every camera frame at its tick (the old way), to compare
+  bool read_images = false;      // the policy also reads fisheye and depth every control period
+  bool plain_rendering = false;  // draw every geom in every view, lit (before the lean path)
+  bool warm = false;  // time the episode as a benchmark worker runs it (after one, pool shared)
 };
 int CmdPerfEpisode(const PerfEpisodeArgs& a);
 // Lines for `omniumi list`.

@@ -45,19 +45,22 @@ class ImageReader final : public Policy {
 }  // namespace
 
 EpisodePerf MeasureEpisode(Task& task, Policy& inner, std::uint64_t seed, const RunOptions& options,
-                           bool reads_images) {
+                           bool reads_images, bool warm) {
   ImageReader reader(inner);
   Policy& policy = reads_images ? static_cast<Policy&>(reader) : inner;
   EpisodePerf perf;
+  sim::RendererPool pool;
   RunOptions timed = options;
   timed.stages = &perf.stages;
   timed.before_physics_step = nullptr;
-  perf.result = task.Run(policy, seed, timed);
+  if (warm && timed.renderers == nullptr) timed.renderers = &pool;
 
-  // The same episode again, recording what each mj_step started from (not timed).
+  // The same episode again, recording what each mj_step started from (not timed): after the
+  // timed run when cold, before it when warm.
   std::vector<sim::PhysicsState> states;
   sim::ModelPtr model;
   RunOptions rec = options;
+  rec.renderers = timed.renderers;
   rec.stages = nullptr;
   rec.film_cameras.clear();
   rec.video.clear();
@@ -65,7 +68,9 @@ EpisodePerf MeasureEpisode(Task& task, Policy& inner, std::uint64_t seed, const 
     if (!model) model = sim::CopyModel(*m);
     states.push_back(sim::PhysicsState::Take(m, d));
   };
+  if (!warm) perf.result = task.Run(policy, seed, timed);
   task.Run(policy, seed, rec);
+  if (warm) perf.result = task.Run(policy, seed, timed);
   perf.ticks = static_cast<long>(states.size());
   if (!model) return perf;
 

@@ -3,7 +3,10 @@
 // episode, and where the wall time went. The episode runs twice with the same seed (it is
 // deterministic): once timed, once recording the state and controls of every physics tick; the
 // recorded states are then stepped one tick each through raw mj_step on a copy of the episode's
-// model, and only the mj_step calls are timed.
+// model, and only the mj_step calls are timed. Cold (the default), the timed run comes first in
+// the process and makes its own renderer, as a lone `omniumi run` does; warm, the recording run
+// goes first and both share a renderer pool, so the timed run is a benchmark worker's steady
+// state (the process's one-off OSMesa/LLVM start-up and the renderer's context paid already).
 
 #include <cstdint>
 
@@ -26,6 +29,7 @@ struct EpisodePerf {
 // and depth images of every control period (its chunks' every step), as a learned policy with
 // both images in its observation does.
 EpisodePerf MeasureEpisode(Task& task, Policy& policy, std::uint64_t seed,
-                           const RunOptions& options = {}, bool reads_images = false);
+                           const RunOptions& options = {}, bool reads_images = false,
+                           bool warm = false);
 
 }  // namespace omniumi::tasks

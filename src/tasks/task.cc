@@ -228,6 +228,7 @@ Episode::Episode(Task& task, std::uint64_t seed, const Policy& policy, const Run
     cs.depth_profile = profile.depth;
     cs.seed = seed;
     cs.render_every_frame = options.render_every_frame;
+    cs.settings.lean = !options.plain_rendering;
     cs.renderers = options.renderers;
     rig_ = std::make_unique<sim::CameraRig>(m, d, &twin_->loop(), cs, cfg.mjcf_path);
     // The freshness check of the frames: 5 of the camera's periods, as the hub's (no latency).

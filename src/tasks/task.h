@@ -167,6 +167,9 @@ struct RunOptions {
   // Render every camera frame at its tick, read or not (the reference lazy rendering is compared
   // to; slower).
   bool render_every_frame = false;
+  // Draw every geom in every camera view, lit (the render path before RenderSettings::lean; the
+  // same pixels, slower), to measure what the lean path saves.
+  bool plain_rendering = false;
   // Perturbed execution (recording with DART noise): the executed action is the policy's plus
   // this noise, on_step still sees the policy's. Off by default.
   ActionNoiseConfig action_noise;

@@ -137,6 +137,9 @@ TEST_F(RenderCli, PerfRenderReportsEveryCameraAndTheRawBaseline) {
     ASSERT_TRUE(j.contains(cam)) << cam;
     EXPECT_GT(j[cam]["fps"].get<double>(), 0.0) << cam;
   }
+  for (const char* cam : {"fisheye", "depth"})
+    EXPECT_GT(j[cam]["plain_fps"].get<double>(), 0.0) << cam << " on the plain path";
+  EXPECT_EQ(j["lean"], true);
   EXPECT_EQ(j["width"], 224);
   EXPECT_EQ(j["height"], 224);
   EXPECT_NEAR(j["fisheye_cost_ratio"].get<double>(),

@@ -44,7 +44,8 @@ TEST(TaskCli, WritesTheEpisodeJson) {
   fs::remove(out);
 }
 
-// perf episode: the JSON contract; frames rendered only when read unless asked for every frame.
+// perf episode: the JSON contract; frames rendered only when read unless asked for every frame;
+// warm and on the plain render path, the same episode.
 TEST(TaskCli, PerfEpisodeTimesStagesAgainstTheBarePhysics) {
   const std::string out = ::testing::TempDir() + "/perf_" + std::to_string(::getpid()) + ".json";
   for (const bool every : {false, true}) {
@@ -82,6 +83,24 @@ TEST(TaskCli, PerfEpisodeTimesStagesAgainstTheBarePhysics) {
       EXPECT_LT(rendered, 5);
     }
   }
+  const auto episode = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = {
+        "perf",   "episode", "--task", "bottle_pick_place", "--policy", "ref-no-grasp-force",
+        "--json", out};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const Result r = Cli(args);
+    EXPECT_EQ(r.code, 0) << r.err;
+    std::ifstream in(out);
+    return nlohmann::json::parse(in);
+  };
+  const auto cold = episode({});
+  const auto warm = episode({"--warm", "--plain-rendering"});
+  EXPECT_EQ(cold["warm"], false);
+  EXPECT_EQ(cold["plain_rendering"], false);
+  EXPECT_EQ(warm["warm"], true);
+  EXPECT_EQ(warm["plain_rendering"], true);
+  for (const char* k : {"success", "sim_seconds", "ticks", "frames_taken", "frames_rendered"})
+    EXPECT_EQ(warm["episodes"][0][k], cold["episodes"][0][k]) << k;
   fs::remove(out);
   ExpectUserError(Cli({"perf", "episode", "--policy", "ref-grasp-force"}), "--task");
   ExpectUserError(Cli({"perf", "episode", "--task", "juggle"}), "juggle");
