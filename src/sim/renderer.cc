@@ -91,7 +91,9 @@ Renderer::Renderer(const mjModel* m, GlBackend backend, const RenderSettings& se
   lean_ = settings.Lean();
   bool skybox = false;
   for (int i = 0; i < model_->ntex; ++i) skybox = skybox || model_->tex_type[i] == mjTEXTURE_SKYBOX;
-  unlit_depth_ = lean_ && !skybox;
+  // Multisampled, the segmentation pass (which turns multisampling off) would rasterise depth at
+  // the pixel centres only.
+  unlit_depth_ = lean_ && !skybox && settings.multisamples == 0;
 }
 
 Renderer::~Renderer() {

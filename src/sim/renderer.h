@@ -107,7 +107,7 @@ class Renderer final : public TextureSink {
   bool Select(const PinholeView& view, bool depth_only);
   void Render(const PinholeView& view, int frame_height);
   bool lean_ = false;
-  bool unlit_depth_ = false;  // lean, and no skybox (which the unlit path leaves out)
+  bool unlit_depth_ = false;  // lean, no skybox (the unlit path leaves it out), no multisampling
   std::vector<mjvGeom> all_;  // the scene's geoms as last updated (lean settings only)
   long skipped_ = 0, drawn_ = 0;
   std::uint64_t signature_ = 0;

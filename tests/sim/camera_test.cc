@@ -392,12 +392,9 @@ TEST_F(RendererPoolTest, AKeptRendererDrawsWhatANewOneDoes) {
 
 // The lean settings (culling, opaque planes last, unlit depth) leave every pixel of both cameras
 // as the plain path draws it, on each task scene with the arm and the objects moving, while
-// leaving geoms out of views.
-class LeanRenderingTest : public testing::MujocoTest,
-                          public ::testing::WithParamInterface<const char*> {};
-
-TEST_P(LeanRenderingTest, DrawsThePlainPixelsWithFewerGeoms) {
-  const SceneConfig cfg = ResolveScene(GetParam());
+// leaving geoms out of views; multisampled too.
+void ExpectLeanDrawsThePlainPixels(const std::string& scene, int multisamples) {
+  const SceneConfig cfg = ResolveScene(scene);
   const SensorProfile profile = LoadSensorProfile(DefaultSensorProfilePath());
   struct Side {
     std::unique_ptr<Twin> twin;
@@ -412,6 +409,7 @@ TEST_P(LeanRenderingTest, DrawsThePlainPixelsWithFewerGeoms) {
     spec.fisheye_profile = profile.fisheye;
     spec.depth_profile = profile.depth;
     spec.settings.lean = lean;
+    spec.settings.multisamples = multisamples;
     spec.render_every_frame = true;
     s.rig = std::make_unique<CameraRig>(s.twin->model(), d, &s.twin->loop(), spec, cfg.mjcf_path);
     return s;
@@ -426,12 +424,12 @@ TEST_P(LeanRenderingTest, DrawsThePlainPixelsWithFewerGeoms) {
     if (lean.rig->fisheye().count > fisheye_seen) {
       fisheye_seen = lean.rig->fisheye().count;
       ASSERT_EQ(lean.rig->fisheye().rgb(), plain.rig->fisheye().rgb())
-          << GetParam() << ": fisheye frame " << fisheye_seen;
+          << scene << ": fisheye frame " << fisheye_seen;
     }
     if (lean.rig->depth().count > depth_seen) {
       depth_seen = lean.rig->depth().count;
       ASSERT_EQ(lean.rig->depth().depth(), plain.rig->depth().depth())
-          << GetParam() << ": depth frame " << depth_seen;
+          << scene << ": depth frame " << depth_seen;
     }
   }
   EXPECT_GE(fisheye_seen, 40);
@@ -439,6 +437,19 @@ TEST_P(LeanRenderingTest, DrawsThePlainPixelsWithFewerGeoms) {
   EXPECT_EQ(plain.rig->renderer().geoms_skipped(), 0);
   EXPECT_GT(lean.rig->renderer().geoms_skipped(), 0) << "the views should leave geoms out";
   EXPECT_LT(lean.rig->renderer().geoms_drawn(), plain.rig->renderer().geoms_drawn());
+}
+
+class LeanRenderingTest : public testing::MujocoTest,
+                          public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(LeanRenderingTest, DrawsThePlainPixelsWithFewerGeoms) {
+  ExpectLeanDrawsThePlainPixels(GetParam(), 0);
+}
+
+class LeanRenderingMultisampledTest : public testing::MujocoTest {};
+
+TEST_F(LeanRenderingMultisampledTest, DrawsThePlainPixels) {
+  ExpectLeanDrawsThePlainPixels("bottle_pick_place", 4);
 }
 
 INSTANTIATE_TEST_SUITE_P(TaskScenes, LeanRenderingTest,
