@@ -218,6 +218,13 @@ add_test(NAME bench.check_constants
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/check_constants_test.py)
 set_tests_properties(bench.check_constants PROPERTIES LABELS integration
   PASS_REGULAR_EXPRESSION "check_constants test: 5/5 cases hold")
+# scripts/perf_table.py (what scripts/bench --perf-only prints) on real perf episode runs of one
+# short episode, six ways.
+add_test(NAME bench.perf_table
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/perf_table_test.py
+          $<TARGET_FILE:omniumi>)
+set_tests_properties(bench.perf_table PROPERTIES LABELS integration
+  PASS_REGULAR_EXPRESSION "perf_table test: 3/3 cases hold")
 
 # report.html in headless Chromium (Debian's chromium + chromium-driver + python3-selenium):
 # renders without console errors, holds summary.json's numbers, a failure video plays. The
