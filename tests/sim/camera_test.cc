@@ -278,28 +278,34 @@ TEST_F(CameraRigTest, RendersAtTheCameraRatesNotPerPhysicsStep) {
   EXPECT_NEAR(rig.fisheye().stamp, 29.0 / 30.0, 1e-3);
 }
 
+// A scene's twin set moving (every joint at +-speed or still, by index) with both cameras on it.
+struct MovingRig {
+  std::unique_ptr<Twin> twin;
+  std::unique_ptr<CameraRig> rig;
+};
+MovingRig MakeMovingRig(const SceneConfig& cfg, double speed, CameraRig::Spec spec) {
+  MovingRig s;
+  s.twin = std::make_unique<Twin>(cfg, Twin::Options::WithSeed(3));
+  mjData* d = s.twin->data();
+  for (int i = 0; i < s.twin->model()->nv; ++i) d->qvel[i] = speed * ((i % 3) - 1.0);
+  const SensorProfile profile = LoadSensorProfile(DefaultSensorProfilePath());
+  spec.fisheye_profile = profile.fisheye;
+  spec.depth_profile = profile.depth;
+  s.rig = std::make_unique<CameraRig>(s.twin->model(), d, &s.twin->loop(), spec, cfg.mjcf_path);
+  return s;
+}
+
 // Frames rendered when read equal frames rendered at their ticks, bit for bit, on both cameras:
 // the whiteboard scene moving, its ink texture repainted while frames are pending, pixels read
 // at a few ticks only.
 TEST_F(CameraRigTest, FramesRenderedWhenReadEqualThoseRenderedAtTheirTicks) {
   const SceneConfig cfg = ResolveScene("whiteboard_erase");
-  const SensorProfile profile = LoadSensorProfile(DefaultSensorProfilePath());
-  struct Side {
-    std::unique_ptr<Twin> twin;
-    std::unique_ptr<CameraRig> rig;
-  };
+  using Side = MovingRig;
   const auto make = [&](bool eager) {
-    Side s;
-    s.twin = std::make_unique<Twin>(cfg, Twin::Options::WithSeed(3));
-    mjData* d = s.twin->data();
-    for (int i = 0; i < s.twin->model()->nv; ++i) d->qvel[i] = 0.3 * ((i % 3) - 1.0);
     CameraRig::Spec spec;
-    spec.fisheye_profile = profile.fisheye;
-    spec.depth_profile = profile.depth;
     spec.seed = 3;
     spec.render_every_frame = eager;
-    s.rig = std::make_unique<CameraRig>(s.twin->model(), d, &s.twin->loop(), spec, cfg.mjcf_path);
-    return s;
+    return MakeMovingRig(cfg, 0.3, spec);
   };
   Side eager = make(true), lazy = make(false);
   const int tex = mj_name2id(eager.twin->model(), mjOBJ_TEXTURE, "ink");
@@ -395,26 +401,14 @@ TEST_F(RendererPoolTest, AKeptRendererDrawsWhatANewOneDoes) {
 // leaving geoms out of views; multisampled too.
 void ExpectLeanDrawsThePlainPixels(const std::string& scene, int multisamples) {
   const SceneConfig cfg = ResolveScene(scene);
-  const SensorProfile profile = LoadSensorProfile(DefaultSensorProfilePath());
-  struct Side {
-    std::unique_ptr<Twin> twin;
-    std::unique_ptr<CameraRig> rig;
-  };
   const auto make = [&](bool lean) {
-    Side s;
-    s.twin = std::make_unique<Twin>(cfg, Twin::Options::WithSeed(3));
-    mjData* d = s.twin->data();
-    for (int i = 0; i < s.twin->model()->nv; ++i) d->qvel[i] = 0.6 * ((i % 3) - 1.0);
     CameraRig::Spec spec;
-    spec.fisheye_profile = profile.fisheye;
-    spec.depth_profile = profile.depth;
     spec.settings.lean = lean;
     spec.settings.multisamples = multisamples;
     spec.render_every_frame = true;
-    s.rig = std::make_unique<CameraRig>(s.twin->model(), d, &s.twin->loop(), spec, cfg.mjcf_path);
-    return s;
+    return MakeMovingRig(cfg, 0.6, spec);
   };
-  Side plain = make(false), lean = make(true);
+  MovingRig plain = make(false), lean = make(true);
   long fisheye_seen = 0, depth_seen = 0;
   for (int tick = 0; tick < 1500; ++tick) {
     plain.twin->Run(0.001);
