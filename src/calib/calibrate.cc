@@ -412,7 +412,7 @@ CalibSpec SpecFromNode(const YAML::Node& node, const std::string& where) {
   for (const auto& kv : params) {
     const std::string name = sim::Utf8Scalar(kv.first, where + ": params");
     const sim::TwinParamInfo& info = sim::TwinParam(name, where + ": params");
-    if (name == "gripper.load_friction" || name == "tactile.marker_quantization_m")
+    if (!info.fittable)
       root.Fail("params." + name,
                 "is not fitted by calibrate yet (no protocol separates it); set it in a gains "
                 "file's twin: section");

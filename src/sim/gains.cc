@@ -105,6 +105,13 @@ void Lines(std::ostringstream& o, const std::string& section, const Gains& g) {
     if (f.member != nullptr && f.section == section) Line(o, f.key, g.*f.member);
 }
 
+// Whether any scalar gain of the section is set.
+bool AnyScalarIn(const std::string& section, const Gains& g) {
+  for (const auto& f : kScalarGains)
+    if (f.member != nullptr && f.section == section && (g.*f.member).has_value()) return true;
+  return false;
+}
+
 void List(std::ostringstream& o, const char* key, const std::vector<double>& v) {
   if (v.empty()) return;
   o << "  " << key << ": [";
@@ -132,20 +139,20 @@ std::string GainsToYaml(const Gains& g, const std::string& comment) {
   o.precision(10);
   std::istringstream lines(comment);
   for (std::string l; std::getline(lines, l);) o << "# " << l << "\n";
-  if (g.k_min || g.k_max || g.f_scale || g.shape) {
+  if (AnyScalarIn("virtual_target", g) || g.shape) {
     o << "virtual_target:\n";
     Lines(o, "virtual_target", g);
     if (g.shape)
       o << "  shape: " << (*g.shape == StiffnessSchedule::Shape::kLinear ? "linear" : "exponential")
         << "\n";
   }
-  if (g.damping_ratio || !g.joint_stiffness.empty() || !g.joint_damping.empty()) {
+  if (AnyScalarIn("hybrid", g) || !g.joint_stiffness.empty() || !g.joint_damping.empty()) {
     o << "hybrid:\n";
     Lines(o, "hybrid", g);
     List(o, "joint_stiffness", g.joint_stiffness);
     List(o, "joint_damping", g.joint_damping);
   }
-  if (g.bilateral_kp || g.bilateral_kd || g.bilateral_a || g.bilateral_b_l) {
+  if (AnyScalarIn("bilateral", g)) {
     o << "bilateral:\n";
     Lines(o, "bilateral", g);
   }

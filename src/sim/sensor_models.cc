@@ -353,16 +353,24 @@ hal::Status SimTactileSensor::Read(double /*t*/, double* marker_offsets) {
   if (noise_sd_ > 0.0 && noise_rng_ != nullptr)
     for (Eigen::Index i = 0; i < out.size(); ++i) out[i] += noise_rng_->Normal(0.0, noise_sd_);
   if (quantum_ > 0.0) {
-    const auto grid = [this](double x) { return quantum_ * std::round(x / quantum_); };
     const auto& rest = model_.markers();
     for (int k = 0; k < sensors::kMarkers; ++k) {
       for (int j = 0; j < 2; ++j) {
-        const double p = rest[static_cast<size_t>(k)][j];
-        out[2 * k + j] = grid(p + out[2 * k + j]) - grid(p);
+        const double p = rest[static_cast<size_t>(k)][j] + out[2 * k + j];
+        out[2 * k + j] = quantum_ * std::round(p / quantum_) - rest_on_grid_[2 * k + j];
       }
     }
   }
   return hal::Status::Ok();
+}
+
+void SimTactileSensor::SetMarkerQuantization(double step) {
+  quantum_ = step;
+  if (step <= 0.0) return;
+  const auto& rest = model_.markers();
+  for (int k = 0; k < sensors::kMarkers; ++k)
+    for (int j = 0; j < 2; ++j)
+      rest_on_grid_[2 * k + j] = step * std::round(rest[static_cast<size_t>(k)][j] / step);
 }
 
 double SimTactileSensor::normal_force() const {

@@ -200,7 +200,7 @@ class SimTactileSensor final : public hal::TactileSensor {
   // marker's tracked position (rest + offset + noise) is rounded to a multiple of `step`, and the
   // offset is that minus the rounded rest position, as a tracker reports positions on its pixel
   // grid and subtracts the reference frame's.
-  void SetMarkerQuantization(double step) { quantum_ = step; }
+  void SetMarkerQuantization(double step);
   // The loads of the last Read (pad frame), and the indentation per marker.
   [[nodiscard]] int loads() const { return nloads_; }
   [[nodiscard]] const sensors::PadLoad& load(int i) const { return loads_[static_cast<size_t>(i)]; }
@@ -215,6 +215,7 @@ class SimTactileSensor final : public hal::TactileSensor {
   double noise_sd_ = 0.0, quantum_ = 0.0;
   core::Rng* noise_rng_ = nullptr;
   std::array<sensors::PadLoad, 32> loads_{};
+  sensors::MarkerField rest_on_grid_ = sensors::MarkerField::Zero();  // rest positions, rounded
   sensors::MarkerField dm_ = sensors::MarkerField::Zero();
   sensors::MarkerDepth depth_ = sensors::MarkerDepth::Zero();
 };

@@ -21,7 +21,7 @@ std::vector<TwinParamInfo> MakeList() {
       {"gripper.load_friction", "",
        "gearbox friction as a fraction of the motor's force (1 - efficiency; < 1): grows with the "
        "load, so the grasp force at one current depends on the last direction moved",
-       0.0, 0.95},
+       0.0, 0.95, /*fittable=*/false},
       {"gripper.viscous_Ns_per_m", "N s/m", "viscous friction of each finger slide (damping)", 0.0},
       {"gripper.inertia_kg", "kg", "reflected motor inertia on each finger slide (armature)", 0.0},
       {"pad.timeconst_s", "s", "contact time constant of the gel pads (solref): softness", 1e-5},
@@ -38,7 +38,8 @@ std::vector<TwinParamInfo> MakeList() {
       {"tactile.youngs_modulus_Pa", "Pa", "the pads' gel stiffness (elastic marker model)", 1e3});
   v.push_back({"tactile.marker_noise_m", "m", "tracked marker coordinate white noise (std)", 0.0});
   v.push_back({"tactile.marker_quantization_m", "m",
-               "step of a tracked marker coordinate (the tracker's output resolution)", 0.0});
+               "step of a tracked marker coordinate (the tracker's output resolution)", 0.0,
+               INFINITY, /*fittable=*/false});
   return v;
 }
 

@@ -52,6 +52,8 @@ struct TwinParamInfo {
   std::string unit, doc;
   double lo = 0.0;       // smallest accepted value (-inf: any)
   double hi = INFINITY;  // largest accepted value
+  // Whether `omniumi calibrate` fits it: false where no protocol separates it from the others.
+  bool fittable = true;
 };
 // Every parameter, in the order of the YAML section above.
 const std::vector<TwinParamInfo>& TwinParamList();
