@@ -55,10 +55,8 @@ core::Status ArmStack::UpdateCartesian(double t) {
   // first tick (payload identification and gravity compensation replace the tare later).
   if (ft_ != nullptr) {
     (void)ft_->Read(t, &ft_sample_);
-    (void)ft_pose_->Read(t, &ft_pose_sample_);
-    const Eigen::Matrix3d R_base_sensor =
-        ft_pose_->spec().T_world_base.linear().transpose() * ft_pose_sample_.pose.linear();
-    const Eigen::Vector3d f = -(R_base_sensor * ft_sample_.w.head<3>());
+    (void)ft_pose_->ReadInBase(t, &T_base_sensor_);
+    const Eigen::Vector3d f = -(T_base_sensor_.linear() * ft_sample_.w.head<3>());
     if (scheduler_->ticks() <= 1) ft_tare_ = f;  // tick 0 still has zero torques applied
     f_ext_ = f - ft_tare_;
   }

@@ -83,7 +83,7 @@ class ArmStack {
   hal::ArmState state_;
   hal::ArmCommand command_;
   hal::WrenchSample ft_sample_;
-  hal::PoseSample ft_pose_sample_;
+  Eigen::Isometry3d T_base_sensor_ = Eigen::Isometry3d::Identity();
   Eigen::Vector3d ft_tare_ = Eigen::Vector3d::Zero(), f_ext_ = Eigen::Vector3d::Zero();
 };
 

@@ -17,11 +17,8 @@ void ChainPose::Push(const hal::ArmState& state) {
   if (n_ < kKept) ++n_;
 }
 
-hal::Status ChainPose::Read(double t, hal::PoseSample* sample) {
-  sample->stamp = t;
-  sample->valid = false;
-  if (n_ == 0) return hal::Status::Ok();
-  // The nearest kept reading, the newer one on a tie.
+bool ChainPose::Nearest(double t) {
+  if (n_ == 0) return false;
   const double want = t - spec_.lag_s;
   std::size_t best = 0;
   double best_gap = -1.0;
@@ -34,9 +31,20 @@ hal::Status ChainPose::Read(double t, hal::PoseSample* sample) {
     }
   }
   control::ForwardKinematics(chain_, kin_, q_[best]);
-  sample->pose = spec_.T_world_base * kin_.tip_pose * spec_.T_tip_frame;
-  sample->valid = true;
+  return true;
+}
+
+hal::Status ChainPose::Read(double t, hal::PoseSample* sample) {
+  sample->stamp = t;
+  sample->valid = Nearest(t);
+  if (sample->valid) sample->pose = spec_.T_world_base * kin_.tip_pose * spec_.T_tip_frame;
   return hal::Status::Ok();
+}
+
+bool ChainPose::ReadInBase(double t, Eigen::Isometry3d* T_base_frame) {
+  if (!Nearest(t)) return false;
+  *T_base_frame = kin_.tip_pose * spec_.T_tip_frame;
+  return true;
 }
 
 }  // namespace omniumi::runtime

@@ -33,6 +33,9 @@ class ChainPose final : public hal::PoseTracker {
   void Push(const hal::ArmState& state);
   // Invalid until a reading was pushed.
   hal::Status Read(double t, hal::PoseSample* sample) override;
+  // The same frame in the chain's base (T_base_frame, without spec().T_world_base): what a
+  // controller working in the base frame uses. False until a reading was pushed.
+  bool ReadInBase(double t, Eigen::Isometry3d* T_base_frame);
   [[nodiscard]] const Spec& spec() const { return spec_; }
 
   static constexpr int kKept = 4;
@@ -41,6 +44,8 @@ class ChainPose final : public hal::PoseTracker {
   control::RobotModel chain_;
   Spec spec_;
   control::KinematicsData kin_;
+  // FK of the kept reading nearest t - lag_s (the newer one on a tie) into kin_; false if none.
+  bool Nearest(double t);
   std::array<double, kKept> stamp_{};
   std::array<Eigen::VectorXd, kKept> q_;
   int n_ = 0, next_ = 0;

@@ -58,6 +58,16 @@ TEST_F(ChainPoseTest, TheFrameIsTheBaseTimesTheFkTimesTheMount) {
   EXPECT_FALSE(p.pose.isApprox(Expected(0.0), 1e-6));
 }
 
+TEST_F(ChainPoseTest, InTheBaseFrameTheWorldPoseOfTheBaseIsLeftOut) {
+  ChainPose pose(chain_, spec_);
+  Eigen::Isometry3d T_base_frame;
+  EXPECT_FALSE(pose.ReadInBase(0.0, &T_base_frame));
+  pose.Push(Reading(0.0, 0.2));
+  ASSERT_TRUE(pose.ReadInBase(0.0, &T_base_frame));
+  EXPECT_TRUE((spec_.T_world_base * T_base_frame).isApprox(Expected(0.2), 1e-14));
+  EXPECT_FALSE(T_base_frame.isApprox(Expected(0.2), 1e-3));  // the base is moved and turned
+}
+
 TEST_F(ChainPoseTest, TheLagPicksTheReadingOfTheStateTheSampleDescribes) {
   spec_.lag_s = 0.001;
   ChainPose pose(chain_, spec_);
