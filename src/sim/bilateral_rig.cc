@@ -34,7 +34,7 @@ BilateralRig::BilateralRig(const std::string& scene, const control::BilateralGri
       slave_(m_.get(), d_.get(),
              {"gripper_travel", true, "gripper_motor", PlantKTau(params_, twin), params_.r_g,
               params_.width_open, params_.r_g, twin == nullptr ? 0.0 : LoadFriction(*twin)},
-             cfg_.mjcf_path),
+             cfg_.mjcf_path, m_.get()),
       master_(m_.get(), d_.get(),
               {"master_trigger", false, "master_motor", spec.k_tau_master, 1.0, 0.0, 0.0},
               cfg_.mjcf_path),

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/status.h"
 #include "sim/model.h"
@@ -51,20 +52,17 @@ Status MujocoArm::Write(double /*t*/, const hal::ArmCommand& command) {
 }
 
 MujocoGripper::MujocoGripper(const mjModel* m, mjData* d, const Spec& spec,
-                             const std::string& model_name)
+                             const std::string& model_name, mjModel* writable)
     : m_(m), d_(d), spec_(spec) {
   Resolve(model_name);
+  if (writable != nullptr && writable != m)
+    throw std::logic_error("MujocoGripper: the writable model is not the gripper's model");
   if (spec.load_friction > 0.0) {
-    throw core::UserError(model_name + ": gripper '" + spec.actuator +
-                          "': load_friction needs a writable model (it sets the frictionloss)");
-  }
-}
-
-MujocoGripper::MujocoGripper(mjModel* m, mjData* d, const Spec& spec, const std::string& model_name)
-    : m_(m), d_(d), spec_(spec) {
-  Resolve(model_name);
-  if (spec.load_friction > 0.0) {
-    frictionloss_ = spec.is_tendon ? &m->tendon_frictionloss[id_] : &m->dof_frictionloss[dof_adr_];
+    if (writable == nullptr)
+      throw core::UserError(model_name + ": gripper '" + spec.actuator +
+                            "': load_friction needs a writable model (it sets the frictionloss)");
+    frictionloss_ = spec.is_tendon ? &writable->tendon_frictionloss[id_]
+                                   : &writable->dof_frictionloss[dof_adr_];
     base_frictionloss_ = *frictionloss_;
     gear_ = std::abs(m->actuator_gear[6 * actuator_]);
   }

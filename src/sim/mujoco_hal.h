@@ -48,10 +48,11 @@ class MujocoGripper final : public hal::Gripper {
     // were pushed open (F = (1 + e) F_motor): the hysteresis a real gearbox shows. In [0, 1).
     double load_friction = 0.0;
   };
-  // A read-only model allows no load friction (a core::UserError when spec.load_friction > 0);
-  // with a writable one, Write sets the transmission's frictionloss when it is > 0.
-  MujocoGripper(const mjModel* m, mjData* d, const Spec& spec, const std::string& model_name);
-  MujocoGripper(mjModel* m, mjData* d, const Spec& spec, const std::string& model_name);
+  // Load friction writes the model: with spec.load_friction > 0, pass the same model as
+  // `writable` (Write then sets the transmission's frictionloss); without it that is a
+  // core::UserError. A gripper given no writable model never changes the model.
+  MujocoGripper(const mjModel* m, mjData* d, const Spec& spec, const std::string& model_name,
+                mjModel* writable = nullptr);
   hal::Status Read(double t, hal::GripperState* state) override;
   hal::Status Write(double t, const hal::GripperCommand& command) override;
   [[nodiscard]] const Spec& spec() const { return spec_; }

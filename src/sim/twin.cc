@@ -134,7 +134,8 @@ void Twin::WireGripper(const GripperConfig& g) {
   spec.width_open = g.params.width_open;
   spec.width_per_rad = g.params.r_g;
   spec.load_friction = load_friction_;
-  gripper_ = std::make_unique<MujocoGripper>(model_.get(), data_.get(), spec, config_.mjcf_path);
+  gripper_ = std::make_unique<MujocoGripper>(model_.get(), data_.get(), spec, config_.mjcf_path,
+                                             model_.get());
   faulty_gripper_ = std::make_unique<FaultyGripper>(gripper_.get(), g.params.r_g);
   runtime::GripperStack::Spec gs;
   gs.controller.kp = g.kp;

@@ -122,7 +122,7 @@ struct BlockRig {
         gripper(m.get(), d.get(),
                 {"gripper_travel", true, "gripper_motor", gp.k_tau, gp.r_g, gp.width_open, gp.r_g,
                  load_friction},
-                "block") {
+                "block", m.get()) {
     mj_resetDataKeyframe(m.get(), d.get(), mj_name2id(m.get(), mjOBJ_KEY, "start"));
     mj_forward(m.get(), d.get());
   }
@@ -196,12 +196,13 @@ TEST_F(GraspForce, GearboxLoadFrictionMakesTheForceAtACurrentDependOnTheLastDire
 TEST_F(GraspForce, LoadFrictionNeedsAWritableModelAndAFractionBelowOne) {
   const ModelPtr m = LoadModel(ResolveScene("handheld_block").mjcf_path);
   const DataPtr d = MakeData(m.get());
-  const mjModel* read_only = m.get();
   MujocoGripper::Spec spec{"gripper_travel", true,  "gripper_motor", 0.2,
                            0.0125,           0.076, 0.0125,          0.1};
-  EXPECT_THROW(MujocoGripper(read_only, d.get(), spec, "block"), core::UserError);
-  spec.load_friction = 1.0;
+  // A writable model is passed on purpose, never picked by the pointer's constness.
   EXPECT_THROW(MujocoGripper(m.get(), d.get(), spec, "block"), core::UserError);
+  EXPECT_NO_THROW(MujocoGripper(m.get(), d.get(), spec, "block", m.get()));
+  spec.load_friction = 1.0;
+  EXPECT_THROW(MujocoGripper(m.get(), d.get(), spec, "block", m.get()), core::UserError);
 }
 
 TEST_F(GraspForce, MotorCurrentEstimateWithin10PercentOfTheTrueNormalForce) {
