@@ -224,29 +224,15 @@ pre{background:#f7f7f7;padding:8px;overflow:auto;font-size:12px}
 
 namespace {
 
-// The label a sweep-made row had before the sweep: its label less the trailing "k=v" words the
-// sweep added (the swept key's and its grid partners'); "" for rows no sweep made (hand-written
-// rows of one policy differ in their labels and still make one curve).
-std::string SweptRowBaseLabel(const json& row, const std::string& key,
-                              const std::map<std::string, std::string>& params) {
-  if (!row.contains("label")) return "";
-  std::vector<std::string> words;
-  std::istringstream in(row.at("label").get<std::string>());
-  for (std::string w; in >> w;) words.push_back(w);
-  bool swept = false;
-  while (!words.empty()) {
-    const std::string& w = words.back();
-    const auto eq = w.find('=');
-    if (eq == std::string::npos) break;
-    const auto it = params.find(w.substr(0, eq));
-    if (it == params.end() || it->second != w.substr(eq + 1)) break;
-    swept = swept || it->first == key;
-    words.pop_back();
-  }
-  if (!swept) return "";
-  std::string base;
-  for (const auto& w : words) base += (base.empty() ? "" : " ") + w;
-  return base;
+// The label a row had before a sweep over `key` made it (its "sweep" entry, set by
+// ApplySweeps); "" for rows no such sweep made (hand-written rows of one policy differ in their
+// labels and still make one curve).
+std::string SweptRowBaseLabel(const json& row, const std::string& key) {
+  if (!row.contains("sweep")) return "";
+  const json& sw = row.at("sweep");
+  for (const auto& k : sw.at("keys"))
+    if (k.get<std::string>() == key) return sw.at("label").get<std::string>();
+  return "";
 }
 
 }  // namespace
@@ -278,15 +264,15 @@ std::vector<Sweep> FindSweeps(const json& summary) {
       for (const auto& [k, _] : rp.params) keys.insert(k);
     for (const auto& key : keys) {
       // Rows holding `key`, clustered by all their other parameters and, for the rows a sweep
-      // made (their label ends in "KEY=value"), by the label the swept row had: two labelled rows
-      // of one policy swept over the same key are two curves.
+      // over `key` made, by the label the swept row had: two labelled rows of one policy swept
+      // over the same key are two curves.
       using Cluster = std::pair<std::map<std::string, std::string>, std::string>;
       std::map<Cluster, std::vector<const RowParams*>> clusters;
       for (const auto& rp : rows) {
         if (!rp.params.count(key)) continue;
         auto rest = rp.params;
         rest.erase(key);
-        clusters[{rest, SweptRowBaseLabel(*rp.row, key, rp.params)}].push_back(&rp);
+        clusters[{rest, SweptRowBaseLabel(*rp.row, key)}].push_back(&rp);
       }
       for (const auto& [cluster, members] : clusters) {
         const auto& [rest, base] = cluster;

@@ -65,6 +65,7 @@ nlohmann::json Summarize(const Suite& suite, std::vector<nlohmann::json> episode
                     {"sim_seconds", sim}});
     // Only where set: summaries of suites without it stay byte for byte as they were.
     if (row.max_success < 1.0) rows.back()["max_success"] = row.max_success;
+    if (!row.swept.empty()) rows.back()["sweep"] = row.SweepJson();
   }
   nlohmann::json out = {{"format", "omniumi.bench.summary/1"},
                         {"suite", suite.name},

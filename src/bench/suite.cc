@@ -26,6 +26,8 @@ std::string SuiteRow::key() const {
   return task + "/" + policy + (label.empty() ? "" : "[" + label + "]");
 }
 
+nlohmann::json SuiteRow::SweepJson() const { return {{"keys", swept}, {"label", swept_label}}; }
+
 nlohmann::json Suite::ToJson() const {
   nlohmann::json rows_j = nlohmann::json::array();
   for (const auto& r : rows) {
@@ -37,6 +39,7 @@ nlohmann::json Suite::ToJson() const {
                       {"min_success", r.min_success}});
     // Only where set, so that run.json of suites without it stays as it was (--resume).
     if (r.max_success < 1.0) rows_j.back()["max_success"] = r.max_success;
+    if (!r.swept.empty()) rows_j.back()["sweep"] = r.SweepJson();
   }
   nlohmann::json j = {{"name", name}, {"seed", seed}, {"rows", rows_j}};
   if (!gains.empty()) j["gains"] = gains;
@@ -61,6 +64,10 @@ Suite Suite::FromJson(const nlohmann::json& j) {
     row.episodes = r.at("episodes").get<int>();
     row.min_success = r.at("min_success").get<double>();
     if (r.contains("max_success")) row.max_success = r.at("max_success").get<double>();
+    if (r.contains("sweep")) {
+      row.swept = r.at("sweep").at("keys").get<std::vector<std::string>>();
+      row.swept_label = r.at("sweep").at("label").get<std::string>();
+    }
     s.rows.push_back(row);
   }
   if (j.contains("gains")) s.gains = j.at("gains").get<std::string>();
@@ -271,7 +278,10 @@ void ApplySweeps(Suite* suite, const std::vector<SweepAxis>& axes, const std::st
         std::erase_if(x.params, [&](const std::string& p) { return KeyOf(p) == mine[i]->key; });
         x.params.push_back(kv);
         added += (added.empty() ? "" : " ") + kv;
+        if (std::find(x.swept.begin(), x.swept.end(), mine[i]->key) == x.swept.end())
+          x.swept.push_back(mine[i]->key);
       }
+      if (r.swept.empty() && !mine.empty()) x.swept_label = r.label;  // a second sweep keeps it
       if (!added.empty()) x.label = r.label.empty() ? added : r.label + " " + added;
       try {
         CheckRow(x, suite->gains);

@@ -21,8 +21,14 @@ struct SuiteRow {
   int episodes = 0;
   double min_success = 0.0;  // JUnit fails the row below this success rate
   double max_success = 1.0;  // ... and above this one (a baseline that must not get better)
+  // Set by ApplySweeps on the rows it makes: the keys it set and the label the row had before
+  // (so that a report tells a sweep's points apart without reading them back from the label).
+  std::vector<std::string> swept;
+  std::string swept_label;
   // "task/policy" or "task/policy[label]": the row's name in every output file.
   [[nodiscard]] std::string key() const;
+  // {"keys": swept, "label": swept_label}: run.json's and summary.json's "sweep" of the row.
+  [[nodiscard]] nlohmann::json SweepJson() const;
 };
 
 // A gap the suite asserts: row `better` succeeds more often than row `than` by at least `by`,

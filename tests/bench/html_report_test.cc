@@ -124,8 +124,8 @@ TEST(HtmlReport, HoldsTheTablesGateStripsAndPlots) {
 }
 
 // A labelled row and an unlabelled one of the same policy, swept over the same key (bench
-// --sweep labels each made row "LABEL KEY=v"), are two curves; hand-written rows whose labels
-// differ are still one.
+// --sweep labels each made row "LABEL KEY=v" and records the sweep on it), are two curves;
+// hand-written rows whose labels differ are still one, whatever their labels say.
 TEST(HtmlReport, SweptRowsOfOnePolicyWithDifferentLabelsAreSeparateCurves) {
   Suite s = Rows({{"ref-no-tactile", {"opening_m=0.004"}},
                   {"ref-no-tactile", {"opening_m=0.006"}},
@@ -134,6 +134,12 @@ TEST(HtmlReport, SweptRowsOfOnePolicyWithDifferentLabelsAreSeparateCurves) {
                  4);
   s.rows[2].label = "wide opening_m=0.004";
   s.rows[3].label = "wide opening_m=0.006";
+  // Labels alone: four hand-written rows, 0.004 and 0.006 twice each, are no sweep.
+  EXPECT_TRUE(FindSweeps(Summarize(s, Records(s, {1, 4, 2, 3}))).empty());
+  for (auto& r : s.rows) r.swept = {"opening_m"};
+  s.rows[2].swept_label = s.rows[3].swept_label = "wide";
+  // The record survives run.json (merge and resume rebuild the suite from it).
+  s = Suite::FromJson(s.ToJson());
   const auto sweeps = FindSweeps(Summarize(s, Records(s, {1, 4, 2, 3})));
   ASSERT_EQ(sweeps.size(), 2u);
   EXPECT_EQ(sweeps[0].policy, "ref-no-tactile");

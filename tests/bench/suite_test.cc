@@ -234,6 +234,10 @@ TEST(Sweep, EveryRowWithTheKeyRunsAtEveryValueOnTheSameSeeds) {
                       "bottle_pick_place/ref-no-grasp-force[gains.virtual_target.k_max=2500]"}));
   EXPECT_EQ(s.rows[1].params,
             (std::vector<std::string>{"grasp_force_N=5", "gains.virtual_target.k_max=2500"}));
+  EXPECT_EQ(s.rows[1].swept,
+            (std::vector<std::string>{"grasp_force_N", "gains.virtual_target.k_max"}));
+  EXPECT_EQ(s.rows[1].swept_label, "");
+  EXPECT_EQ(s.rows[4].swept, (std::vector<std::string>{"gains.virtual_target.k_max"}));
   // The same seeds at every value.
   for (const auto& j : AllJobs(s)) EXPECT_EQ(j.seed, s.seed + static_cast<std::uint64_t>(j.index));
   // The gains reach the row's episodes on top of the suite's gains file.
@@ -250,6 +254,9 @@ TEST(Sweep, EveryRowWithTheKeyRunsAtEveryValueOnTheSameSeeds) {
     ASSERT_EQ(t.rows.size(), 2u);
     EXPECT_EQ(t.rows[0].params, (std::vector<std::string>{"opening_m=0.004"}));
     EXPECT_EQ(t.rows[0].label, "opening from training seeds opening_m=0.004");
+    // The row records what the sweep set and the label it had, for the report's curves.
+    EXPECT_EQ(t.rows[0].swept, (std::vector<std::string>{"opening_m"}));
+    EXPECT_EQ(t.rows[0].swept_label, "opening from training seeds");
   }
   // A device parameter (the gains file's twin section) is a sweep key as well: pad softness,
   // sensor noise (sim/twin_params.h), nested as the gains parser reads it.
