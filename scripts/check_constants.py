@@ -5,18 +5,16 @@
 
 RUN_JSON is the run.json of a run of the paper suite's rows (benchmarks/suites/paper.yaml, as
 loaded by omniumi bench); each SWEEP_JSON is the sweep.json of one training sweep (the commands in
-paper.yaml's comments). For every sweep, the paper rows of the swept policy whose label says
-"from training seeds" must set the swept key to the sweep's chosen value (sweep.json's
-best.midpoint, bench::BestRunOf), and the sweep's seeds must not overlap the paper suite's.
+paper.yaml's comments). For every sweep, the paper rows of the swept policy that set the swept
+key must set it to the sweep's chosen value (sweep.json's best.midpoint, bench::BestRunOf), and
+the sweep's seeds must not overlap the paper suite's. The rows are found by what they set, not by
+their labels.
 Prints one line per constant; exit 0 when all hold, 1 when one does not, 2 on unreadable input.
 """
 
 import json
 import math
 import sys
-
-ROW_LABEL = "from training seeds"
-
 
 def load(path):
     try:
@@ -60,9 +58,9 @@ def check(run, sweeps):
                              f"seeds {eval_lo}-{eval_hi - 1}")
                 ok = False
             rows = [r for r in suite["rows"]
-                    if r["policy"] == policy and ROW_LABEL in r.get("label", "")]
+                    if r["policy"] == policy and key in row_params(r)]
             if not rows:
-                lines.append(f"{where}: no paper row of {policy} labelled '{ROW_LABEL}'")
+                lines.append(f"{where}: no paper row of {policy} sets {key}")
                 ok = False
             for r in rows:
                 value = row_params(r).get(key)

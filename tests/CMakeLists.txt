@@ -217,7 +217,7 @@ endif()
 add_test(NAME bench.check_constants
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/check_constants_test.py)
 set_tests_properties(bench.check_constants PROPERTIES LABELS integration
-  PASS_REGULAR_EXPRESSION "check_constants test: 5/5 cases hold")
+  PASS_REGULAR_EXPRESSION "check_constants test: 6/6 cases hold")
 # scripts/perf_table.py (what scripts/bench --perf-only prints) on real perf episode runs of one
 # short episode, six ways.
 add_test(NAME bench.perf_table

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """scripts/check_constants.py on small run.json / sweep.json files: it passes when the paper row
-holds the sweep's choice on disjoint seeds, and fails on another value, overlapping seeds, a
-missing row or unreadable input."""
+holds the sweep's choice on disjoint seeds, and fails on another value (whatever the row's label),
+overlapping seeds, a missing row or unreadable input."""
 
 import json
 import os
@@ -52,12 +52,17 @@ def main():
         expect("overlapping seeds", check(tmp, run_json(0.013), sweep_json(seed=20)), 1,
                "overlap the evaluation seeds 0-49")
         no_row = run_json(0.013)
-        no_row["suite"]["rows"][0]["label"] = "hand-typed"
-        expect("missing row", check(tmp, no_row, sweep_json()), 1, "no paper row")
+        no_row["suite"]["rows"][0]["params"] = []
+        expect("missing row", check(tmp, no_row, sweep_json()), 1,
+               "no paper row of ref-no-tactile sets opening_m")
+        relabelled = run_json(0.0045)
+        relabelled["suite"]["rows"][0]["label"] = "hand-typed"
+        expect("found by its params, not its label", check(tmp, relabelled, sweep_json()), 1,
+               "DIFFERENT")
         expect("unreadable", check(tmp, run_json(0.013), None, raw_sweep="{"), 2, "sweep.json")
     for p in problems:
         print(p)
-    print(f"check_constants test: {5 - len(problems)}/5 cases hold")
+    print(f"check_constants test: {6 - len(problems)}/6 cases hold")
     return 1 if problems else 0
 
 
