@@ -1,6 +1,8 @@
 #include "calib/protocol.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "core/rng.h"
 #include "core/status.h"
@@ -183,10 +185,10 @@ sim::TwinParams RandomDevice(std::uint64_t seed, double range) {
   core::Rng rng(seed, 0, "calibration.device");
   sim::TwinParams p;
   for (const auto& info : sim::TwinParamList()) {
-    if (info.name.rfind("ft.bias_", 0) == 0) {
-      const bool force =
-          info.name.find("_N") != std::string::npos && info.name.find("_Nm") == std::string::npos;
-      p.values[info.name] = rng.Normal(0.0, force ? profile.ft.bias_force : profile.ft.bias_torque);
+    if (std::find(std::begin(sim::kFtBiasKeys), std::end(sim::kFtBiasKeys), info.name) !=
+        std::end(sim::kFtBiasKeys)) {  // a zero offset, drawn as the profile draws a session's
+      p.values[info.name] =
+          rng.Normal(0.0, info.unit == "N" ? profile.ft.bias_force : profile.ft.bias_torque);
     } else {
       const double base =
           info.name == "tactile.marker_noise_m" ? kDeviceMarkerNoiseM : nominal.at(info.name);
