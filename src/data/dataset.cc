@@ -376,9 +376,9 @@ ReplayLog LoadReplayLog(const std::string& path, int demo) {
 
 ReplayResult Replay(const ReplayLog& in) {
   ReplayResult out;
-  hal::ReplayForceTorqueSensor ft(in.log);
-  hal::ReplayPoseTracker pose(in.log);
-  hal::ReplayGripper gripper(in.log);
+  hal::ReplayForceTorqueSensor ft(in.log.ft);
+  hal::ReplayPoseTracker pose(in.log.ft_pose);
+  hal::ReplayGripper gripper(in.log.gripper);
   sensors::WrenchCompensator comp(in.compensator);
   sensors::GraspForceEstimator grasp(in.grasp);
   hal::WrenchSample w;

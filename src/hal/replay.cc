@@ -15,11 +15,11 @@ Status ReadLatest(const std::vector<Sample>& samples, double t, std::size_t* cur
 }  // namespace
 
 Status ReplayForceTorqueSensor::Read(double t, WrenchSample* sample) {
-  return ReadLatest(log_.ft, t, &cursor_, sample);
+  return ReadLatest(samples_, t, &cursor_, sample);
 }
 
 Status ReplayPoseTracker::Read(double t, PoseSample* sample) {
-  return ReadLatest(log_.ft_pose, t, &cursor_, sample);
+  return ReadLatest(samples_, t, &cursor_, sample);
 }
 
 Status ReplayArm::Read(double t, ArmState* state) {
@@ -27,7 +27,7 @@ Status ReplayArm::Read(double t, ArmState* state) {
 }
 
 Status ReplayGripper::Read(double t, GripperState* state) {
-  return ReadLatest(log_.gripper, t, &cursor_, state);
+  return ReadLatest(states_, t, &cursor_, state);
 }
 
 }  // namespace omniumi::hal

@@ -38,23 +38,25 @@ long LatestAtOrBefore(const std::vector<Sample>& s, double t, std::size_t* curso
   return static_cast<long>(*cursor);
 }
 
+// Each driver plays one stream of samples (not copied: the vector must outlive it), such as a
+// DeviceLog's ft, ft_pose or gripper.
 class ReplayForceTorqueSensor final : public ForceTorqueSensor {
  public:
-  explicit ReplayForceTorqueSensor(const DeviceLog& log) : log_(log) {}
+  explicit ReplayForceTorqueSensor(const std::vector<WrenchSample>& samples) : samples_(samples) {}
   Status Read(double t, WrenchSample* sample) override;
 
  private:
-  const DeviceLog& log_;
+  const std::vector<WrenchSample>& samples_;
   std::size_t cursor_ = 0;
 };
 
 class ReplayPoseTracker final : public PoseTracker {
  public:
-  explicit ReplayPoseTracker(const DeviceLog& log) : log_(log) {}
+  explicit ReplayPoseTracker(const std::vector<PoseSample>& samples) : samples_(samples) {}
   Status Read(double t, PoseSample* sample) override;
 
  private:
-  const DeviceLog& log_;
+  const std::vector<PoseSample>& samples_;
   std::size_t cursor_ = 0;
 };
 
@@ -77,12 +79,12 @@ class ReplayArm final : public Arm {
 // Commands are not replayed: Write accepts them and does nothing.
 class ReplayGripper final : public Gripper {
  public:
-  explicit ReplayGripper(const DeviceLog& log) : log_(log) {}
+  explicit ReplayGripper(const std::vector<GripperState>& states) : states_(states) {}
   Status Read(double t, GripperState* state) override;
   Status Write(double, const GripperCommand&) override { return Status::Ok(); }
 
  private:
-  const DeviceLog& log_;
+  const std::vector<GripperState>& states_;
   std::size_t cursor_ = 0;
 };
 

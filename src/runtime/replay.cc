@@ -37,9 +37,7 @@ ControlReplayResult ReplayControl(const ControlLog& log, const ControlSpec& spec
                           std::to_string(log.arm.front().q.size()) + " joints, the URDF chain " +
                           std::to_string(robot.nq()));
   hal::ReplayArm arm(log.arm);
-  hal::DeviceLog gripper_log;
-  gripper_log.gripper = log.gripper;
-  hal::ReplayGripper gripper(gripper_log);
+  hal::ReplayGripper gripper(log.gripper);
 
   // The same composition and task order as on the robot: the stacks' reads, the executor's
   // target, the controllers, the writes.

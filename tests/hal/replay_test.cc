@@ -30,7 +30,7 @@ DeviceLog Log() {
 
 TEST(Replay, LatestSampleAtOrBefore) {
   const DeviceLog log = Log();
-  ReplayForceTorqueSensor ft(log);
+  ReplayForceTorqueSensor ft(log.ft);
   WrenchSample w;
   EXPECT_FALSE(ft.Read(-0.01, &w).ok());
   ASSERT_TRUE(ft.Read(0.0, &w).ok());
@@ -51,7 +51,7 @@ TEST(Replay, ReadsInAnyOrderMatchASearchOfTheWholeLog) {
     w.w[0] = i;
     log.ft.push_back(w);
   }
-  ReplayForceTorqueSensor ft(log);
+  ReplayForceTorqueSensor ft(log.ft);
   core::Rng rng(5);
   for (int k = 0; k < 3000; ++k) {
     // Mostly forward in small steps, sometimes a jump either way.
@@ -70,8 +70,8 @@ TEST(Replay, ReadsInAnyOrderMatchASearchOfTheWholeLog) {
 
 TEST(Replay, PoseAndGripper) {
   const DeviceLog log = Log();
-  ReplayPoseTracker pose(log);
-  ReplayGripper gripper(log);
+  ReplayPoseTracker pose(log.ft_pose);
+  ReplayGripper gripper(log.gripper);
   PoseSample p;
   GripperState g;
   ASSERT_TRUE(pose.Read(0.31, &p).ok());
@@ -80,7 +80,7 @@ TEST(Replay, PoseAndGripper) {
   EXPECT_EQ(g.motor_current, 40.0);
   EXPECT_TRUE(gripper.Write(0.4, GripperCommand{}).ok());
   const DeviceLog empty;
-  ReplayGripper none(empty);
+  ReplayGripper none(empty.gripper);
   EXPECT_EQ(none.Read(1.0, &g).code(), core::StatusCode::kUnavailable);
 }
 
