@@ -57,8 +57,8 @@ rows:
   # The modality-free policies with their one constant chosen on training seeds 800000+ (never an
   # evaluation seed): the midpoint of the longest run of tested values at the best training
   # success, which each sweep's sweep.md prints ("Best for ...: midpoint ...").
-  # (run on the ci suite, whose one row of each policy is unlabelled: a sweep over rows of one
-  # policy that differ only in their labels finds no curve, so sweep.md would be missing)
+  # (run on the ci suite, whose one row of each policy is unlabelled; here the sweep would also
+  # make the labelled row's points, a second curve of the same counts)
   #   omniumi bench --suite ci --only nested_cup_release/ref-no-tactile --seed 800000 \
   #     --episodes 20 --sweep opening_m=0.003,0.0035,...,0.0065,0.007,0.008,0.009,0.01,0.012,0.015,0.02
   #   -> "Best for ref-no-tactile: 100 % from 0.006 to 0.02 (9 values); midpoint 0.013"
