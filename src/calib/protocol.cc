@@ -89,7 +89,8 @@ Script GripperBlock(core::Rng& rng) {
 }
 
 // Presses of the pads onto the block's faces at spots along the approach axis: the block moves to
-// the spot while the gripper is open, then the pads close on it, hold and open again.
+// the spot while the gripper is open, then the pads close on it, hold and open again. Within
+// +-8 mm the 16 mm block's face stays within the 32 mm pads' (scenes/calib_bench.xml says why).
 Script PadPress(core::Rng& rng) {
   Script s;
   const double near = kBlockWidth + 0.006;

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "core/status.h"
 
@@ -87,8 +89,9 @@ TEST(Protocol, EachParameterMovesTheStreamsItShould) {
 }
 
 // pad_press logs carry tactile frames at the profile's 30 Hz (the other protocols none), which
-// load when the pads press the block; the gel's modulus scales them as 1/E exactly (the elastic model does not
-// act back on the contacts) and leaves the physics alone; the markers' noise is the device's.
+// load when the pads press the block; the gel's modulus scales them as 1/E exactly (the elastic
+// model does not act back on the contacts) and leaves the physics alone; the markers' noise is the
+// device's.
 TEST(Protocol, TactileFramesScaleWithTheGelAndCarryTheMarkersNoise) {
   sim::ModelCache cache;
   SimOptions o;
@@ -121,6 +124,41 @@ TEST(Protocol, TactileFramesScaleWithTheGelAndCarryTheMarkersNoise) {
   for (std::size_t i = 0; i < n.tactile_markers.size(); ++i)
     e2 += std::pow(n.tactile_markers[i] - a.tactile_markers[i], 2);
   EXPECT_NEAR(std::sqrt(e2 / static_cast<double>(n.tactile_markers.size())), 4e-6, 0.2e-6);
+}
+
+// Every pad_press hold settles, and a twin a little off repeats it: the squeeze is steady over
+// each hold's last 150 ms and moves by less than 0.01 N when the viscous friction (which sets no
+// static force) is 0.2 % higher. With a 24 mm block, whose face a pad's fingertip edge then lay
+// on at spots below -4 mm, 10 of these 36 holds failed: a 12 ms cycle of the box-box contact
+// (0.1 N RMS), whose phase the slides' Coulomb friction makes chaotic (docs/calibration.md).
+TEST(Protocol, PadPressHoldsSettleAndATwinALittleOffRepeatsThem) {
+  sim::ModelCache cache;
+  SimOptions o;
+  o.models = &cache;
+  sim::TwinParams off;
+  off.values["gripper.viscous_Ns_per_m"] = 1.002 * BenchNominal().at("gripper.viscous_Ns_per_m");
+  int holds = 0;
+  for (std::uint64_t seed = 0; seed < 6; ++seed) {
+    const Script s = MakeScript("pad_press", seed);
+    const Streams a = Simulate(s, {}, o), b = Simulate(s, off, o);
+    // A hold: 200 samples at one width target inside the 40 mm block; its last 150 are compared.
+    for (std::size_t i = 0, run = 1; i < s.size(); ++i, ++run) {
+      if (i > 0 && s.width_command[i] != s.width_command[i - 1]) run = 1;
+      if (run != 200 || s.width_command[i] >= 0.040) continue;
+      ++holds;
+      double mean = 0.0, worst = 0.0;
+      for (std::size_t k = i - 149; k <= i; ++k) mean += a.block_force[k] / 150.0;
+      double var = 0.0;
+      for (std::size_t k = i - 149; k <= i; ++k) {
+        var += (a.block_force[k] - mean) * (a.block_force[k] - mean) / 150.0;
+        worst = std::max(worst, std::abs(a.block_force[k] - b.block_force[k]));
+      }
+      EXPECT_GT(mean, 1.0) << "seed " << seed << " hold ending at " << i;
+      EXPECT_LT(std::sqrt(var), 0.01) << "seed " << seed << " hold ending at " << i;
+      EXPECT_LT(worst, 0.01) << "seed " << seed << " hold ending at " << i;
+    }
+  }
+  EXPECT_EQ(holds, 36);
 }
 
 TEST(Protocol, RandomDevicesAreSeededAndWithinTheirRange) {
