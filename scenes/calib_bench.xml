@@ -3,10 +3,11 @@
      (static for the physics, moved by the protocol script) 40 mm wide along the closing axis,
      whose contact forces with the pads are its load cell's reading. It is 16 mm tall along the
      approach axis, half the pads' 32 mm, so that at every spot of the scripts (within +-8 mm)
-     its face lies within the pads': with a pad's edge on its face (a 24 mm block, spots below
-     -4 mm) MuJoCo's box-box contact shuttles the block between the pads in a 12 ms cycle whose
-     phase no twin repeats (docs/calibration.md, "Why the block is 16 mm tall"). Its friction is low (0.05)
-     so that the pads' own coefficient decides the pair's (MuJoCo takes the larger one). The
+     its face lies within the pads': with the pads' fingertip edge on its face (a 24 mm block,
+     spots below -4 mm) MuJoCo's box-box contact shuttles the block between the pads in a 12 ms
+     cycle whose phase no twin repeats (docs/calibration.md, "Why the block is 16 mm tall").
+     Its friction is low (0.05) so that the pads' own coefficient decides the pair's (MuJoCo
+     takes the larger one). The
      block starts parked 0.3 m aside, out of the fingers' reach: the free-air protocol. -->
 <mujoco model="calib_bench">
   <include file="common_options.xml"/>
