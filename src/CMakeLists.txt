@@ -96,7 +96,7 @@ omniumi_library(omniumi_demo
 
 # Fitting the twin to a device: the excitation protocols, protocol logs and the calibration.
 omniumi_library(omniumi_calib
-  SOURCES calib/protocol.cc calib/calibrate.cc
+  SOURCES calib/protocol.cc calib/calibrate.cc calib/covariance.cc
   DEPS omniumi_sim omniumi_data omniumi_tune
   PRIVATE_DEPS yaml-cpp)
 

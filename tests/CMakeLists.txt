@@ -299,6 +299,7 @@ set_tests_properties(cli.binary.arm_home_5s PROPERTIES LABELS integration
   PASS_REGULAR_EXPRESSION "real-time factor [0-9.]+x.*MuJoCo warnings: 0")
 
 omniumi_test(calib_test SOURCES calib/protocol_test.cc calib/calibrate_test.cc
+                         calib/covariance_test.cc
              DEPS omniumi_calib LABEL integration)
 target_include_directories(calib_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 if(NOT OMNIUMI_SANITIZE)

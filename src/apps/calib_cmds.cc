@@ -240,7 +240,8 @@ int CmdCalibrate(const CalibrateArgs& a) {
   const auto ratio = [](double num, double den) {
     return den > 0.0 ? nlohmann::json(num / den) : nlohmann::json();
   };
-  for (const auto& s : r.streams)
+  for (const auto& s : r.streams) {
+    const auto tau = r.autocorrelation_time.find(s.stream);
     j["streams"].push_back(
         {{"stream", s.stream},
          {"logs_train", s.logs_train},
@@ -253,7 +254,10 @@ int CmdCalibrate(const CalibrateArgs& a) {
          {"heldout_model_error_nominal", s.ModelError(s.heldout_before)},
          {"heldout_model_error_fitted", s.ModelError(s.heldout_after)},
          {"heldout_model_error_reduction",
-          ratio(s.ModelError(s.heldout_before), s.ModelError(s.heldout_after))}});
+          ratio(s.ModelError(s.heldout_before), s.ModelError(s.heldout_after))},
+         {"train_autocorrelation_samples",
+          tau != r.autocorrelation_time.end() ? nlohmann::json(tau->second) : nlohmann::json()}});
+  }
   j["wall_seconds"] = wall;
   j["threads"] = opt.threads;
   const std::string summary =

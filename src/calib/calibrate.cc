@@ -8,6 +8,7 @@
 
 #include <Eigen/SVD>
 
+#include "calib/covariance.h"
 #include "core/parallel.h"
 #include "core/status.h"
 #include "data/hdf5.h"
@@ -140,12 +141,12 @@ class ReplayEvaluator final : public tune::Evaluator {
 };
 
 // The residuals of every training log, weighted so that their sum of squares is the replay
-// fit's objective (mean over logs of sum over streams of MSE / scale^2); `stream` gives each
-// row's stream (an index into `streams`).
+// fit's objective (mean over logs of sum over streams of MSE / scale^2); `groups` gives each
+// row's stream (an index into `streams`) and its segment (a run of recorded samples of one
+// stream of one log).
 struct ResidualRows {
   Eigen::VectorXd r;
-  std::vector<int> stream;
-  std::vector<double> weight;
+  RowGroups groups;
 };
 
 ResidualRows Residuals(const std::vector<const Log*>& logs, const std::vector<std::string>& streams,
@@ -153,6 +154,7 @@ ResidualRows Residuals(const std::vector<const Log*>& logs, const std::vector<st
                        sim::ModelCache* cache) {
   std::vector<double> r;
   ResidualRows out;
+  int segment = -1;
   const double L = static_cast<double>(logs.size());
   for (const Log* log : logs) {
     SimOptions so;
@@ -163,13 +165,16 @@ ResidualRows Residuals(const std::vector<const Log*>& logs, const std::vector<st
       const auto k = std::find(streams.begin(), streams.end(), s);
       if (k == streams.end() || n == 0) continue;
       const double w = 1.0 / (scale.at(s) * std::sqrt(L * static_cast<double>(n)));
+      bool in_segment = false;  // a new segment at each log's stream and after each gap
       const auto& a = StreamByName(log->streams, s);
       const auto& b = StreamByName(sim, s);
       for (std::size_t i = 0; i < a.size(); ++i) {
         if (!log->script.recorded[i]) continue;
+        if (!in_segment || !log->script.recorded[i - 1]) ++segment;
+        in_segment = true;
         r.push_back(w * (a[i] - b[i]));
-        out.stream.push_back(static_cast<int>(k - streams.begin()));
-        out.weight.push_back(w);
+        out.groups.stream.push_back(static_cast<int>(k - streams.begin()));
+        out.groups.segment.push_back(segment);
       }
     }
   }
@@ -728,30 +733,15 @@ CalibResult Calibrate(const CalibSpec& spec, const std::vector<Log>& train,
                                    std::to_string(res.best_start) + ")"
                              : std::string());
 
-    // 3. Identifiability: the Gauss-Newton covariance of log(parameters), each stream weighted
-    // by its measured residual (not below its scale).
-    std::vector<double> sigma(streams.size(), 0.0), count(streams.size(), 0.0);
-    for (Eigen::Index i = 0; i < rows.r.size(); ++i) {
-      const auto k = static_cast<std::size_t>(rows.stream[static_cast<std::size_t>(i)]);
-      const double e = rows.r[i] / rows.weight[static_cast<std::size_t>(i)];
-      sigma[k] += e * e;
-      count[k] += 1.0;
-    }
+    // 3. Identifiability: the covariance of log(parameters) at the optimum, in the sandwich form
+    // that counts each stream's residual correlation in time (calib/covariance.h).
+    const Eigen::MatrixXd J = Jacobian(fit_logs, streams, spec.stream_scale, fitted, dyn,
+                                       options.threads, &cache, rows.r.size());
+    const Covariance sandwich =
+        SandwichCovariance(J, rows.r, rows.groups, static_cast<int>(streams.size()));
+    const Eigen::MatrixXd& cov = sandwich.cov;
     for (std::size_t k = 0; k < streams.size(); ++k)
-      sigma[k] =
-          std::max(spec.stream_scale.at(streams[k]), std::sqrt(sigma[k] / std::max(1.0, count[k])));
-    Eigen::MatrixXd J = Jacobian(fit_logs, streams, spec.stream_scale, fitted, dyn, options.threads,
-                                 &cache, rows.r.size());
-    for (Eigen::Index i = 0; i < J.rows(); ++i) {
-      const auto k = static_cast<std::size_t>(rows.stream[static_cast<std::size_t>(i)]);
-      J.row(i) *= 1.0 / (sigma[k] * rows.weight[static_cast<std::size_t>(i)]);
-    }
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinV);
-    const Eigen::VectorXd sv = svd.singularValues();
-    Eigen::VectorXd inv2(sv.size());
-    for (Eigen::Index i = 0; i < sv.size(); ++i)
-      inv2[i] = sv[i] > 1e-9 * std::max(sv[0], 1e-300) ? 1.0 / (sv[i] * sv[i]) : 1e18;
-    const Eigen::MatrixXd cov = svd.matrixV() * inv2.asDiagonal() * svd.matrixV().transpose();
+      res.autocorrelation_time[streams[k]] = sandwich.tau[k];
     res.dynamic = dyn;
     res.correlation.assign(p, std::vector<double>(p, 0.0));
     for (std::size_t i = 0; i < p; ++i) {

@@ -14,9 +14,10 @@
 //   current noise from the logged reading against the driver's command (minus quantisation).
 //
 // Identifiability: the Jacobian of the weighted residuals with respect to log(parameter) at the
-// optimum gives the covariance of the estimates (Gauss-Newton), hence each one's relative
-// standard error and its correlation with the others. A parameter is identifiable by these logs
-// when its relative standard error is at most `identifiable_rel_se`.
+// optimum and the residuals' correlation in time give the covariance of the estimates (the
+// sandwich form of calib/covariance.h), hence each one's relative standard error and its
+// correlation with the others. A parameter is identifiable by these logs when its relative
+// standard error is at most `identifiable_rel_se`.
 
 #include <cstdint>
 #include <functional>
@@ -134,6 +135,9 @@ struct CalibResult {
   bool fit_ok = true;
   double objective_initial = 0.0, objective_best = 0.0;
   sim::TwinParams fitted;  // every fitted parameter
+  // Each replay-fit stream's integrated autocorrelation time (samples) of its training residual
+  // at the optimum, which the covariance counts (calib/covariance.h).
+  std::map<std::string, double> autocorrelation_time;
 };
 
 struct CalibOptions {
