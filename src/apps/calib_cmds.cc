@@ -111,6 +111,7 @@ nlohmann::json ParamJson(const calib::ParamResult& p) {
           {"initial", p.initial},
           {"estimate", p.estimate},
           {"rel_se", std::isfinite(p.rel_se) ? nlohmann::json(p.rel_se) : nlohmann::json()},
+          {"gauss_newton_step", p.gn_step},
           {"max_corr", p.max_corr},
           {"corr_with", p.corr_with},
           {"identifiable", p.identifiable}};
@@ -299,14 +300,14 @@ int CmdCalibrate(const CalibrateArgs& a) {
 
   std::printf("calibrate: %zu evaluations, %s, objective %.6g -> %.6g, %.0f s wall\n",
               r.history.size(), r.stop.c_str(), r.objective_initial, r.objective_best, wall);
-  std::printf("  %-30s %12s %12s %9s  %s\n", "parameter", "nominal", "estimate", "rel. SE",
-              "identifiable");
+  std::printf("  %-30s %12s %12s %9s %9s  %s\n", "parameter", "nominal", "estimate", "rel. SE",
+              "GN step", "identifiable");
   for (const auto& p : r.params) {
     std::string note = p.identifiable ? "yes" : "no";
     if (!p.corr_with.empty() && std::abs(p.max_corr) > 0.9)
       note += " (corr " + Num(p.max_corr) + " with " + p.corr_with + ")";
-    std::printf("  %-30s %12.5g %12.5g %8.2g%%  %s\n", p.name.c_str(), p.nominal, p.estimate,
-                100.0 * p.rel_se, note.c_str());
+    std::printf("  %-30s %12.5g %12.5g %8.2g%% %8.2g%%  %s\n", p.name.c_str(), p.nominal,
+                p.estimate, 100.0 * p.rel_se, 100.0 * p.gn_step, note.c_str());
   }
   std::printf("  %-15s %11s %11s %11s %11s %11s  %s\n", "stream RMS", "noise", "train nom.",
               "train fit.", "held nom.", "held fit.", "held-out model error: nominal -> fitted");

@@ -742,6 +742,11 @@ CalibResult Calibrate(const CalibSpec& spec, const std::vector<Log>& train,
     const Eigen::MatrixXd& cov = sandwich.cov;
     for (std::size_t k = 0; k < streams.size(); ++k)
       res.autocorrelation_time[streams[k]] = sandwich.tau[k];
+    // The undamped Gauss-Newton step left at the optimum (r + J d = min): how far the estimates
+    // would still move, against their standard errors.
+    const Eigen::VectorXd step =
+        -Eigen::JacobiSVD<Eigen::MatrixXd>(J, Eigen::ComputeThinU | Eigen::ComputeThinV)
+             .solve(rows.r);
     res.dynamic = dyn;
     res.correlation.assign(p, std::vector<double>(p, 0.0));
     for (std::size_t i = 0; i < p; ++i) {
@@ -757,6 +762,7 @@ CalibResult Calibrate(const CalibSpec& spec, const std::vector<Log>& train,
       r.initial = dyn_spec[i]->initial;
       r.estimate = fitted.values.at(dyn[i]);
       r.rel_se = std::sqrt(cov(ii, ii));
+      r.gn_step = step[ii];
       for (std::size_t j = 0; j < p; ++j) {
         if (j == i || std::abs(res.correlation[i][j]) <= std::abs(r.max_corr)) continue;
         r.max_corr = res.correlation[i][j];

@@ -82,6 +82,9 @@ struct ParamResult {
   std::string name, method;  // method: "replay fit" or "residual statistics"
   double nominal = 0.0, initial = 0.0, estimate = 0.0;
   double rel_se = 0.0;  // relative standard error (1 = unknown)
+  // Replay fit: the relative change one more undamped Gauss-Newton step from the optimum would
+  // make (log space), 0 for the statistical ones.
+  double gn_step = 0.0;
   double max_corr = 0.0;
   std::string corr_with;  // the parameter it correlates most with ("" when none)
   bool identifiable = false;
