@@ -7,8 +7,8 @@
      spots below -4 mm) MuJoCo's box-box contact shuttles the block between the pads in a 12 ms
      cycle whose phase no twin repeats (docs/calibration.md, "Why the block is 16 mm tall").
      Its friction is low (0.05) so that the pads' own coefficient decides the pair's (MuJoCo
-     takes the larger one). The
-     block starts parked 0.3 m aside, out of the fingers' reach: the free-air protocol. -->
+     takes the larger one). The block starts parked 0.3 m aside, out of the fingers' reach: the
+     free-air protocol. -->
 <mujoco model="calib_bench">
   <include file="common_options.xml"/>
   <include file="../models/handheld/device_top.xml"/>

@@ -17,12 +17,11 @@ namespace omniumi::calib {
 
 namespace {
 
-constexpr double kDt = 0.001;          // s, the bench's physics step and sample period
-constexpr double kSettleS = 0.3;       // s before the first sample, at the first sample's inputs
-constexpr double kOpenWidth = 0.07;    // m
-constexpr double kBlockWidth = 0.040;  // m, the reference block along the closing axis
-constexpr double kGraspZ = 0.8543;     // m, the block's centre between the pads (world z)
-constexpr double kParkedX = 0.3;       // m, the block parked aside
+constexpr double kDt = 0.001;        // s, the bench's physics step and sample period
+constexpr double kSettleS = 0.3;     // s before the first sample, at the first sample's inputs
+constexpr double kOpenWidth = 0.07;  // m
+constexpr double kGraspZ = 0.8543;   // m, the block's centre between the pads (world z)
+constexpr double kParkedX = 0.3;     // m, the block parked aside
 
 void Hold(Script* s, double seconds, double width, bool block_in = false, double block_z = 0.0) {
   const int n = static_cast<int>(std::lround(seconds / kDt));

@@ -75,6 +75,9 @@ bool HasTactile(const std::string& protocol);
 // The bench's physics step (s): also the sample period of every stream.
 inline constexpr double kBenchTimestep = 0.001;
 
+// The reference block's width along the closing axis (m, scenes/calib_bench.xml).
+inline constexpr double kBlockWidth = 0.040;
+
 // The load cell's noise (std, N): a reference instrument, known, not fitted.
 inline constexpr double kLoadCellNoiseN = 0.02;
 

@@ -141,10 +141,10 @@ TEST(Protocol, PadPressHoldsSettleAndATwinALittleOffRepeatsThem) {
   for (std::uint64_t seed = 0; seed < 6; ++seed) {
     const Script s = MakeScript("pad_press", seed);
     const Streams a = Simulate(s, {}, o), b = Simulate(s, off, o);
-    // A hold: 200 samples at one width target inside the 40 mm block; its last 150 are compared.
+    // A hold: 200 samples at one width target inside the block; its last 150 are compared.
     for (std::size_t i = 0, run = 1; i < s.size(); ++i, ++run) {
       if (i > 0 && s.width_command[i] != s.width_command[i - 1]) run = 1;
-      if (run != 200 || s.width_command[i] >= 0.040) continue;
+      if (run != 200 || s.width_command[i] >= kBlockWidth) continue;
       ++holds;
       double mean = 0.0, worst = 0.0;
       for (std::size_t k = i - 149; k <= i; ++k) mean += a.block_force[k] / 150.0;
