@@ -573,6 +573,7 @@ CalibResult Calibrate(const CalibSpec& spec, const std::vector<Log>& train,
 
   // 1. The replay fit.
   sim::TwinParams fitted;
+  Eigen::MatrixXd dyn_cov;  // the covariance of the replayed parameters' logs, in `dyn` order
   if (!dyn.empty()) {
     tune::ProblemSpec ps;
     ps.name = "calibrate";
@@ -740,6 +741,7 @@ CalibResult Calibrate(const CalibSpec& spec, const std::vector<Log>& train,
     const Covariance sandwich =
         SandwichCovariance(J, rows.r, rows.groups, static_cast<int>(streams.size()));
     const Eigen::MatrixXd& cov = sandwich.cov;
+    dyn_cov = cov;
     for (std::size_t k = 0; k < streams.size(); ++k)
       res.autocorrelation_time[streams[k]] = sandwich.tau[k];
     // The undamped Gauss-Newton step left at the optimum (r + J d = min): how far the estimates
@@ -896,9 +898,39 @@ CalibResult Calibrate(const CalibSpec& spec, const std::vector<Log>& train,
           }
         }
       const double sd = std::sqrt(e2 / static_cast<double>(n));
-      if (a > 0.0)
+      // Its error: the markers' noise, and the replayed parameters' own (a force the fitted
+      // twin has 1 % off scales its marker fields by 1 %), propagated through d log a / d u by
+      // central differences (the replay fit's step).
+      double var_replay = 0.0;
+      if (a > 0.0 && dyn_cov.size() > 0) {
+        constexpr double h = 0.02;
+        const auto scale_at = [&](const sim::TwinParams& at) {
+          double ls = 0.0, ss = 0.0;
+          for (const auto& [l, sim0] : sims) {
+            SimOptions so;
+            so.models = &cache;
+            const Streams sim = Simulate(l->script, at, so);
+            for (std::size_t i = 0; i < sim.tactile_markers.size(); ++i) {
+              ls += l->streams.tactile_markers[i] * sim.tactile_markers[i];
+              ss += sim.tactile_markers[i] * sim.tactile_markers[i];
+            }
+          }
+          return ss > 0.0 && ls > 0.0 ? std::log(ls / ss) : NAN;
+        };
+        Eigen::VectorXd g(static_cast<Eigen::Index>(dyn.size()));
+        core::ParallelFor(static_cast<int>(dyn.size()), options.threads, [&](int j) {
+          sim::TwinParams up = fitted, dn = fitted;
+          up.values[dyn[static_cast<std::size_t>(j)]] *= std::exp(h);
+          dn.values[dyn[static_cast<std::size_t>(j)]] *= std::exp(-h);
+          g[j] = (scale_at(up) - scale_at(dn)) / (2.0 * h);
+        });
+        var_replay = g.allFinite() ? g.dot(dyn_cov * g) : INFINITY;
+      }
+      if (a > 0.0) {
+        const double se_noise = sd / std::sqrt(sim_sim) / a;
         stats["tactile.youngs_modulus_Pa"] = {nominal.at("tactile.youngs_modulus_Pa") / a,
-                                              sd / std::sqrt(sim_sim) / a};
+                                              std::sqrt(se_noise * se_noise + var_replay)};
+      }
       if (n_rest > 0)
         stats["tactile.marker_noise_m"] = {std::sqrt(rest2 / static_cast<double>(n_rest)),
                                            1.0 / std::sqrt(2.0 * static_cast<double>(n_rest))};

@@ -203,6 +203,34 @@ TEST(Calibrate, ResidualStatisticsRecoverTheSensors) {
   EXPECT_THROW((void)Calibrate(ft_only, {train[1]}, {}, {}), core::UserError);
 }
 
+// The gel's modulus is a scale on the fitted twin's marker fields, so its standard error carries
+// the replayed parameters' own: the squeeze goes with the motor constant, and so does the scale.
+// The markers here are nearly noise-free (0.01 um), so that the markers' own part is a small
+// fraction of what the motor constant's standard error carries over.
+TEST(Calibrate, TheGelsStandardErrorCarriesTheReplayedParametersOwn) {
+  sim::TwinParams device;
+  device.values = {{"gripper.k_tau", 0.22},
+                   {"tactile.youngs_modulus_Pa", 3.6e5},
+                   {"tactile.marker_noise_m", 1e-8}};
+  const std::vector<Log> train = {Record("gripper_block", 1, device, 4),
+                                  Record("pad_press", 1, device, 2)};
+  const CalibSpec spec = ParseCalibSpec(
+      "params: {gripper.k_tau: {lo: 0.1, hi: 0.4}, tactile.youngs_modulus_Pa: {}, "
+      "tactile.marker_noise_m: {}}\nbudget: 12\nrefine_iterations: 3\n",
+      "spec.yaml");
+  CalibOptions opt;
+  opt.threads = 2;
+  const CalibResult r = Calibrate(spec, train, {}, opt);
+  std::map<std::string, ParamResult> by;
+  for (const auto& p : r.params) by[p.name] = p;
+  const ParamResult &k_tau = by["gripper.k_tau"], &gel = by["tactile.youngs_modulus_Pa"];
+  std::printf("k_tau %.5g (rel. SE %.3g %%), modulus %.5g (rel. SE %.3g %%)\n", k_tau.estimate,
+              100 * k_tau.rel_se, gel.estimate, 100 * gel.rel_se);
+  EXPECT_NEAR(gel.estimate, 3.6e5, 3.6e5 * 0.01);
+  EXPECT_GE(gel.rel_se, 0.5 * k_tau.rel_se);
+  EXPECT_LE(gel.rel_se, 2.0 * k_tau.rel_se);
+}
+
 // The gel's modulus and the markers' noise from pad_press frames; a held-out press scores the
 // fitted twin's marker error at the noise floor.
 TEST(Calibrate, TactileFramesGiveTheGelAndTheMarkersNoise) {
