@@ -28,6 +28,13 @@ std::string SpecError(const std::string& yaml) {
 
 using testing::Record;
 
+// A fit's parameters by name.
+std::map<std::string, ParamResult> ByName(const CalibResult& r) {
+  std::map<std::string, ParamResult> by;
+  for (const auto& p : r.params) by[p.name] = p;
+  return by;
+}
+
 TEST(CalibrationLogs, RoundTripThroughHdf5) {
   const std::string path = ::testing::TempDir() + "/logs.hdf5";
   const std::vector<Log> logs = {Record("gripper_free", 1, {}, 2), Record("pad_press", 1, {}, 3)};
@@ -187,8 +194,7 @@ TEST(Calibrate, ResidualStatisticsRecoverTheSensors) {
       "ft.noise_torque_Nm: {}, ft.drift_force_N_per_sqrt_s: {}, motor_current.noise_A: {}}\n",
       "spec.yaml");
   const CalibResult r = Calibrate(spec, train, {}, {});
-  std::map<std::string, ParamResult> by;
-  for (const auto& p : r.params) by[p.name] = p;
+  auto by = ByName(r);
   EXPECT_NEAR(by["ft.bias_fx_N"].estimate, 0.8, 0.01);
   EXPECT_NEAR(by["ft.bias_tz_Nm"].estimate, -0.02, 2e-4);
   EXPECT_NEAR(by["ft.noise_force_N"].estimate, 0.05, 0.05 * 0.03);
@@ -221,8 +227,7 @@ TEST(Calibrate, TheGelsStandardErrorCarriesTheReplayedParametersOwn) {
   CalibOptions opt;
   opt.threads = 2;
   const CalibResult r = Calibrate(spec, train, {}, opt);
-  std::map<std::string, ParamResult> by;
-  for (const auto& p : r.params) by[p.name] = p;
+  auto by = ByName(r);
   const ParamResult &k_tau = by["gripper.k_tau"], &gel = by["tactile.youngs_modulus_Pa"];
   std::printf("k_tau %.5g (rel. SE %.3g %%), modulus %.5g (rel. SE %.3g %%)\n", k_tau.estimate,
               100 * k_tau.rel_se, gel.estimate, 100 * gel.rel_se);
@@ -241,8 +246,7 @@ TEST(Calibrate, TactileFramesGiveTheGelAndTheMarkersNoise) {
   const CalibSpec spec = ParseCalibSpec(
       "params: {tactile.youngs_modulus_Pa: {}, tactile.marker_noise_m: {}}\n", "spec.yaml");
   const CalibResult r = Calibrate(spec, train, held, {});
-  std::map<std::string, ParamResult> by;
-  for (const auto& p : r.params) by[p.name] = p;
+  auto by = ByName(r);
   EXPECT_NEAR(by["tactile.youngs_modulus_Pa"].estimate, 3.6e5, 3.6e5 * 0.01);
   EXPECT_EQ(by["tactile.youngs_modulus_Pa"].method, "replay scale");
   EXPECT_TRUE(by["tactile.youngs_modulus_Pa"].identifiable);
