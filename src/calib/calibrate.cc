@@ -573,7 +573,7 @@ CalibResult Calibrate(const CalibSpec& spec, const std::vector<Log>& train,
 
   // 1. The replay fit.
   sim::TwinParams fitted;
-  Eigen::MatrixXd dyn_cov;  // the covariance of the replayed parameters' logs, in `dyn` order
+  Eigen::MatrixXd dyn_cov;  // the covariance of log(replayed parameter), in `dyn` order
   if (!dyn.empty()) {
     tune::ProblemSpec ps;
     ps.name = "calibrate";

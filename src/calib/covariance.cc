@@ -89,13 +89,11 @@ Covariance SandwichCovariance(const Eigen::MatrixXd& J, const Eigen::VectorXd& r
   const Eigen::VectorXd sv = svd.singularValues();
   const Eigen::MatrixXd& V = svd.matrixV();
   Eigen::MatrixXd C = V.transpose() * B * V;  // B in the singular directions
+  const auto seen = [&](Eigen::Index i) { return sv[i] > 1e-9 * std::max(sv[0], 1e-300); };
   for (Eigen::Index i = 0; i < sv.size(); ++i) {
-    const bool seen = sv[i] > 1e-9 * std::max(sv[0], 1e-300);
-    for (Eigen::Index j = 0; j < sv.size(); ++j) {
-      const bool seen_j = sv[j] > 1e-9 * std::max(sv[0], 1e-300);
-      C(i, j) = seen && seen_j ? C(i, j) / (sv[i] * sv[i] * sv[j] * sv[j]) : 0.0;
-    }
-    if (!seen) C(i, i) = 1e18;
+    for (Eigen::Index j = 0; j < sv.size(); ++j)
+      C(i, j) = seen(i) && seen(j) ? C(i, j) / (sv[i] * sv[i] * sv[j] * sv[j]) : 0.0;
+    if (!seen(i)) C(i, i) = 1e18;
   }
   out.cov = V * C * V.transpose();
   return out;

@@ -3,9 +3,10 @@
 // identifiability of `omniumi calibrate`, docs/calibration.md).
 //
 // The Gauss-Newton covariance (J'J)^-1 sigma^2 counts every residual as an independent sample.
-// A replayed twin's residual is not: the width an ideal encoder reads differs from the twin's by
-// the device's response to its own motor noise, correlated over hundreds of samples, so that
-// covariance understated the errors of what the width pins down by 6-14x. The sandwich form
+// A replayed twin's residual is not: the width an ideal encoder reads stays correlated over
+// hundreds of samples or a whole log, the squeeze's is often one offset per log, and on the
+// ctest's devices 2 and 3 that covariance put standard errors 6-220x below the errors
+// (docs/calibration.md, "Identifiability"). The sandwich form
 // A^+ B A^+ (A = J'J) with B the long-run covariance of the scores counts that correlation
 // (Newey and West 1987; here by overlapping batch means, whose batch is set per stream by its
 // measured integrated autocorrelation time).
